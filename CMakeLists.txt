@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.22)
+project(hphs_sim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HPHS_BUILD_TESTS "Build the unit tests" ON)
+
+find_package(box2d 2.4 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# sim/: world, physics, LiDAR, mapper, ground truth. Produces data.
+add_library(hphs_sim STATIC
+  sim/yaml_reader.cc
+  sim/world.cc
+  sim/physics.cc
+  sim/lidar.cc
+  sim/occupancy_grid.cc
+  sim/mapper.cc
+  sim/ground_truth.cc)
+target_include_directories(hphs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hphs_sim PUBLIC yaml-cpp PRIVATE box2d::box2d)
+
+# planner/: consumes a map, a pose and a scan; never includes Box2D.
+add_library(hphs_planner STATIC
+  planner/costmap.cc
+  planner/grid_search.cc
+  planner/navigation.cc
+  planner/frontier_planner.cc)
+target_link_libraries(hphs_planner PUBLIC hphs_sim)
+
+# app/: the runner that wires them, outputs and the command line.
+add_library(hphs_app STATIC
+  app/config.cc
+  app/runner.cc
+  app/outputs.cc
+  app/render_map.cc)
+target_link_libraries(hphs_app PUBLIC hphs_planner PRIVATE nlohmann_json::nlohmann_json
+  opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(hphs_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+add_executable(hphs-sim app/main.cc)
+target_link_libraries(hphs-sim PRIVATE hphs_app CLI11::CLI11)
+
+if(HPHS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

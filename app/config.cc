@@ -1,0 +1,136 @@
+#include "app/config.h"
+
+#include <cmath>
+
+#include "sim/yaml_reader.h"
+
+namespace hphs {
+
+namespace {
+
+void read_sim(MapReader r, SimOptions* o) {
+  r.get("step_hz", &o->step_hz, Range::closed(1, 10000));
+  r.get("max_time_s", &o->max_time_s, Range::positive());
+  r.get("stuck_timeout_s", &o->stuck_timeout_s, Range::positive());
+  r.get("coverage_period_s", &o->coverage_period_s, Range::positive());
+  r.finish();
+}
+
+void read_robot(MapReader r, RobotOptions* o) {
+  r.get("radius_m", &o->radius_m, Range::positive());
+  r.get("ground_clearance_m", &o->ground_clearance_m, Range::non_negative());
+  r.get("height_m", &o->height_m, Range::positive());
+  r.get("max_speed_mps", &o->max_speed_mps, Range::positive());
+  r.get("max_yaw_rate_dps", &o->max_yaw_rate_dps, Range::positive());
+  r.get("max_accel_mps2", &o->max_accel_mps2, Range::positive());
+  r.get("max_yaw_accel_dps2", &o->max_yaw_accel_dps2, Range::positive());
+  r.finish();
+  if (o->height_m <= o->ground_clearance_m) r.fail("height_m", "must exceed ground_clearance_m");
+}
+
+void read_lidar(MapReader r, LidarOptions* o) {
+  r.get("channels", &o->channels, Range::closed(1, 256));
+  r.get("min_elevation_deg", &o->min_elevation_deg, Range::closed(-89, 89));
+  r.get("max_elevation_deg", &o->max_elevation_deg, Range::closed(-89, 89));
+  r.get("mount_height_m", &o->mount_height_m, Range::positive());
+  r.get("columns", &o->columns, Range::closed(3, 100000));
+  r.get("rate_hz", &o->rate_hz, Range::positive());
+  r.get("min_range_m", &o->min_range_m, Range::non_negative());
+  r.get("max_range_m", &o->max_range_m, Range::positive());
+  r.get("noise_sigma_m", &o->noise_sigma_m, Range::non_negative());
+  r.get("band_min_m", &o->band_min_m, Range::non_negative());
+  r.get("band_max_m", &o->band_max_m, Range::positive());
+  r.finish();
+  if (o->max_elevation_deg < o->min_elevation_deg) {
+    r.fail("max_elevation_deg", "must be >= min_elevation_deg");
+  }
+  if (o->max_range_m <= o->min_range_m) r.fail("max_range_m", "must exceed min_range_m");
+  if (o->band_max_m <= o->band_min_m) r.fail("band_max_m", "must exceed band_min_m");
+}
+
+void read_mapper(MapReader r, MapperOptions* o) {
+  const Range prob{0.0, 1.0, true};
+  r.get("resolution_m", &o->resolution_m, Range::closed(0.01, 1.0));
+  r.get("hit_prob", &o->hit_prob, prob);
+  r.get("miss_prob", &o->miss_prob, prob);
+  r.get("min_prob", &o->min_prob, prob);
+  r.get("max_prob", &o->max_prob, prob);
+  r.get("free_prob", &o->free_prob, prob);
+  r.get("occupied_prob", &o->occupied_prob, prob);
+  r.get("mapping_range_m", &o->mapping_range_m, Range::positive());
+  r.finish();
+  if (o->hit_prob <= 0.5) r.fail("hit_prob", "must be > 0.5 (a return raises occupancy)");
+  if (o->miss_prob >= 0.5) r.fail("miss_prob", "must be < 0.5 (a pass-through lowers occupancy)");
+  if (o->max_prob >= 1.0 || o->min_prob >= o->max_prob) r.fail("max_prob", "need min_prob < max_prob < 1");
+  if (o->free_prob >= o->occupied_prob) r.fail("free_prob", "must be below occupied_prob");
+}
+
+void read_costmap(MapReader r, CostmapOptions* o) {
+  r.get("lethal_radius_m", &o->lethal_radius_m, Range::positive());
+  r.get("soft_radius_m", &o->soft_radius_m, Range::positive());
+  r.get("soft_cost", &o->soft_cost, Range::non_negative());
+  r.get("unknown_cost", &o->unknown_cost, Range::non_negative());
+  r.finish();
+  if (o->soft_radius_m < o->lethal_radius_m) r.fail("soft_radius_m", "must be >= lethal_radius_m");
+}
+
+void read_navigation(MapReader r, NavigationOptions* o) {
+  if (r.has("costmap")) read_costmap(r.child_map("costmap"), &o->costmap);
+  r.get("lookahead_m", &o->lookahead_m, Range::positive());
+  r.get("goal_tolerance_m", &o->goal_tolerance_m, Range::positive());
+  r.get("goal_snap_radius_m", &o->goal_snap_radius_m, Range::non_negative());
+  r.get("replan_period_s", &o->replan_period_s, Range::positive());
+  r.get("rotate_in_place_deg", &o->rotate_in_place_deg, Range::closed(1, 180));
+  r.get("stuck_window_s", &o->stuck_window_s, Range::positive());
+  r.get("stuck_distance_m", &o->stuck_distance_m, Range::positive());
+  r.get("recovery_backoff_s", &o->recovery_backoff_s, Range::non_negative());
+  r.get("recovery_turn_s", &o->recovery_turn_s, Range::non_negative());
+  r.get("max_recoveries", &o->max_recoveries, Range::closed(0, 100));
+  r.finish();
+}
+
+void read_frontier(MapReader r, FrontierOptions* o) {
+  r.get("min_unknown_neighbours", &o->min_unknown_neighbours, Range::closed(0, 8));
+  r.get("min_free_neighbours", &o->min_free_neighbours, Range::closed(0, 8));
+  r.get("min_group_cells", &o->min_group_cells, Range::closed(1, 100000));
+  r.get("group_radius_cells", &o->group_radius_cells, Range::closed(1, 10));
+  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::non_negative());
+  r.get("progress_timeout_s", &o->progress_timeout_s, Range::positive());
+  r.get("goal_check_radius_m", &o->goal_check_radius_m, Range::non_negative());
+  r.finish();
+}
+
+}  // namespace
+
+void apply_config_file(const std::string& path, RunConfig* c) {
+  YAML::Node root = load_yaml_file(path);
+  MapReader r(root, path, "");
+  if (r.has("sim")) read_sim(r.child_map("sim"), &c->sim);
+  if (r.has("robot")) read_robot(r.child_map("robot"), &c->robot);
+  if (r.has("lidar")) read_lidar(r.child_map("lidar"), &c->lidar);
+  if (r.has("mapper")) read_mapper(r.child_map("mapper"), &c->mapper);
+  if (r.has("navigation")) read_navigation(r.child_map("navigation"), &c->navigation);
+  if (r.has("frontier")) read_frontier(r.child_map("frontier"), &c->frontier);
+  r.finish();
+  validate_config(*c, path);
+}
+
+void validate_config(const RunConfig& c, const std::string& source) {
+  double ticks = c.sim.step_hz / c.lidar.rate_hz;
+  if (ticks < 1.0 || std::fabs(ticks - std::round(ticks)) > 1e-9) {
+    throw InputError(source + ": key 'lidar.rate_hz': " + std::to_string(c.lidar.rate_hz) +
+                     " Hz must divide sim.step_hz (" + std::to_string(c.sim.step_hz) + " Hz)");
+  }
+  if (c.robot.height_m > c.lidar.band_max_m + 1e-9 ||
+      c.robot.ground_clearance_m < c.lidar.band_min_m - 1e-9) {
+    throw InputError(source + ": key 'robot.height_m': the robot's body [" +
+                     std::to_string(c.robot.ground_clearance_m) + ", " +
+                     std::to_string(c.robot.height_m) +
+                     "] m must lie inside the LiDAR mapping band, or it could hit what it cannot map");
+  }
+  if (c.navigation.costmap.lethal_radius_m < c.robot.radius_m) {
+    throw InputError(source + ": key 'navigation.costmap.lethal_radius_m': must be >= robot.radius_m");
+  }
+}
+
+}  // namespace hphs

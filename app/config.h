@@ -1,0 +1,42 @@
+// Every option of a run, with defaults in code, loaded from YAML in one
+// place and validated once. configs/default.yaml lists them all.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/frontier_planner.h"
+#include "planner/navigation.h"
+#include "sim/lidar.h"
+#include "sim/mapper.h"
+#include "sim/physics.h"
+
+namespace hphs {
+
+struct SimOptions {
+  int step_hz = 50;              // fixed physics step; time is counted in ticks
+  double max_time_s = 1800.0;    // simulated-time limit: status "timeout"
+  // Evaluation watchdog: no gain of known explorable area (ground truth) for
+  // this long ends the run with status "stuck". Planners never see it.
+  double stuck_timeout_s = 240.0;
+  double coverage_period_s = 0.5;  // completion sampling for coverage.csv and t90..t99
+};
+
+struct RunConfig {
+  SimOptions sim;
+  RobotOptions robot;
+  LidarOptions lidar;
+  MapperOptions mapper;
+  NavigationOptions navigation;
+  FrontierOptions frontier;
+};
+
+// Applies the keys of a YAML config file on top of *config (absent keys keep
+// their value). Throws InputError naming file, line and key.
+void apply_config_file(const std::string& path, RunConfig* config);
+
+// Cross-option checks (contradictions such as a LiDAR rate that does not
+// divide the step rate). Throws InputError naming `source`.
+void validate_config(const RunConfig& config, const std::string& source);
+
+}  // namespace hphs

@@ -1,0 +1,120 @@
+// hphs-sim: the command line.
+//
+//   hphs-sim run --world FILE [--planner NAME] [--config FILE]... [--seed N]
+//                [--max-time S] [--out DIR] [--quiet]
+//
+// Exit codes: 0 complete, 3 timeout, 4 stuck, 2 bad input or usage,
+// 1 internal error, 130 / 143 interrupted by SIGINT / SIGTERM.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "app/config.h"
+#include "app/outputs.h"
+#include "app/runner.h"
+#include "sim/world.h"
+#include "sim/yaml_reader.h"
+
+namespace {
+
+constexpr int kExitComplete = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitInput = 2;
+constexpr int kExitTimeout = 3;
+constexpr int kExitStuck = 4;
+
+std::atomic<int> g_signal{0};
+
+void on_signal(int sig) { g_signal = sig; }
+
+int exit_code_for(const std::string& status) {
+  if (status == "complete") return kExitComplete;
+  if (status == "timeout") return kExitTimeout;
+  if (status == "stuck") return kExitStuck;
+  return kExitInternal;
+}
+
+struct RunArgs {
+  std::string world;
+  std::string planner = "frontier";
+  std::vector<std::string> configs;
+  uint64_t seed = 1;
+  double max_time_s = -1;
+  std::string out;
+  bool quiet = false;
+};
+
+int cmd_run(const RunArgs& a) {
+  hphs::World world = hphs::load_world(a.world);
+  hphs::RunConfig config;
+  for (const std::string& c : a.configs) hphs::apply_config_file(c, &config);
+  if (a.max_time_s > 0) config.sim.max_time_s = a.max_time_s;
+  hphs::validate_config(config, "command line");
+  hphs::make_planner(a.planner, config);  // rejects an unknown name before the run
+
+  const bool tty = !a.quiet && isatty(STDERR_FILENO);
+  auto progress = [&](const hphs::Progress& p) {
+    if (!tty) return;
+    std::fprintf(stderr, "\r%s/%s seed %llu  t %7.1f s  completion %5.1f %%  distance %7.1f m ",
+                 world.name.c_str(), a.planner.c_str(), static_cast<unsigned long long>(a.seed), p.t,
+                 100.0 * p.completion, p.distance_m);
+    std::fflush(stderr);
+  };
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  hphs::RunResult r = hphs::run_exploration(world, config, a.planner, a.seed, progress,
+                                            [] { return g_signal.load() != 0; });
+  if (tty) std::fprintf(stderr, "\n");
+  if (g_signal) {
+    std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
+    return g_signal == SIGINT ? 130 : 143;
+  }
+  if (!a.out.empty()) hphs::write_run(r, world, a.out);
+  const hphs::RunSummary& s = r.summary;
+  if (!a.quiet) {
+    std::printf("%s %s seed %llu: %s, completion %.2f %%, distance %.1f m, time %.1f s, RTF %.0f\n",
+                s.scene.c_str(), s.planner.c_str(), static_cast<unsigned long long>(s.seed),
+                s.status.c_str(), 100.0 * s.completion, s.distance_m, s.sim_time_s,
+                r.timing.real_time_factor);
+  }
+  return exit_code_for(s.status);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hphs-sim: headless 2.5-D exploration simulator for the HPHS paper's scenes"};
+  app.require_subcommand(1);
+  RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "explore one world with one planner and seed");
+  run_cmd->add_option("--world", run.world, "world file (worlds/*.yaml)")->required();
+  run_cmd->add_option("--planner", run.planner, "planner: frontier");
+  run_cmd->add_option("--config", run.configs, "config file(s) applied in order over the defaults");
+  run_cmd->add_option("--seed", run.seed, "seed of the sensor noise");
+  run_cmd->add_option("--max-time", run.max_time_s, "simulated-time limit in seconds")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--out", run.out, "output folder");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress line and no result line");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitInput;
+  }
+  try {
+    if (run_cmd->parsed()) return cmd_run(run);
+  } catch (const hphs::InputError& e) {
+    std::fprintf(stderr, "hphs-sim: %s\n", e.what());
+    return kExitInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hphs-sim: error: %s\n", e.what());
+    return kExitInternal;
+  }
+  return kExitInternal;
+}

@@ -1,0 +1,139 @@
+#include "app/outputs.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/render_map.h"
+
+namespace hphs {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Rounded so the files read well; the rounding is deterministic.
+double round_to(double v, int digits) {
+  double s = std::pow(10.0, digits);
+  return std::round(v * s) / s;
+}
+
+nlohmann::ordered_json time_or_null(double t) {
+  return t < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(round_to(t, 2));
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+}  // namespace
+
+std::string summary_json(const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["scene"] = s.scene;
+  j["planner"] = s.planner;
+  j["seed"] = s.seed;
+  j["status"] = s.status;
+  j["sim_time_s"] = round_to(s.sim_time_s, 2);
+  j["distance_m"] = round_to(s.distance_m, 3);
+  j["explored_area_m2"] = round_to(s.explored_area_m2, 2);
+  j["gt_area_m2"] = round_to(s.gt_area_m2, 2);
+  j["completion"] = round_to(s.completion, 5);
+  j["exploration_rate_m2_per_m"] = round_to(s.exploration_rate_m2_per_m, 4);
+  j["t90_s"] = time_or_null(s.t90_s);
+  j["t95_s"] = time_or_null(s.t95_s);
+  j["t99_s"] = time_or_null(s.t99_s);
+  j["collisions"] = s.collisions;
+  j["planner_cycles"] = s.planner_cycles;
+  return j.dump(2) + "\n";
+}
+
+std::string timing_json(const RunTiming& t) {
+  nlohmann::ordered_json j;
+  j["wall_s"] = round_to(t.wall_s, 4);
+  j["real_time_factor"] = round_to(t.real_time_factor, 2);
+  j["planner_ms_mean"] = round_to(t.planner_ms_mean, 4);
+  j["planner_ms_p99"] = round_to(t.planner_ms_p99, 4);
+  j["peak_rss_mb"] = round_to(t.peak_rss_mb, 1);
+  return j.dump(2) + "\n";
+}
+
+void write_map_server(const OccupancyGrid& map, const std::string& dir, const std::string& stem) {
+  CellIndex lo, hi;
+  if (!map.known_bounds(&lo, &hi)) {
+    lo = {map.origin_x(), map.origin_y()};
+    hi = lo;
+  }
+  const int margin = 10;
+  lo = {lo.x - margin, lo.y - margin};
+  hi = {hi.x + margin, hi.y + margin};
+  const int w = hi.x - lo.x + 1, h = hi.y - lo.y + 1;
+  std::string pgm = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+  size_t header = pgm.size();
+  pgm.resize(header + static_cast<size_t>(w) * h);
+  for (int row = 0; row < h; ++row) {
+    int gy = hi.y - row;  // row 0 is the top of the image
+    for (int x = 0; x < w; ++x) {
+      CellState st = map.state({lo.x + x, gy});
+      unsigned char v = st == CellState::kFree ? 254 : (st == CellState::kOccupied ? 0 : 205);
+      pgm[header + static_cast<size_t>(row) * w + x] = static_cast<char>(v);
+    }
+  }
+  write_text(fs::path(dir) / (stem + ".pgm"), pgm);
+  std::ostringstream yaml;
+  yaml.precision(10);
+  yaml << "image: " << stem << ".pgm\n"
+       << "mode: trinary\n"
+       << "resolution: " << map.resolution() << "\n"
+       << "origin: [" << lo.x * map.resolution() << ", " << lo.y * map.resolution() << ", 0.0]\n"
+       << "negate: 0\n"
+       << "occupied_thresh: 0.65\n"
+       << "free_thresh: 0.196\n";
+  write_text(fs::path(dir) / (stem + ".yaml"), yaml.str());
+}
+
+void write_run(const RunResult& r, const World& world, const std::string& dir) {
+  fs::path final_dir(dir);
+  fs::path tmp = final_dir;
+  tmp += ".partial";
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) throw std::runtime_error(tmp.string() + ": cannot create folder: " + ec.message());
+
+  write_text(tmp / "summary.json", summary_json(r.summary));
+  write_text(tmp / "timing.json", timing_json(r.timing));
+  {
+    std::string csv = "t_s,x_m,y_m,yaw_rad\n";
+    char line[128];
+    for (const TrajectoryRow& p : r.trajectory) {
+      std::snprintf(line, sizeof line, "%.2f,%.4f,%.4f,%.4f\n", p.t, p.x, p.y, p.yaw);
+      csv += line;
+    }
+    write_text(tmp / "trajectory.csv", csv);
+  }
+  {
+    std::string csv = "t_s,distance_m,explored_area_m2,completion\n";
+    char line[128];
+    for (const CoverageRow& c : r.coverage) {
+      std::snprintf(line, sizeof line, "%.2f,%.3f,%.2f,%.5f\n", c.t, c.distance_m, c.explored_m2,
+                    c.completion);
+      csv += line;
+    }
+    write_text(tmp / "coverage.csv", csv);
+  }
+  write_map_server(r.map, tmp.string(), "map");
+  render_map_png(r, world, (tmp / "map.png").string());
+
+  fs::remove_all(final_dir, ec);
+  fs::rename(tmp, final_dir, ec);
+  if (ec) throw std::runtime_error(final_dir.string() + ": cannot move results in place: " + ec.message());
+}
+
+}  // namespace hphs

@@ -1,0 +1,190 @@
+#include "app/runner.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "planner/frontier_planner.h"
+#include "planner/navigation.h"
+#include "sim/ground_truth.h"
+#include "sim/lidar.h"
+#include "sim/mapper.h"
+#include "sim/physics.h"
+#include "sim/yaml_reader.h"
+
+namespace hphs {
+
+std::vector<std::string> planner_names() { return {"frontier"}; }
+
+std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config) {
+  if (name == "frontier") return std::make_unique<FrontierPlanner>(config.frontier);
+  std::string known;
+  for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("--planner: unknown planner '" + name + "' (known: " + known + ")");
+}
+
+namespace {
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // Linux reports kilobytes
+}
+
+}  // namespace
+
+RunResult run_exploration(const World& world, const RunConfig& config, const std::string& planner_name,
+                          uint64_t seed, const std::function<void(const Progress&)>& progress,
+                          const std::function<bool()>& should_stop) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::unique_ptr<Planner> planner = make_planner(planner_name, config);
+
+  const double dt = 1.0 / config.sim.step_hz;
+  const int64_t scan_ticks = std::llround(config.sim.step_hz / config.lidar.rate_hz);
+  const int64_t max_ticks = std::llround(config.sim.max_time_s * config.sim.step_hz);
+  const int64_t stuck_ticks = std::llround(config.sim.stuck_timeout_s * config.sim.step_hz);
+  const int64_t coverage_ticks =
+      std::max<int64_t>(1, std::llround(config.sim.coverage_period_s * config.sim.step_hz));
+
+  Physics physics(world, config.robot, dt);
+  Lidar lidar(config.lidar, seed);
+  Mapper mapper(config.mapper);
+  NavigationOptions nav_options = config.navigation;
+  nav_options.max_speed_mps = config.robot.max_speed_mps;
+  nav_options.max_yaw_rate_dps = config.robot.max_yaw_rate_dps;
+  nav_options.max_accel_mps2 = config.robot.max_accel_mps2;
+  Navigation nav(nav_options);
+  GroundTruth truth(world, config.mapper.resolution_m, config.lidar.band_min_m, config.lidar.band_max_m);
+
+  RunResult result;
+  RunSummary& s = result.summary;
+  s.scene = world.name;
+  s.planner = planner_name;
+  s.seed = seed;
+  s.gt_area_m2 = truth.region_area_m2();
+  const double cell_area = config.mapper.resolution_m * config.mapper.resolution_m;
+
+  // HPHS_TRACE=1 prints the planner's goals and navigation's reports.
+  const bool trace = std::getenv("HPHS_TRACE") != nullptr;
+  Scan scan;
+  std::vector<NavEvent> events;
+  std::vector<double> planner_ms;
+  Pose2 pose = physics.pose();
+  double distance_m = 0.0;
+  int known = 0, best_known = 0;
+  int64_t best_known_tick = 0;
+  std::string status;
+
+  auto record_coverage = [&](int64_t tick) {
+    known = truth.known_cells(mapper.grid());
+    double t = tick * dt;
+    double completion = truth.region().empty() ? 0.0 : static_cast<double>(known) / truth.region().size();
+    result.coverage.push_back({t, distance_m, known * cell_area, completion});
+    if (s.t90_s < 0 && completion >= 0.90) s.t90_s = t;
+    if (s.t95_s < 0 && completion >= 0.95) s.t95_s = t;
+    if (s.t99_s < 0 && completion >= 0.99) s.t99_s = t;
+    if (known > best_known) {
+      best_known = known;
+      best_known_tick = tick;
+    }
+    return completion;
+  };
+
+  int64_t tick = 0;
+  for (;; ++tick) {
+    const double t = tick * dt;
+    if (tick % scan_ticks == 0) {
+      pose = physics.pose();
+      lidar.scan(physics, pose, &scan);
+      mapper.insert(scan);
+      nav.map_updated(mapper.grid(), mapper.last_lo(), mapper.last_hi());
+      result.trajectory.push_back({t, pose.x, pose.y, pose.yaw});
+
+      PlannerInput in;
+      in.map = &mapper.grid();
+      in.costmap = &nav.costmap();
+      in.pose = pose;
+      in.scan = &scan;
+      in.time_s = t;
+      in.navigating = nav.active();
+      in.events.swap(events);
+      events.clear();
+      in.dirty_lo = mapper.last_lo();
+      in.dirty_hi = mapper.last_hi();
+      auto p0 = std::chrono::steady_clock::now();
+      PlannerDecision decision = planner->plan(in);
+      planner_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count());
+      ++s.planner_cycles;
+      if (decision.kind == PlannerDecision::Kind::kDone) {
+        status = "complete";
+        break;
+      }
+      if (trace) {
+        for (const NavEvent& e : in.events) {
+          std::fprintf(stderr, "t=%.1f nav %s (%.2f, %.2f)\n", t,
+                       e.kind == NavEvent::Kind::kReached ? "reached" : "unreachable", e.goal.x, e.goal.y);
+        }
+        if (decision.kind == PlannerDecision::Kind::kGoal) {
+          std::fprintf(stderr, "t=%.1f goal (%.2f, %.2f) from (%.2f, %.2f)\n", t, decision.goal.x,
+                       decision.goal.y, pose.x, pose.y);
+        }
+      }
+      if (decision.kind == PlannerDecision::Kind::kGoal) nav.set_goal(decision.goal);
+    }
+    if (tick % coverage_ticks == 0) {
+      double completion = record_coverage(tick);
+      if (progress && tick % config.sim.step_hz == 0) progress({t, completion, distance_m});
+    }
+    if (tick >= max_ticks) {
+      status = "timeout";
+      break;
+    }
+    if (tick - best_known_tick >= stuck_ticks) {
+      status = "stuck";
+      break;
+    }
+    if (should_stop && tick % config.sim.step_hz == 0 && should_stop()) {
+      status = "interrupted";
+      break;
+    }
+    Pose2 before = physics.pose();
+    DriveCommand cmd = nav.update(before, t, &events);
+    physics.step(cmd.v_mps, cmd.w_radps);
+    Pose2 after = physics.pose();
+    distance_m += distance(before.position(), after.position());
+  }
+
+  // Final figures at the moment the run ended.
+  s.status = status;
+  s.sim_time_s = tick * dt;
+  double completion = record_coverage(tick);
+  s.distance_m = distance_m;
+  s.completion = completion;
+  s.explored_area_m2 = known * cell_area;
+  s.exploration_rate_m2_per_m = distance_m > 0 ? s.explored_area_m2 / distance_m : 0.0;
+  s.collisions = physics.collisions();
+  result.map = mapper.grid();
+  result.last_debug = planner->debug();
+
+  RunTiming& tm = result.timing;
+  tm.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  tm.real_time_factor = tm.wall_s > 0 ? s.sim_time_s / tm.wall_s : 0.0;
+  if (!planner_ms.empty()) {
+    double sum = 0;
+    for (double v : planner_ms) sum += v;
+    tm.planner_ms_mean = sum / planner_ms.size();
+    std::vector<double> sorted = planner_ms;
+    size_t k = std::min(sorted.size() - 1, static_cast<size_t>(std::ceil(0.99 * sorted.size())) - 1);
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(k), sorted.end());
+    tm.planner_ms_p99 = sorted[k];
+  }
+  tm.peak_rss_mb = peak_rss_mb();
+  return result;
+}
+
+}  // namespace hphs

@@ -1,0 +1,69 @@
+// The closed loop: physics, LiDAR, mapper, planner and navigation wired
+// together over fixed ticks, measured against ground truth. Knows which
+// planner runs only through make_planner().
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/config.h"
+#include "planner/planner.h"
+#include "sim/occupancy_grid.h"
+#include "sim/world.h"
+
+namespace hphs {
+
+// Names accepted by --planner.
+std::vector<std::string> planner_names();
+// Throws InputError for an unknown name.
+std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config);
+
+struct TrajectoryRow {
+  double t, x, y, yaw;
+};
+struct CoverageRow {
+  double t, distance_m, explored_m2, completion;
+};
+
+// Deterministic results: same world, config, planner and seed give the
+// same values bit for bit.
+struct RunSummary {
+  std::string scene, planner, status;  // status: complete, timeout or stuck
+  uint64_t seed = 0;
+  double sim_time_s = 0, distance_m = 0, explored_area_m2 = 0, gt_area_m2 = 0, completion = 0;
+  double exploration_rate_m2_per_m = 0;
+  double t90_s = -1, t95_s = -1, t99_s = -1;  // -1: never reached
+  int collisions = 0;
+  int planner_cycles = 0;
+};
+
+// Wall-clock figures: vary between runs.
+struct RunTiming {
+  double wall_s = 0, real_time_factor = 0, planner_ms_mean = 0, planner_ms_p99 = 0;
+  double peak_rss_mb = 0;
+};
+
+struct RunResult {
+  RunSummary summary;
+  RunTiming timing;
+  std::vector<TrajectoryRow> trajectory;
+  std::vector<CoverageRow> coverage;
+  OccupancyGrid map;
+  PlannerDebug last_debug;
+};
+
+struct Progress {
+  double t, completion, distance_m;
+};
+
+// Runs one exploration. `progress` (optional) is called about once per
+// simulated second; `should_stop` (optional) ends the run early with
+// status "interrupted" when it returns true.
+RunResult run_exploration(const World& world, const RunConfig& config, const std::string& planner,
+                          uint64_t seed, const std::function<void(const Progress&)>& progress = {},
+                          const std::function<bool()>& should_stop = {});
+
+}  // namespace hphs

@@ -1,0 +1,147 @@
+#include "planner/frontier_planner.h"
+
+#include <algorithm>
+
+namespace hphs {
+
+void detect_frontier_cells(const OccupancyGrid& map, CellIndex lo, CellIndex hi,
+                           const FrontierOptions& o, std::vector<uint8_t>* flags) {
+  const int w = map.width(), h = map.height();
+  int x0 = std::max(0, lo.x - map.origin_x()), y0 = std::max(0, lo.y - map.origin_y());
+  int x1 = std::min(w - 1, hi.x - map.origin_x()), y1 = std::min(h - 1, hi.y - map.origin_y());
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      int i = y * w + x;
+      uint8_t f = 0;
+      if (map.state_at(i) == CellState::kUnknown && x > 0 && y > 0 && x < w - 1 && y < h - 1) {
+        int unknown = 0, free = 0;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (dx == 0 && dy == 0) continue;
+            CellState s = map.state_at(i + dy * w + dx);
+            unknown += s == CellState::kUnknown;
+            free += s == CellState::kFree;
+          }
+        }
+        f = unknown >= o.min_unknown_neighbours && free >= o.min_free_neighbours;
+      }
+      (*flags)[i] = f;
+    }
+  }
+}
+
+bool FrontierPlanner::blacklisted(Vec2 p) const {
+  for (const Vec2& b : blacklist_) {
+    if (distance(p, b) < options_.blacklist_radius_m) return true;
+  }
+  return false;
+}
+
+bool FrontierPlanner::goal_still_frontier(const OccupancyGrid& map) const {
+  CellIndex c = map.cell_of(goal_);
+  int r = static_cast<int>(options_.goal_check_radius_m / map.resolution());
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      CellIndex q{c.x + dx, c.y + dy};
+      if (map.contains(q) && flags_[map.index(q)]) return true;
+    }
+  }
+  return false;
+}
+
+PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
+  // Incremental detection: only the changed box, dilated by one cell.
+  if (generation_ != map.generation() || flags_.size() != static_cast<size_t>(map.width()) * map.height()) {
+    generation_ = map.generation();
+    flags_.assign(static_cast<size_t>(map.width()) * map.height(), 0);
+    detect_frontier_cells(map, {map.origin_x(), map.origin_y()},
+                          {map.origin_x() + map.width() - 1, map.origin_y() + map.height() - 1},
+                          options_, &flags_);
+  } else {
+    detect_frontier_cells(map, {in.dirty_lo.x - 1, in.dirty_lo.y - 1},
+                          {in.dirty_hi.x + 1, in.dirty_hi.y + 1}, options_, &flags_);
+  }
+
+  for (const NavEvent& e : in.events) {
+    if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
+    // Reached but still a frontier (seen from there, nothing more to gain),
+    // or unreachable: never again.
+    if (e.kind == NavEvent::Kind::kUnreachable || goal_still_frontier(map)) {
+      blacklist_.push_back(goal_);
+    }
+    has_goal_ = false;
+  }
+  if (has_goal_ && in.time_s - goal_since_s_ > options_.progress_timeout_s) {
+    blacklist_.push_back(goal_);
+    has_goal_ = false;
+  }
+  if (has_goal_ && in.navigating && goal_still_frontier(map)) return PlannerDecision::keep();
+
+  // Group the frontier cells.
+  const int w = map.width(), h = map.height();
+  group_of_.assign(flags_.size(), -1);
+  std::vector<int> sizes;
+  std::vector<int> stack;
+  debug_.frontiers.clear();
+  for (int i = 0; i < w * h; ++i) {
+    if (!flags_[i] || group_of_[i] >= 0) continue;
+    int g = static_cast<int>(sizes.size());
+    int n = 0;
+    stack.assign(1, i);
+    group_of_[i] = g;
+    while (!stack.empty()) {
+      int j = stack.back();
+      stack.pop_back();
+      ++n;
+      debug_.frontiers.push_back(map.center_of(map.cell_at(j)));
+      int x = j % w, y = j / w;
+      const int gr = options_.group_radius_cells;
+      for (int dy = -gr; dy <= gr; ++dy) {
+        for (int dx = -gr; dx <= gr; ++dx) {
+          int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+          int k = yy * w + xx;
+          if (flags_[k] && group_of_[k] < 0) {
+            group_of_[k] = g;
+            stack.push_back(k);
+          }
+        }
+      }
+    }
+    sizes.push_back(n);
+  }
+
+  // The nearest admissible frontier cell by path distance.
+  CellIndex start = map.cell_of(in.pose.position());
+  const Costmap& cm = *in.costmap;
+  // Until the robot's own surroundings are mapped there is nothing to judge.
+  if (!map.contains(start) || map.state(start) != CellState::kFree) return PlannerDecision::keep();
+  if (!cm.traversable_at(map.index(start)) &&
+      !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
+    return PlannerDecision::keep();  // boxed in by inflation: let recovery act
+  }
+  bool found = false;
+  Vec2 goal;
+  search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
+    int i = map.index(c);
+    if (!flags_[i] || sizes[group_of_[i]] < options_.min_group_cells) return true;
+    Vec2 p = map.center_of(c);
+    if (blacklisted(p)) return true;
+    goal = p;
+    found = true;
+    return false;
+  });
+  if (!found) {
+    debug_.has_target = false;
+    return PlannerDecision::done();
+  }
+  has_goal_ = true;
+  goal_ = goal;
+  goal_since_s_ = in.time_s;
+  debug_.has_target = true;
+  debug_.target = goal;
+  return PlannerDecision::go(goal);
+}
+
+}  // namespace hphs

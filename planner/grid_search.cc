@@ -1,0 +1,135 @@
+#include "planner/grid_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace hphs {
+
+namespace {
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+constexpr float kStep[8] = {1.f, 1.f, 1.f, 1.f, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
+
+float octile(int dx, int dy) {
+  dx = std::abs(dx);
+  dy = std::abs(dy);
+  return static_cast<float>(std::max(dx, dy) + (1.41421356 - 1.0) * std::min(dx, dy));
+}
+}  // namespace
+
+void GridSearch::prepare(size_t cells) {
+  if (g_.size() != cells) {
+    g_.assign(cells, 0.0f);
+    parent_.assign(cells, -1);
+    stamp_.assign(cells, 0);
+    search_id_ = 0;
+  }
+  // Odd stamps: discovered in this search; even (+1): closed.
+  search_id_ += 2;
+  heap_.clear();
+}
+
+bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
+                       std::vector<CellIndex>* path) {
+  path->clear();
+  const OccupancyGrid& map = cm.map();
+  if (!map.contains(start) || !map.contains(goal)) return false;
+  int s = map.index(start), t = map.index(goal);
+  if (!cm.traversable_at(s) || !cm.traversable_at(t)) return false;
+  const int w = map.width(), h = map.height();
+  prepare(static_cast<size_t>(w) * h);
+  const uint32_t open = search_id_ - 1, closed = search_id_;
+  auto greater = std::greater<Node>();
+  g_[s] = 0.0f;
+  parent_[s] = -1;
+  stamp_[s] = open;
+  heap_.push_back({octile(goal.x - start.x, goal.y - start.y), s});
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), greater);
+    Node n = heap_.back();
+    heap_.pop_back();
+    int i = n.index;
+    if (stamp_[i] == closed) continue;
+    stamp_[i] = closed;
+    if (i == t) break;
+    int x = i % w, y = i / w;
+    for (int k = 0; k < 8; ++k) {
+      int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      int j = ny * w + nx;
+      if (stamp_[j] == closed || !cm.traversable_at(j)) continue;
+      float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
+      if (stamp_[j] == open && ng >= g_[j]) continue;
+      stamp_[j] = open;
+      g_[j] = ng;
+      parent_[j] = i;
+      heap_.push_back({ng + octile(goal.x - map.origin_x() - nx, goal.y - map.origin_y() - ny), j});
+      std::push_heap(heap_.begin(), heap_.end(), greater);
+    }
+  }
+  if (stamp_[t] != closed) return false;
+  for (int i = t; i != -1; i = parent_[i]) path->push_back(map.cell_at(i));
+  std::reverse(path->begin(), path->end());
+  return true;
+}
+
+void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distance_m,
+                          const std::function<bool(CellIndex, double)>& visit) {
+  const OccupancyGrid& map = cm.map();
+  if (!map.contains(start)) return;
+  int s = map.index(start);
+  if (!cm.traversable_at(s)) return;
+  const int w = map.width(), h = map.height();
+  const float res = static_cast<float>(map.resolution());
+  const float limit = static_cast<float>(max_distance_m / map.resolution());
+  prepare(static_cast<size_t>(w) * h);
+  const uint32_t open = search_id_ - 1, closed = search_id_;
+  auto greater = std::greater<Node>();
+  g_[s] = 0.0f;
+  stamp_[s] = open;
+  heap_.push_back({0.0f, s});
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), greater);
+    Node n = heap_.back();
+    heap_.pop_back();
+    int i = n.index;
+    if (stamp_[i] == closed) continue;
+    stamp_[i] = closed;
+    if (!visit(map.cell_at(i), g_[i] * res)) return;
+    int x = i % w, y = i / w;
+    for (int k = 0; k < 8; ++k) {
+      int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      int j = ny * w + nx;
+      if (stamp_[j] == closed || !cm.traversable_at(j)) continue;
+      float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
+      if (ng > limit) continue;
+      if (stamp_[j] == open && ng >= g_[j]) continue;
+      stamp_[j] = open;
+      g_[j] = ng;
+      heap_.push_back({ng, j});
+      std::push_heap(heap_.begin(), heap_.end(), greater);
+    }
+  }
+}
+
+bool GridSearch::nearest_traversable(const Costmap& cm, CellIndex c, double radius_m,
+                                     CellIndex* out) {
+  const OccupancyGrid& map = cm.map();
+  int r = static_cast<int>(std::ceil(radius_m / map.resolution()));
+  int best_d2 = r * r + 1;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      int d2 = dx * dx + dy * dy;
+      if (d2 >= best_d2) continue;
+      CellIndex q{c.x + dx, c.y + dy};
+      if (!map.contains(q) || !cm.traversable_at(map.index(q))) continue;
+      best_d2 = d2;
+      *out = q;
+    }
+  }
+  return best_d2 <= r * r;
+}
+
+}  // namespace hphs

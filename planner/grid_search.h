@@ -1,0 +1,46 @@
+// Shortest paths on the costmap: A* to one goal, and a Dijkstra expansion
+// that visits cells in order of path distance (for "nearest by path").
+// 8-connected, octile step lengths scaled by 1 + the costmap's extra cost.
+// Search buffers are kept between calls; a GridSearch is not thread-safe.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "planner/costmap.h"
+
+namespace hphs {
+
+class GridSearch {
+ public:
+  // A* from start to goal over traversable cells. Path in global cells,
+  // start first. False if the goal cannot be reached or either end is not
+  // traversable.
+  bool astar(const Costmap& costmap, CellIndex start, CellIndex goal, std::vector<CellIndex>* path);
+
+  // Dijkstra from start; calls visit(cell, distance_m) for each settled cell
+  // in order of distance. visit returns false to stop the expansion.
+  void dijkstra(const Costmap& costmap, CellIndex start, double max_distance_m,
+                const std::function<bool(CellIndex, double)>& visit);
+
+  // Nearest traversable cell to c within radius_m (by breadth-first rings);
+  // false if none.
+  static bool nearest_traversable(const Costmap& costmap, CellIndex c, double radius_m,
+                                  CellIndex* out);
+
+ private:
+  struct Node {
+    float f;
+    int index;
+    bool operator>(const Node& o) const { return f > o.f || (f == o.f && index > o.index); }
+  };
+  std::vector<float> g_;
+  std::vector<int> parent_;
+  std::vector<uint32_t> stamp_;
+  uint32_t search_id_ = 0;
+  std::vector<Node> heap_;
+  void prepare(size_t cells);
+};
+
+}  // namespace hphs

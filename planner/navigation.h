@@ -1,0 +1,85 @@
+// Goal-to-wheels navigation shared by every planner: A* on the costmap, a
+// look-ahead waypoint along the path, pure pursuit within the robot's
+// limits, re-planning when the map blocks the path, and stuck recovery.
+// A goal it cannot reach is reported back as a NavEvent so the planner can
+// drop it.
+#pragma once
+
+#include <deque>
+#include <vector>
+
+#include "planner/costmap.h"
+#include "planner/grid_search.h"
+#include "planner/planner.h"
+#include "sim/geometry.h"
+#include "sim/occupancy_grid.h"
+
+namespace hphs {
+
+struct NavigationOptions {
+  CostmapOptions costmap;
+  double max_speed_mps = 2.0;      // limits the follower respects (the robot's)
+  double max_yaw_rate_dps = 90.0;
+  double max_accel_mps2 = 2.5;
+  double lookahead_m = 1.5;        // waypoint distance along the path (published code: 15 poses at 0.1 m)
+  double goal_tolerance_m = 0.5;
+  double goal_snap_radius_m = 1.0; // a goal in an inflated cell moves to the nearest free one
+  double replan_period_s = 1.0;
+  double rotate_in_place_deg = 60.0;  // heading error above which the robot turns on the spot
+  double stuck_window_s = 4.0;     // no progress of stuck_distance_m within this window: stuck
+  double stuck_distance_m = 0.25;
+  double recovery_backoff_s = 0.8;
+  double recovery_turn_s = 1.0;
+  int max_recoveries = 2;          // per goal; then the goal is reported unreachable
+};
+
+struct DriveCommand {
+  double v_mps = 0.0;
+  double w_radps = 0.0;
+};
+
+class Navigation {
+ public:
+  explicit Navigation(const NavigationOptions& options);
+
+  void set_goal(Vec2 goal);
+  void clear_goal();
+  bool active() const { return active_; }
+  Vec2 goal() const { return goal_; }
+
+  // Brings the costmap up to date after the map changed inside [lo, hi].
+  void map_updated(const OccupancyGrid& map, CellIndex lo, CellIndex hi);
+
+  // One control step at time_s. Appends goal events (reached, unreachable).
+  DriveCommand update(const Pose2& pose, double time_s, std::vector<NavEvent>* events);
+
+  const Costmap& costmap() const { return costmap_; }
+  const std::vector<Vec2>& path() const { return path_; }
+  int replans() const { return replans_; }
+
+ private:
+  enum class Mode { kFollow, kBackOff, kTurn };
+  NavigationOptions options_;
+  Costmap costmap_;
+  GridSearch search_;
+  const OccupancyGrid* map_ = nullptr;
+  bool active_ = false;
+  bool need_plan_ = false;
+  bool blocked_check_ = false;
+  Vec2 goal_;
+  std::vector<Vec2> path_;
+  size_t path_index_ = 0;
+  double last_plan_s_ = -1e9;
+  int recoveries_ = 0;
+  int replans_ = 0;
+  Mode mode_ = Mode::kFollow;
+  double mode_until_s_ = 0.0;
+  double turn_sign_ = 1.0;
+  std::deque<std::pair<double, Vec2>> history_;
+
+  bool plan(const Pose2& pose);
+  bool path_blocked() const;
+  void fail(std::vector<NavEvent>* events);
+};
+
+}  // namespace hphs

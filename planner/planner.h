@@ -1,0 +1,64 @@
+// The interface between an exploration planner and the closed loop.
+//
+// A planner sees only what a real robot would: the occupancy map, its pose,
+// the latest LiDAR scan and what navigation reported. It answers with a
+// goal, "keep going", or "done". Planners are values constructed from
+// their options; a unit test can drive one from a hand-made grid.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/geometry.h"
+#include "sim/lidar.h"
+#include "sim/occupancy_grid.h"
+
+namespace hphs {
+
+class Costmap;
+
+// What navigation reports about a goal it was given.
+struct NavEvent {
+  enum class Kind { kReached, kUnreachable };
+  Kind kind = Kind::kReached;
+  Vec2 goal;
+};
+
+struct PlannerInput {
+  const OccupancyGrid* map = nullptr;
+  const Costmap* costmap = nullptr;  // inflated map shared with navigation, up to date
+  Pose2 pose;
+  const Scan* scan = nullptr;
+  double time_s = 0.0;
+  bool navigating = false;           // navigation is pursuing the current goal
+  std::vector<NavEvent> events;      // since the previous cycle
+  // Global cells the map changed in since the previous cycle (inclusive);
+  // incremental planners re-evaluate only there. dirty_all after the map's
+  // window grew.
+  CellIndex dirty_lo, dirty_hi;
+};
+
+struct PlannerDecision {
+  enum class Kind { kKeep, kGoal, kDone };
+  Kind kind = Kind::kKeep;
+  Vec2 goal;
+  static PlannerDecision keep() { return {}; }
+  static PlannerDecision go(Vec2 g) { return {Kind::kGoal, g}; }
+  static PlannerDecision done() { return {Kind::kDone, {}}; }
+};
+
+// What a planner wants drawn or logged about its last cycle.
+struct PlannerDebug {
+  std::vector<Vec2> frontiers;
+  bool has_target = false;
+  Vec2 target;
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual PlannerDecision plan(const PlannerInput& input) = 0;
+  virtual PlannerDebug debug() const { return {}; }
+};
+
+}  // namespace hphs

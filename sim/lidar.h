@@ -1,0 +1,88 @@
+// A simulated multi-channel spinning LiDAR (VLP-16 / RS-Helios-16P like).
+//
+// Each column is one planar Box2D ray; the footprints it crosses, with their
+// height ranges, decide per channel which surface the inclined beam meets
+// first: a side face, a top or bottom face, or the floor (z = 0).
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "sim/geometry.h"
+
+namespace hphs {
+
+class Physics;
+struct RayHit;
+
+struct LidarOptions {
+  int channels = 16;
+  double min_elevation_deg = -15.0;
+  double max_elevation_deg = 15.0;
+  double mount_height_m = 0.75;  // sensor above the floor
+  int columns = 360;             // per revolution
+  double rate_hz = 10.0;
+  double min_range_m = 0.1;
+  double max_range_m = 30.0;
+  double noise_sigma_m = 0.008;  // Gaussian range noise
+  // The slice that mapper and planners use: per column the nearest return
+  // whose height lies in this band (the paper's "specific height z").
+  double band_min_m = 0.1;
+  double band_max_m = 0.8;
+};
+
+// One revolution. Ranges are along the beam (3-D), in metres; kNoReturn
+// marks a beam that met nothing within range.
+struct Scan {
+  static constexpr float kNoReturn = -1.0f;
+  Pose2 pose;     // sensor pose in the world at the time of the scan
+  double mount_height_m = 0.75;
+  double max_range_m = 30.0;
+  std::vector<float> elevation_rad;  // per channel
+  std::vector<float> azimuth_rad;    // per column, relative to the heading, in [-pi, pi)
+  std::vector<float> range_m;        // [channel * columns + column]
+  // Per column: planar distance of the nearest in-band return, or kNoReturn.
+  std::vector<float> band_range_m;
+
+  int channels() const { return static_cast<int>(elevation_rad.size()); }
+  int columns() const { return static_cast<int>(azimuth_rad.size()); }
+  float range(int channel, int column) const { return range_m[channel * columns() + column]; }
+};
+
+// Gaussian noise from a seeded 64-bit Mersenne twister through Box-Muller,
+// so the sequence is the same with every standard library.
+class GaussianNoise {
+ public:
+  explicit GaussianNoise(uint64_t seed) : rng_(seed) {}
+  double sample(double sigma);
+
+ private:
+  std::mt19937_64 rng_;
+  bool has_spare_ = false;
+  double spare_ = 0.0;
+};
+
+class Lidar {
+ public:
+  Lidar(const LidarOptions& options, uint64_t seed);
+
+  // Scans the scene from `pose` into *out (its buffers are reused).
+  void scan(const Physics& physics, const Pose2& pose, Scan* out);
+
+  const LidarOptions& options() const { return options_; }
+
+ private:
+  LidarOptions options_;
+  GaussianNoise noise_;
+  std::vector<double> tan_elev_, cos_elev_, sin_elev_;
+  std::vector<double> world_angles_;
+  std::vector<std::vector<RayHit>> hits_;
+};
+
+// The planar distance at which a beam leaving height h0 with slope
+// tan_elev (dz per planar metre) first meets a surface: a footprint side,
+// top or bottom, or the floor; infinity if none within the hits.
+double first_surface(double h0, double tan_elev, const std::vector<RayHit>& hits);
+
+}  // namespace hphs

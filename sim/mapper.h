@@ -1,0 +1,57 @@
+// Log-odds occupancy mapping from the LiDAR's height-band slice.
+//
+// Inverse sensor model per column: cells from the sensor to the in-band
+// return get a miss, the return's cell a hit; a column without an in-band
+// return within mapping_range_m is traced free up to mapping_range_m (the
+// published implementation caps rays at 10 m). Within one scan a cell is
+// updated once, and a hit wins over a miss; a hit is placed half a cell
+// behind the measured surface (inside the obstacle) and no miss is given to
+// the cells around it. Hits weigh more than misses. Together these keep rays
+// that graze a wall from punching holes into it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/lidar.h"
+#include "sim/occupancy_grid.h"
+
+namespace hphs {
+
+struct MapperOptions {
+  double resolution_m = 0.1;
+  double hit_prob = 0.75;   // inverse sensor model, probability at a return
+  double miss_prob = 0.4;   // ... and along the ray before it
+  double min_prob = 0.12;   // clamping, so the map can change its mind
+  double max_prob = 0.97;
+  double free_prob = 0.35;      // below: free
+  double occupied_prob = 0.65;  // above: occupied
+  double mapping_range_m = 10.0;
+};
+
+class Mapper {
+ public:
+  explicit Mapper(const MapperOptions& options);
+
+  void insert(const Scan& scan);
+
+  const OccupancyGrid& grid() const { return grid_; }
+  const MapperOptions& options() const { return options_; }
+  // Bounding box (global cells, inclusive) of the cells the last insert
+  // touched; incremental consumers re-evaluate only there.
+  CellIndex last_lo() const { return last_lo_; }
+  CellIndex last_hi() const { return last_hi_; }
+
+ private:
+  MapperOptions options_;
+  OccupancyGrid grid_;
+  float hit_, miss_, min_, max_;
+  std::vector<uint32_t> stamp_;  // per cell: 2 * scan id (+1 for a hit)
+  uint32_t scan_id_ = 0;
+  int stamp_generation_ = -1;
+  CellIndex last_lo_, last_hi_;
+  std::vector<CellIndex> ends_;
+  std::vector<uint8_t> end_hit_;
+};
+
+}  // namespace hphs

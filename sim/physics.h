@@ -1,0 +1,68 @@
+// The physical scene: Box2D static geometry for the primitives and a
+// differential-drive robot as a dynamic circle. Box2D stays behind this
+// header (pimpl): the rest of the project sees poses, hits and counts.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "sim/geometry.h"
+#include "sim/world.h"
+
+namespace hphs {
+
+struct RobotOptions {
+  double radius_m = 0.3;             // body circle, also the navigation footprint
+  double ground_clearance_m = 0.1;   // body spans [ground_clearance_m, height_m]
+  double height_m = 0.75;
+  double max_speed_mps = 2.0;        // the paper's local-planner limit
+  double max_yaw_rate_dps = 90.0;
+  double max_accel_mps2 = 2.5;
+  double max_yaw_accel_dps2 = 360.0;
+};
+
+// One surface interval of a primitive along a planar ray: the ray enters its
+// footprint at d_in and leaves at d_out (planar metres from the origin).
+struct RayHit {
+  double d_in = 0.0;
+  double d_out = 0.0;
+  double z_min = 0.0;
+  double z_max = 0.0;
+};
+
+class Physics {
+ public:
+  // dt_s: the fixed time step. Throws InputError for geometry Box2D rejects.
+  Physics(const World& world, const RobotOptions& robot, double dt_s);
+  ~Physics();
+  Physics(const Physics&) = delete;
+  Physics& operator=(const Physics&) = delete;
+
+  // Advances one step with the commanded (v, w), after applying the speed,
+  // yaw-rate and acceleration limits.
+  void step(double v_cmd_mps, double w_cmd_radps);
+
+  Pose2 pose() const;
+  double speed_mps() const { return v_; }
+  double yaw_rate_radps() const { return w_; }
+  // Begun contacts between the robot and obstacles so far.
+  int collisions() const;
+
+  // For each angle of a fan of planar rays from `origin`: every primitive
+  // footprint the ray crosses within max_range_m, in no particular order.
+  // A footprint that contains the origin is reported with d_in = 0.
+  // (*hits)[i] belongs to angles[i]; its storage is reused between calls.
+  void cast_fan(Vec2 origin, const std::vector<double>& angles, double max_range_m,
+                std::vector<std::vector<RayHit>>* hits) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  RobotOptions robot_;
+  double dt_;
+  double v_ = 0.0;
+  double w_ = 0.0;
+};
+
+}  // namespace hphs
