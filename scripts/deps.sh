@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages hphs-sim needs, if any is missing.
+# Sourced by test.sh and run_paper.sh. As root it runs apt-get; otherwise it
+# prints the exact command to run and exits non-zero.
+HPHS_PACKAGES=(
+  cmake g++ make
+  libbox2d-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libopencv-dev
+  libgtest-dev libbenchmark-dev
+)
+
+hphs_install_deps() {
+  local missing=()
+  for p in "${HPHS_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return 0
+  fi
+  local cmd="apt-get install -y --no-install-recommends ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "hphs-sim: missing Debian packages; run as root:" >&2
+    echo "  apt-get update && $cmd" >&2
+    exit 1
+  fi
+  echo "hphs-sim: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq --no-install-recommends ${missing[*]} >/dev/null
+}
+
+hphs_build() {
+  local root="$1"
+  shift
+  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$root/build" -j"$(nproc)"
+}

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests mirror the source folders; each runs from the repository root
+# so fixtures (worlds/, configs/) are found by relative path.
+add_executable(hphs_tests
+  test_util.cc
+  sim/world_test.cc
+  sim/lidar_test.cc
+  sim/mapper_test.cc
+  sim/ground_truth_test.cc
+  planner/grid_search_test.cc
+  planner/frontier_planner_test.cc
+  app/config_test.cc
+  app/run_test.cc)
+target_include_directories(hphs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hphs_tests PRIVATE hphs_app GTest::gtest_main)
+target_compile_definitions(hphs_tests PRIVATE HPHS_SIM_BINARY="$<TARGET_FILE:hphs-sim>")
+add_dependencies(hphs_tests hphs-sim)
+gtest_discover_tests(hphs_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 900)

@@ -1,0 +1,78 @@
+#include "app/config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/world.h"
+#include "sim/yaml_reader.h"
+
+namespace hphs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string config_error(const std::string& text) {
+  fs::path p = fs::temp_directory_path() / "hphs_config_test.yaml";
+  std::ofstream(p) << text;
+  RunConfig c;
+  try {
+    apply_config_file(p.string(), &c);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, EveryShippedConfigAndWorldLoads) {
+  int configs = 0, worlds = 0;
+  for (const auto& e : fs::directory_iterator("configs")) {
+    if (e.path().extension() != ".yaml") continue;
+    RunConfig c;
+    EXPECT_NO_THROW(apply_config_file(e.path().string(), &c)) << e.path();
+    ++configs;
+  }
+  for (const auto& e : fs::directory_iterator("worlds")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_world(e.path().string())) << e.path();
+    ++worlds;
+  }
+  EXPECT_GE(configs, 1);
+  EXPECT_GE(worlds, 4);
+}
+
+TEST(Config, DefaultFileHoldsTheDefaultsInCode) {
+  RunConfig from_file;
+  apply_config_file("configs/default.yaml", &from_file);
+  RunConfig code;
+  EXPECT_EQ(from_file.sim.step_hz, code.sim.step_hz);
+  EXPECT_EQ(from_file.lidar.channels, code.lidar.channels);
+  EXPECT_EQ(from_file.lidar.columns, code.lidar.columns);
+  EXPECT_DOUBLE_EQ(from_file.lidar.noise_sigma_m, code.lidar.noise_sigma_m);
+  EXPECT_DOUBLE_EQ(from_file.robot.max_speed_mps, code.robot.max_speed_mps);
+  EXPECT_DOUBLE_EQ(from_file.mapper.hit_prob, code.mapper.hit_prob);
+  EXPECT_DOUBLE_EQ(from_file.mapper.miss_prob, code.mapper.miss_prob);
+  EXPECT_DOUBLE_EQ(from_file.navigation.costmap.lethal_radius_m, code.navigation.costmap.lethal_radius_m);
+  EXPECT_EQ(from_file.frontier.min_group_cells, code.frontier.min_group_cells);
+}
+
+TEST(Config, BadValuesAreRejectedWithFileLineAndKey) {
+  std::string e = config_error("lidar:\n  channels: 16\n  colums: 360\n");
+  EXPECT_NE(e.find(":3: unknown key 'lidar.colums'"), std::string::npos) << e;
+  e = config_error("robot:\n  radius_m: -0.3\n");
+  EXPECT_NE(e.find(":2: key 'robot.radius_m'"), std::string::npos) << e;
+  e = config_error("lidar:\n  columns: 3.5\n");
+  EXPECT_NE(e.find("whole number"), std::string::npos) << e;
+  e = config_error("mapper:\n  hit_prob: .inf\n");
+  EXPECT_NE(e.find("finite"), std::string::npos) << e;
+  e = config_error("lidar:\n  rate_hz: 7\n");
+  EXPECT_NE(e.find("must divide sim.step_hz"), std::string::npos) << e;
+  e = config_error("sim: 5\n");
+  EXPECT_NE(e.find("key 'sim': must be a mapping"), std::string::npos) << e;
+  e = config_error("robot:\n  height_m: 1.5\n");
+  EXPECT_NE(e.find("mapping band"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace hphs

@@ -1,0 +1,89 @@
+#include "app/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/config.h"
+#include "app/outputs.h"
+#include "sim/world.h"
+
+namespace hphs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The end-to-end check of the simulator core: the frontier baseline
+// explores the paper's maze to completion, and the same seed gives the
+// same files byte for byte.
+TEST(Run, FrontierExploresTheMazeDeterministically) {
+  World world = load_world("worlds/maze.yaml");
+  RunConfig config;
+  fs::path a = fs::temp_directory_path() / "hphs_run_test_a";
+  fs::path b = fs::temp_directory_path() / "hphs_run_test_b";
+  RunResult r1 = run_exploration(world, config, "frontier", 1);
+  write_run(r1, world, a.string());
+  RunResult r2 = run_exploration(world, config, "frontier", 1);
+  write_run(r2, world, b.string());
+
+  EXPECT_EQ(r1.summary.status, "complete");
+  EXPECT_GE(r1.summary.completion, 0.98);
+  EXPECT_GT(r1.summary.distance_m, 50.0);
+  EXPECT_GT(r1.summary.t90_s, 0.0);
+  EXPECT_LE(r1.summary.t90_s, r1.summary.sim_time_s);
+  for (const char* f : {"summary.json", "trajectory.csv", "coverage.csv", "map.pgm"}) {
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  for (const char* f : {"timing.json", "map.yaml", "map.png"}) EXPECT_TRUE(fs::exists(a / f)) << f;
+  EXPECT_FALSE(fs::exists(a.string() + ".partial"));
+  std::string yaml = slurp(a / "map.yaml");
+  EXPECT_NE(yaml.find("image: map.pgm"), std::string::npos);
+  EXPECT_EQ(slurp(a / "map.pgm").substr(0, 2), "P5");
+
+  // A different seed changes the noise and so the trajectory.
+  RunResult r3 = run_exploration(world, config, "frontier", 2);
+  EXPECT_NE(r3.summary.distance_m, r1.summary.distance_m);
+}
+
+TEST(Run, TimeLimitEndsWithTimeoutAndPartialFigures) {
+  World world = load_world("worlds/office.yaml");
+  RunConfig config;
+  config.sim.max_time_s = 20.0;
+  RunResult r = run_exploration(world, config, "frontier", 1);
+  EXPECT_EQ(r.summary.status, "timeout");
+  EXPECT_NEAR(r.summary.sim_time_s, 20.0, 1e-9);
+  EXPECT_GT(r.summary.completion, 0.05);
+  EXPECT_LT(r.summary.completion, 0.9);
+}
+
+int run_cli(const std::string& args) {
+  std::string cmd = std::string(HPHS_SIM_BINARY) + " " + args + " >/dev/null 2>&1";
+  int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(Cli, BadInputExitsNonZeroAndWritesNothing) {
+  fs::path out = fs::temp_directory_path() / "hphs_cli_bad";
+  fs::remove_all(out);
+  EXPECT_EQ(run_cli("run --world worlds/missing.yaml --out " + out.string()), 2);
+  EXPECT_EQ(run_cli("run --world worlds/maze.yaml --planner nope --out " + out.string()), 2);
+  EXPECT_EQ(run_cli("run --world worlds/maze.yaml --seed x"), 2);
+  EXPECT_EQ(run_cli("run"), 2);
+  EXPECT_FALSE(fs::exists(out));
+  // A timeout is its own exit code, and its files are written.
+  EXPECT_EQ(run_cli("run --world worlds/maze.yaml --max-time 5 --quiet --out " + out.string()), 3);
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+}  // namespace
+}  // namespace hphs

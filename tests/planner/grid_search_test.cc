@@ -1,0 +1,165 @@
+#include "planner/grid_search.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/navigation.h"
+#include "test_util.h"
+
+namespace hphs {
+namespace {
+
+// With a tiny lethal radius the costmap equals the map's obstacles, so the
+// ASCII pictures below are what A* sees.
+Costmap bare_costmap(const OccupancyGrid& g) {
+  CostmapOptions o;
+  o.lethal_radius_m = 0.01;
+  o.soft_radius_m = 0.01;
+  o.unknown_cost = 0.0;
+  Costmap cm(o);
+  cm.update(g, {0, 0}, {0, 0});
+  return cm;
+}
+
+double path_length(const std::vector<CellIndex>& p) {
+  double len = 0;
+  for (size_t i = 1; i < p.size(); ++i) len += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  return len;
+}
+
+TEST(GridSearch, AStarGoesAroundAWall) {
+  OccupancyGrid g = test::grid_from_ascii({
+      "..........",
+      "....#.....",
+      "....#.....",
+      "....#.....",
+      "....#.....",
+  });
+  Costmap cm = bare_costmap(g);
+  GridSearch s;
+  std::vector<CellIndex> path;
+  ASSERT_TRUE(s.astar(cm, {1, 1}, {8, 1}, &path));
+  EXPECT_EQ(path.front(), (CellIndex{1, 1}));
+  EXPECT_EQ(path.back(), (CellIndex{8, 1}));
+  for (const CellIndex& c : path) EXPECT_NE(g.state(c), CellState::kOccupied);
+  // Over the wall's top at (4, 4) and down again: the octile optimum is
+  // 3 diagonals up, 3 diagonals down and one straight step.
+  bool over = false;
+  for (const CellIndex& c : path) over |= (c.x == 4 && c.y == 4);
+  EXPECT_TRUE(over);
+  EXPECT_NEAR(path_length(path), 6 * std::sqrt(2.0) + 1.0, 1e-9);
+}
+
+TEST(GridSearch, AStarReportsNoPathWhenWalledOff) {
+  OccupancyGrid g = test::grid_from_ascii({
+      "....#.....",
+      "....#.....",
+      "....#.....",
+  });
+  Costmap cm = bare_costmap(g);
+  GridSearch s;
+  std::vector<CellIndex> path;
+  EXPECT_FALSE(s.astar(cm, {1, 1}, {8, 1}, &path));
+  EXPECT_TRUE(path.empty());
+}
+
+TEST(GridSearch, InflationClosesAGapNarrowerThanTheRobot) {
+  // A 0.4 m gap in a wall; the robot needs 2 x 0.35 m.
+  OccupancyGrid g = test::grid_from_ascii({
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "##############....############",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+  });
+  CostmapOptions o;
+  Costmap cm(o);
+  cm.update(g, {0, 0}, {0, 0});
+  GridSearch s;
+  std::vector<CellIndex> path;
+  EXPECT_FALSE(s.astar(cm, {15, 1}, {15, 9}, &path));
+  // Widen the gap to 1 m: now it passes.
+  OccupancyGrid wide = test::grid_from_ascii({
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "##########..........##########",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+      "..............................",
+  });
+  Costmap cm2(o);
+  cm2.update(wide, {0, 0}, {0, 0});
+  EXPECT_TRUE(s.astar(cm2, {15, 1}, {15, 9}, &path));
+}
+
+TEST(GridSearch, DijkstraVisitsInOrderOfDistance) {
+  OccupancyGrid g = test::grid_from_ascii({
+      ".........",
+      ".........",
+      ".........",
+  });
+  Costmap cm = bare_costmap(g);
+  GridSearch s;
+  double last = -1.0;
+  int visited = 0;
+  s.dijkstra(cm, {0, 1}, 1e9, [&](CellIndex, double d) {
+    EXPECT_GE(d, last);
+    last = d;
+    ++visited;
+    return true;
+  });
+  EXPECT_EQ(visited, 27);
+  EXPECT_NEAR(last, 0.1 * (7 + std::sqrt(2.0)), 1e-5);
+}
+
+TEST(Navigation, DrivesAStraightPathAndReportsArrival) {
+  OccupancyGrid g = test::grid_from_ascii(std::vector<std::string>(20, std::string(60, '.')));
+  NavigationOptions o;
+  Navigation nav(o);
+  nav.map_updated(g, {0, 0}, {59, 19});
+  nav.set_goal({5.0, 1.0});
+  Pose2 pose{0.5, 1.0, 0.0};
+  std::vector<NavEvent> events;
+  double dt = 0.02;
+  double v = 0.0;
+  for (int i = 0; i < 1000 && events.empty(); ++i) {
+    DriveCommand c = nav.update(pose, i * dt, &events);
+    v = c.v_mps;
+    EXPECT_LE(v, o.max_speed_mps + 1e-9);
+    pose.x += v * std::cos(pose.yaw) * dt;
+    pose.y += v * std::sin(pose.yaw) * dt;
+    pose.yaw += c.w_radps * dt;
+  }
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+  EXPECT_NEAR(pose.y, 1.0, 0.1);
+  EXPECT_FALSE(nav.active());
+}
+
+TEST(Navigation, ReportsAGoalBehindAWallAsUnreachable) {
+  std::vector<std::string> rows(20, std::string(60, '.'));
+  for (auto& r : rows) r[30] = '#';
+  OccupancyGrid g = test::grid_from_ascii(rows);
+  Navigation nav(NavigationOptions{});
+  nav.map_updated(g, {0, 0}, {59, 19});
+  nav.set_goal({5.0, 1.0});
+  std::vector<NavEvent> events;
+  nav.update({0.5, 1.0, 0.0}, 0.0, &events);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, NavEvent::Kind::kUnreachable);
+}
+
+}  // namespace
+}  // namespace hphs

@@ -1,0 +1,138 @@
+#include "sim/lidar.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/physics.h"
+#include "test_util.h"
+
+namespace hphs {
+namespace {
+
+// Channels of the default 16-beam sensor: -15, -13, ..., +15 degrees.
+int channel_of(double elevation_deg) { return static_cast<int>(std::lround((elevation_deg + 15.0) / 2.0)); }
+
+struct Fixture {
+  explicit Fixture(World w) : world(std::move(w)), physics(world, RobotOptions{}, 0.02) {
+    options.noise_sigma_m = 0.0;
+  }
+  Scan scan_from(Pose2 pose) {
+    Lidar lidar(options, 1);
+    Scan s;
+    lidar.scan(physics, pose, &s);
+    return s;
+  }
+  World world;
+  Physics physics;
+  LidarOptions options;
+};
+
+// Column whose azimuth is closest to 0 (straight ahead).
+int ahead(const Scan& s) { return s.columns() / 2; }
+
+TEST(Lidar, WallAheadIsHitByEveryChannelThatReachesIt) {
+  World w;
+  w.name = "wall";
+  w.primitives = {test::box(5.0, -10.0, 5.2, 10.0)};
+  Fixture f(w);
+  Scan s = f.scan_from({0, 0, 0});
+  ASSERT_EQ(s.channels(), 16);
+  ASSERT_EQ(s.columns(), 360);
+  int k = ahead(s);
+  EXPECT_NEAR(s.azimuth_rad[k], 0.0, 1e-6);
+  // -15 deg meets the floor at 0.75 / tan(15 deg) = 2.80 m planar.
+  EXPECT_NEAR(s.range(channel_of(-15), k), 0.75 / std::tan(deg_to_rad(15)) / std::cos(deg_to_rad(15)), 1e-3);
+  // -7 deg would meet the floor at 6.1 m, so it meets the wall at 5 m.
+  for (double e : {-7.0, -1.0, 1.0, 15.0}) {
+    EXPECT_NEAR(s.range(channel_of(e), k), 5.0 / std::cos(deg_to_rad(e)), 1e-3) << e;
+  }
+  EXPECT_NEAR(s.band_range_m[k], 5.0, 1e-3);
+  // Behind the sensor nothing but the floor: no band return.
+  EXPECT_EQ(s.band_range_m[0], Scan::kNoReturn);
+  EXPECT_EQ(s.range(channel_of(1), 0), Scan::kNoReturn);
+}
+
+TEST(Lidar, LowBoxIsSeenOnlyByLowerChannels) {
+  World w;
+  w.name = "low";
+  w.primitives = {test::box(3.0, -1.0, 4.0, 1.0, 0.0, 0.3), test::box(20, -1, 20.2, 1)};
+  Fixture f(w);
+  Scan s = f.scan_from({0, 0, 0});
+  int k = ahead(s);
+  const double c13 = std::cos(deg_to_rad(13)), c7 = std::cos(deg_to_rad(7));
+  // -13 deg is at z = 0.057 m at 3 m: the side face.
+  EXPECT_NEAR(s.range(channel_of(-13), k), 3.0 / c13, 1e-3);
+  // -7 deg passes over the front edge (z = 0.38 m) and lands on the top face
+  // where it descends to 0.3 m: (0.3 - 0.75) / tan(-7 deg) = 3.665 m.
+  EXPECT_NEAR(s.range(channel_of(-7), k), (0.45 / std::tan(deg_to_rad(7))) / c7, 1e-3);
+  // -5 deg clears the box (top crossing at 5.1 m, past its far side at 4 m)
+  // and meets the floor at 8.57 m.
+  EXPECT_NEAR(s.range(channel_of(-5), k) * std::cos(deg_to_rad(5)), 0.75 / std::tan(deg_to_rad(5)), 1e-3);
+  // Upper channels pass over it and see the far wall at 20 m.
+  EXPECT_NEAR(s.range(channel_of(1), k) * std::cos(deg_to_rad(1)), 20.0, 1e-3);
+  // The band slice (0.1..0.8 m): -11 deg meets the side at z = 0.167 m.
+  EXPECT_NEAR(s.band_range_m[k], 3.0, 1e-3);
+}
+
+TEST(Lidar, OverheadBarIsSeenOnlyByUpperChannelsAndNotInTheBand) {
+  World w;
+  w.name = "bar";
+  w.primitives = {test::box(3.0, -1.0, 8.0, 1.0, 1.95, 2.25), test::box(-30, -30, -29.8, 30)};
+  Fixture f(w);
+  Scan s = f.scan_from({0, 0, 0});
+  int k = ahead(s);
+  // +13 deg rises into the bar's bottom face at (1.95 - 0.75) / tan 13 = 5.2 m.
+  EXPECT_NEAR(s.range(channel_of(13), k) * std::cos(deg_to_rad(13)), 1.2 / std::tan(deg_to_rad(13)), 1e-3);
+  // +15 deg is still below it at its front face (z = 1.55 m at 3 m).
+  EXPECT_NEAR(s.range(channel_of(15), k) * std::cos(deg_to_rad(15)), 1.2 / std::tan(deg_to_rad(15)), 1e-3);
+  // +7 deg reaches 1.95 m only at 9.8 m, past the bar: no return.
+  EXPECT_EQ(s.range(channel_of(7), k), Scan::kNoReturn);
+  EXPECT_EQ(s.range(channel_of(1), k), Scan::kNoReturn);
+  // Nothing in the band straight ahead: the map will not hold the bar.
+  EXPECT_EQ(s.band_range_m[k], Scan::kNoReturn);
+}
+
+TEST(Lidar, SensorUnderAnOverheadBarSeesItsBottomFace) {
+  World w;
+  w.name = "under";
+  w.primitives = {test::box(-20.0, -20.0, 20.0, 20.0, 1.95, 2.25)};
+  Fixture f(w);
+  Scan s = f.scan_from({0, 0, 0});
+  int k = ahead(s);
+  EXPECT_NEAR(s.range(channel_of(15), k) * std::cos(deg_to_rad(15)), 1.2 / std::tan(deg_to_rad(15)), 1e-3);
+  EXPECT_EQ(s.band_range_m[k], Scan::kNoReturn);
+}
+
+TEST(Lidar, RobotPassesUnderOverheadBarButNotThroughLowBox) {
+  World w;
+  w.name = "pass";
+  w.primitives = {test::box(2.0, -1.0, 3.0, 1.0, 1.0, 2.0), test::box(6.0, -1.0, 7.0, 1.0, 0.05, 0.3)};
+  Physics physics(w, RobotOptions{}, 0.02);
+  for (int i = 0; i < 400; ++i) physics.step(1.0, 0.0);
+  // Under the bar (1.0..2.0 m, above the 0.75 m body) and stopped by the
+  // low box (reaches into the body's 0.1..0.75 m) at x = 6 - radius.
+  EXPECT_NEAR(physics.pose().x, 6.0 - 0.3, 0.02);
+  EXPECT_GE(physics.collisions(), 1);
+}
+
+TEST(Lidar, NoiseIsSeededAndReproducible) {
+  World w;
+  w.name = "wall";
+  w.primitives = {test::box(5.0, -10.0, 5.2, 10.0)};
+  Physics physics(w, RobotOptions{}, 0.02);
+  LidarOptions o;
+  Lidar a(o, 7), b(o, 7), c(o, 8);
+  Scan sa, sb, sc;
+  a.scan(physics, {0, 0, 0}, &sa);
+  b.scan(physics, {0, 0, 0}, &sb);
+  c.scan(physics, {0, 0, 0}, &sc);
+  EXPECT_EQ(sa.range_m, sb.range_m);
+  EXPECT_NE(sa.range_m, sc.range_m);
+  // The noise is small: sigma 0.008 m.
+  int k = ahead(sa);
+  EXPECT_NEAR(sa.band_range_m[k], 5.0, 0.05);
+}
+
+}  // namespace
+}  // namespace hphs

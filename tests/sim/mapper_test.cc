@@ -1,0 +1,73 @@
+#include "sim/mapper.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace hphs {
+namespace {
+
+// A hand-made scan: `columns` evenly spaced azimuths, band ranges given.
+Scan synthetic_scan(Pose2 pose, const std::vector<float>& band) {
+  Scan s;
+  s.pose = pose;
+  const int n = static_cast<int>(band.size());
+  for (int k = 0; k < n; ++k) s.azimuth_rad.push_back(static_cast<float>(-kPi + 2.0 * kPi * k / n));
+  s.elevation_rad = {0.0f};
+  s.range_m = band;
+  s.band_range_m = band;
+  return s;
+}
+
+TEST(Mapper, ReturnIsOccupiedAndTheRayBeforeItFree) {
+  MapperOptions o;
+  Mapper m(o);
+  // Four columns: -180, -90, 0, +90 deg. A wall 2 m ahead, nothing elsewhere.
+  Scan s = synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, 2.02f, Scan::kNoReturn});
+  for (int i = 0; i < 3; ++i) m.insert(s);
+  const OccupancyGrid& g = m.grid();
+  // The hit lands half a cell behind the surface: x = 0.05 + 2.02 + 0.05.
+  EXPECT_EQ(g.state(g.cell_of({2.12, 0.05})), CellState::kOccupied);
+  for (double x = 0.2; x < 1.8; x += 0.1) {
+    EXPECT_EQ(g.state(g.cell_of({x, 0.05})), CellState::kFree) << x;
+  }
+  // Beyond the wall: unknown.
+  EXPECT_EQ(g.state(g.cell_of({2.6, 0.05})), CellState::kUnknown);
+  // A column without a return is traced free up to the 10 m mapping range.
+  EXPECT_EQ(g.state(g.cell_of({0.05, 9.5})), CellState::kFree);
+  EXPECT_EQ(g.state(g.cell_of({0.05, 10.6})), CellState::kUnknown);
+  // Off the rays: unknown.
+  EXPECT_EQ(g.state(g.cell_of({3.0, 3.0})), CellState::kUnknown);
+}
+
+TEST(Mapper, OneMissDoesNotClearAWallButRepeatedMissesDo) {
+  MapperOptions o;
+  Mapper m(o);
+  Scan wall = synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, 2.02f, Scan::kNoReturn});
+  m.insert(wall);
+  CellIndex c = m.grid().cell_of({2.12, 0.05});
+  ASSERT_EQ(m.grid().state(c), CellState::kOccupied);
+  Scan open = synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, 5.0f, Scan::kNoReturn});
+  m.insert(open);
+  EXPECT_NE(m.grid().state(c), CellState::kFree);
+  for (int i = 0; i < 5; ++i) m.insert(open);
+  EXPECT_EQ(m.grid().state(c), CellState::kFree);
+}
+
+TEST(Mapper, GridGrowsWithTheRobotAndKeepsWhatItKnew) {
+  MapperOptions o;
+  Mapper m(o);
+  std::vector<float> ring(36, 3.0f);
+  for (int i = 0; i < 2; ++i) m.insert(synthetic_scan({0, 0, 0}, ring));
+  CellIndex near = m.grid().cell_of({1.0, 0.05});
+  ASSERT_EQ(m.grid().state(near), CellState::kFree);
+  int w0 = m.grid().width();
+  for (int i = 0; i < 2; ++i) m.insert(synthetic_scan({40, 0, 0}, ring));
+  EXPECT_GT(m.grid().width(), w0);
+  EXPECT_EQ(m.grid().state(near), CellState::kFree);
+  EXPECT_EQ(m.grid().state(m.grid().cell_of({41.0, 0.05})), CellState::kFree);
+  EXPECT_EQ(m.grid().state(m.grid().cell_of({20.0, 0.05})), CellState::kUnknown);
+}
+
+}  // namespace
+}  // namespace hphs

@@ -1,0 +1,23 @@
+// Fixtures shared by the unit tests: ASCII grids and tiny worlds.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/occupancy_grid.h"
+#include "sim/world.h"
+
+namespace hphs::test {
+
+// Builds a grid from rows of text, row 0 at the top (largest y):
+// '#' occupied, '.' free, '?' unknown. Cell (col, row_from_bottom) is the
+// global cell index, so the bottom-left character is cell (0, 0).
+OccupancyGrid grid_from_ascii(const std::vector<std::string>& rows, double resolution_m = 0.1);
+
+// An axis-aligned box primitive spanning [x0, x1] x [y0, y1] over [z0, z1].
+Primitive box(double x0, double y0, double x1, double y1, double z0 = 0.0, double z1 = 2.5);
+
+// A closed square room [-half, half]^2 of 0.2 m walls, start at the origin.
+World square_room(double half);
+
+}  // namespace hphs::test
