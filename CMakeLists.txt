@@ -37,8 +37,12 @@ add_library(hphs_planner STATIC
   planner/costmap.cc
   planner/grid_search.cc
   planner/navigation.cc
-  planner/frontier_planner.cc)
-target_link_libraries(hphs_planner PUBLIC hphs_sim)
+  planner/frontier_planner.cc
+  planner/hphs/sampling.cc
+  planner/hphs/arrangement.cc
+  planner/hphs/hphs_planner.cc)
+target_link_libraries(hphs_planner PUBLIC hphs_sim PRIVATE opencv_core opencv_imgproc)
+target_include_directories(hphs_planner SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # app/: the runner that wires them, outputs and the command line.
 add_library(hphs_app STATIC

@@ -100,6 +100,82 @@ void read_frontier(MapReader r, FrontierOptions* o) {
   r.finish();
 }
 
+void read_hphs(MapReader r, HphsOptions* o) {
+  const Range frac = Range::closed(0.0, 1.0);
+  r.get("lidar_sampling", &o->lidar_sampling);
+  r.get("image_sampling", &o->image_sampling);
+  r.get("subregions", &o->subregions);
+  if (r.has("lidar")) {
+    MapReader l = r.child_map("lidar");
+    l.get("slice_half_height_m", &o->lidar.slice_half_height_m, Range::positive());
+    l.get("min_range_m", &o->lidar.min_range_m, Range::non_negative());
+    l.get("max_range_m", &o->lidar.max_range_m, Range::positive());
+    l.get("bins", &o->lidar.bins, Range::closed(8, 100000));
+    l.get("r_gap_m", &o->lidar.r_gap_m, Range::positive());
+    l.get("theta_inf_bins", &o->lidar.theta_inf_bins, Range::closed(1, 100000));
+    l.get("open_sector_half_fov_deg", &o->lidar.open_sector_half_fov_deg, Range::closed(0, 180));
+    l.finish();
+  }
+  if (r.has("image")) {
+    MapReader m = r.child_map("image");
+    m.get("window_half_m", &o->image.window_half_m, Range::positive());
+    m.get("global_window_half_m", &o->image.global_window_half_m, Range::positive());
+    m.get("obstacle_grow_px", &o->image.obstacle_grow_px, Range::closed(1, 100));
+    m.finish();
+  }
+  if (r.has("filter")) {
+    MapReader f = r.child_map("filter");
+    f.get("window_half_m", &o->window_half_m, Range::positive());
+    f.get("min_unknown_fraction", &o->min_unknown_fraction, frac);
+    f.get("max_unknown_fraction", &o->max_unknown_fraction, frac);
+    f.get("max_occupied_fraction", &o->max_occupied_fraction, frac);
+    f.get("obstacle_clearance_m", &o->obstacle_clearance_m, Range::non_negative());
+    f.get("dedup_gap_m", &o->dedup_radius_m[0], Range::non_negative());
+    f.get("dedup_open_sector_m", &o->dedup_radius_m[1], Range::non_negative());
+    f.get("dedup_image_m", &o->dedup_radius_m[2], Range::non_negative());
+    f.get("dedup_any_m", &o->dedup_any_m, Range::non_negative());
+    f.get("fov_radius_m", &o->fov_radius_m, Range::non_negative());
+    f.get("visited_radius_m", &o->visited_radius_m, Range::non_negative());
+    f.get("visited_goal_radius_m", &o->visited_goal_radius_m, Range::non_negative());
+    f.get("recheck_half_m", &o->recheck_half_m, Range::positive());
+    f.get("recheck_max_occupied", &o->recheck_max_occupied, Range::closed(0, 100000));
+    f.get("recheck_min_unknown", &o->recheck_min_unknown, Range::closed(0, 100000));
+    f.get("unreachable_radius_m", &o->unreachable_radius_m, Range::non_negative());
+    f.finish();
+    if (o->min_unknown_fraction >= o->max_unknown_fraction) {
+      f.fail("max_unknown_fraction", "must exceed min_unknown_fraction");
+    }
+  }
+  if (r.has("subregion")) {
+    MapReader a = r.child_map("subregion");
+    a.get("initial_cells", &o->arrangement.initial_cells, Range::closed(1, 100));
+    a.get("max_cell_size_m", &o->arrangement.max_cell_size_m, Range::positive());
+    a.get("lambda1", &o->arrangement.lambda1, Range::non_negative());
+    a.get("lambda2", &o->arrangement.lambda2, Range::non_negative());
+    a.get("lambda3", &o->arrangement.lambda3, Range::non_negative());
+    a.get("exact_count", &o->arrangement.exact_count, Range::closed(1, 8));
+    std::string distance = "euclidean";
+    a.get("distance", &distance);
+    if (distance != "euclidean") a.fail("distance", "only 'euclidean' centre-to-centre distances are implemented");
+    a.finish();
+  }
+  if (r.has("selection")) {
+    MapReader g = r.child_map("selection");
+    g.get("tau1", &o->tau1, Range::non_negative());
+    g.get("tau2", &o->tau2, Range::non_negative());
+    g.get("tau3", &o->tau3, Range::non_negative());
+    g.get("kernel_m", &o->kernel_m, Range::positive());
+    g.get("s_occupied", &o->s_occupied, Range::non_negative());
+    g.get("s_free", &o->s_free, Range::non_negative());
+    g.get("s_unknown", &o->s_unknown, Range::non_negative());
+    g.finish();
+    if (!(o->s_occupied <= o->s_free && o->s_free <= o->s_unknown)) {
+      g.fail("s_free", "Eq. 7 needs 0 <= s_occupied <= s_free <= s_unknown");
+    }
+  }
+  r.finish();
+}
+
 }  // namespace
 
 void apply_config_file(const std::string& path, RunConfig* c) {
@@ -111,6 +187,7 @@ void apply_config_file(const std::string& path, RunConfig* c) {
   if (r.has("mapper")) read_mapper(r.child_map("mapper"), &c->mapper);
   if (r.has("navigation")) read_navigation(r.child_map("navigation"), &c->navigation);
   if (r.has("frontier")) read_frontier(r.child_map("frontier"), &c->frontier);
+  if (r.has("hphs")) read_hphs(r.child_map("hphs"), &c->hphs);
   r.finish();
   validate_config(*c, path);
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/frontier_planner.h"
+#include "planner/hphs/hphs_planner.h"
 #include "planner/navigation.h"
 #include "sim/lidar.h"
 #include "sim/mapper.h"
@@ -29,6 +30,7 @@ struct RunConfig {
   MapperOptions mapper;
   NavigationOptions navigation;
   FrontierOptions frontier;
+  HphsOptions hphs;
 };
 
 // Applies the keys of a YAML config file on top of *config (absent keys keep

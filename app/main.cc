@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "explore one world with one planner and seed");
   run_cmd->add_option("--world", run.world, "world file (worlds/*.yaml)")->required();
-  run_cmd->add_option("--planner", run.planner, "planner: frontier");
+  run_cmd->add_option("--planner", run.planner, "planner: frontier or hphs");
   run_cmd->add_option("--config", run.configs, "config file(s) applied in order over the defaults");
   run_cmd->add_option("--seed", run.seed, "seed of the sensor noise");
   run_cmd->add_option("--max-time", run.max_time_s, "simulated-time limit in seconds")

@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "planner/frontier_planner.h"
+#include "planner/hphs/hphs_planner.h"
 #include "planner/navigation.h"
 #include "sim/ground_truth.h"
 #include "sim/lidar.h"
@@ -18,10 +19,11 @@
 
 namespace hphs {
 
-std::vector<std::string> planner_names() { return {"frontier"}; }
+std::vector<std::string> planner_names() { return {"frontier", "hphs"}; }
 
 std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config) {
   if (name == "frontier") return std::make_unique<FrontierPlanner>(config.frontier);
+  if (name == "hphs") return std::make_unique<HphsPlanner>(config.hphs);
   std::string known;
   for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError("--planner: unknown planner '" + name + "' (known: " + known + ")");

@@ -32,9 +32,14 @@ hphs_install_deps() {
   apt-get install -y -qq --no-install-recommends ${missing[*]} >/dev/null
 }
 
+# hphs_build ROOT [TARGET]: configures build/ (Release, tests on) and builds
+# TARGET, or everything.
 hphs_build() {
   local root="$1"
-  shift
-  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-  cmake --build "$root/build" -j"$(nproc)"
+  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DHPHS_BUILD_TESTS=ON >/dev/null
+  if [ $# -ge 2 ]; then
+    cmake --build "$root/build" -j"$(nproc)" --target "$2"
+  else
+    cmake --build "$root/build" -j"$(nproc)"
+  fi
 }

@@ -7,12 +7,12 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 # shellcheck source=deps.sh
 source "$root/scripts/deps.sh"
 hphs_install_deps
-hphs_build "$root" -DHPHS_BUILD_TESTS=OFF
+hphs_build "$root" hphs-sim
 seeds="${1:-1}"
 out="$root/results/paper"
 status=0
 for scene in maze office indoor_1 indoor_2; do
-  for planner in frontier; do
+  for planner in hphs frontier; do
     for seed in $(seq 1 "$seeds"); do
       "$root/build/hphs-sim" run --world "$root/worlds/$scene.yaml" --planner "$planner" \
         --seed "$seed" --out "$out/$scene/$planner/seed-$seed" || status=$?

@@ -11,6 +11,7 @@ add_executable(hphs_tests
   sim/ground_truth_test.cc
   planner/grid_search_test.cc
   planner/frontier_planner_test.cc
+  planner/hphs_test.cc
   app/config_test.cc
   app/run_test.cc)
 target_include_directories(hphs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

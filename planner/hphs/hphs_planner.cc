@@ -1,0 +1,233 @@
+#include "planner/hphs/hphs_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hphs {
+
+namespace {
+
+struct WindowCount {
+  int unknown = 0, occupied = 0, total = 0;
+};
+
+WindowCount count_window(const OccupancyGrid& map, Vec2 p, double half_m) {
+  WindowCount w;
+  CellIndex c = map.cell_of(p);
+  int r = static_cast<int>(std::lround(half_m / map.resolution()));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      CellState s = map.state({c.x + dx, c.y + dy});
+      w.unknown += s == CellState::kUnknown;
+      w.occupied += s == CellState::kOccupied;
+      ++w.total;
+    }
+  }
+  return w;
+}
+
+}  // namespace
+
+bool HphsPlanner::valid_on_map(const OccupancyGrid& map, Vec2 p) const {
+  WindowCount w = count_window(map, p, options_.window_half_m);
+  double unknown = static_cast<double>(w.unknown) / w.total;
+  double occupied = static_cast<double>(w.occupied) / w.total;
+  if (unknown <= options_.min_unknown_fraction || unknown >= options_.max_unknown_fraction) return false;
+  if (occupied >= options_.max_occupied_fraction) return false;
+  return count_window(map, p, options_.obstacle_clearance_m).occupied == 0;
+}
+
+bool HphsPlanner::line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const {
+  CellIndex c0 = map.cell_of(a), c1 = map.cell_of(b);
+  int x = c0.x, y = c0.y;
+  const int dx = std::abs(c1.x - x), dy = -std::abs(c1.y - y);
+  const int sx = x < c1.x ? 1 : -1, sy = y < c1.y ? 1 : -1;
+  int err = dx + dy;
+  while (true) {
+    if (map.state({x, y}) == CellState::kOccupied) return false;
+    if (x == c1.x && y == c1.y) return true;
+    int e2 = 2 * err;
+    if (e2 >= dy) {
+      err += dy;
+      x += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y += sy;
+    }
+  }
+}
+
+void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map) {
+  for (const FrontierPoint& s : samples) {
+    const int kind = static_cast<int>(s.kind);
+    bool skip = false;
+    for (const Vec2& u : unreachable_) skip = skip || distance(u, s.p) < options_.unreachable_radius_m;
+    if (skip || !valid_on_map(map, s.p)) continue;
+    // Published code: against its own kind's memory, and every current one.
+    for (const Vec2& m : memory_[kind]) {
+      if (distance(m, s.p) < options_.dedup_radius_m[kind]) {
+        skip = true;
+        break;
+      }
+    }
+    if (skip) continue;
+    for (const Frontier& f : frontiers_) {
+      double d = distance(f.p, s.p);
+      // Paper: dropped if a frontier already lies within its field of view.
+      if (d < options_.dedup_any_m || (d < options_.fov_radius_m && line_of_sight(map, s.p, f.p))) {
+        skip = true;
+        break;
+      }
+    }
+    if (skip) continue;
+    frontiers_.push_back({s.p, s.kind});
+    memory_[kind].push_back(s.p);
+  }
+}
+
+void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
+  const Vec2 robot = pose.position();
+  auto gone = [&](const Frontier& f) {
+    bool is_goal = has_goal_ && distance(f.p, goal_) < 1e-9;
+    double visited = is_goal ? options_.visited_goal_radius_m : options_.visited_radius_m;
+    if (distance(f.p, robot) < visited) return true;
+    WindowCount w = count_window(map, f.p, options_.recheck_half_m);
+    return w.occupied >= options_.recheck_max_occupied || w.unknown <= options_.recheck_min_unknown;
+  };
+  frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(), gone), frontiers_.end());
+}
+
+int HphsPlanner::select(const std::vector<Vec2>& cand, const OccupancyGrid& map, const Pose2& pose) const {
+  if (cand.empty()) return -1;
+  const size_t n = cand.size();
+  std::vector<double> gd(n), go(n), gi(n);
+  const int half = static_cast<int>(std::lround(0.5 * options_.kernel_m / map.resolution()));
+  for (size_t j = 0; j < n; ++j) {
+    Vec2 d = cand[j] - pose.position();
+    gd[j] = norm(d);  // Eq. 5: Euclidean travelling distance
+    double theta = std::fabs(wrap_angle(std::atan2(d.y, d.x) - pose.yaw));
+    go[j] = std::exp(2.0 * (2.0 * theta / kPi - 1.0));  // Eq. 6
+    // Eq. 7: mean cell score over the k x k kernel, exponentiated.
+    CellIndex c = map.cell_of(cand[j]);
+    double sum = 0.0;
+    int cells = 0;
+    for (int dy = -half; dy <= half; ++dy) {
+      for (int dx = -half; dx <= half; ++dx) {
+        CellState s = map.state({c.x + dx, c.y + dy});
+        sum += s == CellState::kUnknown ? options_.s_unknown
+                                        : (s == CellState::kFree ? options_.s_free : options_.s_occupied);
+        ++cells;
+      }
+    }
+    gi[j] = std::exp(sum / cells);
+  }
+  auto normalise = [](std::vector<double>& v) {
+    auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    double a = *lo, span = *hi - *lo;
+    for (double& x : v) x = span > 1e-12 ? (x - a) / span : 0.0;
+  };
+  normalise(gd);
+  normalise(go);
+  normalise(gi);
+  int best = 0;
+  double best_gain = -std::numeric_limits<double>::infinity();
+  for (size_t j = 0; j < n; ++j) {
+    double gain = options_.tau3 * gi[j] - options_.tau1 * gd[j] - options_.tau2 * go[j];  // Eq. 8
+    if (gain > best_gain) {
+      best_gain = gain;
+      best = static_cast<int>(j);
+    }
+  }
+  return best;
+}
+
+PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
+  const Pose2& pose = in.pose;
+  for (const NavEvent& e : in.events) {
+    if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
+    if (e.kind == NavEvent::Kind::kUnreachable) {
+      // Paper: unreachable frontiers are deleted; remember the place.
+      unreachable_.push_back(goal_);
+      frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(),
+                                      [&](const Frontier& f) {
+                                        return distance(f.p, goal_) < options_.unreachable_radius_m;
+                                      }),
+                       frontiers_.end());
+    }
+    has_goal_ = false;
+  }
+  if (map.state(map.cell_of(pose.position())) != CellState::kFree) return PlannerDecision::keep();
+
+  // Hybrid sampling, filter.
+  if (options_.lidar_sampling) add_samples(sample_lidar_frontiers(*in.scan, options_.lidar), map);
+  if (options_.image_sampling) {
+    add_samples(sample_image_frontiers(map, pose.position(), options_.image.window_half_m, options_.image), map);
+  }
+  prune(map, pose);
+  if (frontiers_.empty()) {
+    // Algorithm 1's termination, as the published code: one global search.
+    add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
+                map);
+    prune(map, pose);
+    if (frontiers_.empty()) {
+      debug_ = {};
+      return PlannerDecision::done();
+    }
+  }
+
+  // Subregions over the known map's bounding box; the grid grows with it.
+  CellIndex lo, hi;
+  map.known_bounds(&lo, &hi);
+  const double res = map.resolution();
+  Box2 bounds{lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res};
+  if (n_w_ == 0) n_w_ = n_h_ = options_.arrangement.initial_cells;
+  if (options_.subregions) {
+    if ((bounds.max_x - bounds.min_x) / n_w_ > options_.arrangement.max_cell_size_m) ++n_w_;
+    if ((bounds.max_y - bounds.min_y) / n_h_ > options_.arrangement.max_cell_size_m) ++n_h_;
+    subregions_ = segment(bounds, n_w_, n_h_);
+  } else {
+    subregions_ = segment(bounds, 1, 1);
+  }
+  const int nw = options_.subregions ? n_w_ : 1, nh = options_.subregions ? n_h_ : 1;
+  std::vector<int> region_of(frontiers_.size());
+  for (size_t i = 0; i < frontiers_.size(); ++i) {
+    const Vec2 p = frontiers_[i].p;
+    int cx = std::clamp(static_cast<int>((p.x - bounds.min_x) / (bounds.max_x - bounds.min_x) * nw), 0, nw - 1);
+    int cy = std::clamp(static_cast<int>((p.y - bounds.min_y) / (bounds.max_y - bounds.min_y) * nh), 0, nh - 1);
+    region_of[i] = cy * nw + cx;
+    ++subregions_[region_of[i]].frontiers;
+  }
+  std::vector<int> active;
+  std::vector<Vec2> centres;
+  for (size_t r = 0; r < subregions_.size(); ++r) {
+    if (subregions_[r].frontiers > 0) {
+      active.push_back(static_cast<int>(r));
+      centres.push_back(subregions_[r].center);
+    }
+  }
+  std::vector<int> order = arrange(centres, pose.position(), previous_order_, options_.arrangement);
+  previous_order_.clear();
+  for (int k : order) previous_order_.push_back(centres[k]);
+  selected_ = active[order[0]];
+
+  // Frontier selection inside the chosen subregion (Eq. 5-8).
+  std::vector<Vec2> cand;
+  for (size_t i = 0; i < frontiers_.size(); ++i) {
+    if (region_of[i] == selected_) cand.push_back(frontiers_[i].p);
+  }
+  Vec2 target = cand[select(cand, map, pose)];
+
+  debug_.frontiers.clear();
+  for (const Frontier& f : frontiers_) debug_.frontiers.push_back(f.p);
+  debug_.has_target = true;
+  debug_.target = target;
+  if (has_goal_ && in.navigating && distance(target, goal_) < 1e-9) return PlannerDecision::keep();
+  has_goal_ = true;
+  goal_ = target;
+  return PlannerDecision::go(target);
+}
+
+}  // namespace hphs

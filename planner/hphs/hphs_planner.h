@@ -1,0 +1,91 @@
+// The HPHS planner (paper, Algorithm 1): hybrid frontier sampling, the
+// filter, subregion segmentation and arrangement, frontier selection.
+// Each cycle:
+//   F_all  <- LiDAR and local image sampling          (sampling.h)
+//   F_filt <- filter (validity, duplicates, visited, unreachable)
+//   SR     <- subregions of the known map; G* <- arrangement (arrangement.h)
+//   target <- argmax Gain over the frontiers of G*'s first subregion (Eq. 5-8)
+//   done when no frontier is left after a global image search.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "planner/hphs/arrangement.h"
+#include "planner/hphs/sampling.h"
+#include "planner/planner.h"
+
+namespace hphs {
+
+struct HphsOptions {
+  bool lidar_sampling = true;   // ablation switches
+  bool image_sampling = true;
+  bool subregions = true;       // off: one global region
+  LidarSamplingOptions lidar;
+  ImageSamplingOptions image;
+  // Filter (published code's windows, paper's field-of-view test).
+  double window_half_m = 0.3;          // validity window around a new point
+  double min_unknown_fraction = 0.2;   // unknown fraction must lie in (min, max)
+  double max_unknown_fraction = 0.9;
+  double max_occupied_fraction = 0.3;
+  double obstacle_clearance_m = 0.1;   // no occupied cell within this
+  std::array<double, 3> dedup_radius_m = {0.3, 2.0, 0.5};  // against its own kind: gap, open, image
+  double dedup_any_m = 1.5;            // against every current frontier
+  double fov_radius_m = 2.5;           // paper: dropped if a frontier lies in its field of view (line of sight within this)
+  double visited_radius_m = 2.0;       // removed when the robot comes this close
+  double visited_goal_radius_m = 1.5;  // ... or this close for the current goal
+  double recheck_half_m = 0.6;         // each cycle: removed if this window holds
+  int recheck_max_occupied = 5;        //   at least this many occupied cells
+  int recheck_min_unknown = 1;         //   or at most this many unknown cells
+  double unreachable_radius_m = 0.5;   // nothing is sampled again this close to an unreachable goal
+  ArrangementOptions arrangement;
+  // Selection, Eq. 5-8.
+  double tau1 = 0.8;                   // travelling (published code's weight 0.8)
+  double tau2 = 0.1;                   // orientation
+  double tau3 = 0.1;                   // information
+  double kernel_m = 4.0;               // k: side of the information kernel
+  double s_occupied = 1.0;             // Eq. 7: 0 <= s_o <= s_f <= s_u
+  double s_free = 3.0;
+  double s_unknown = 5.0;
+};
+
+struct Frontier {
+  Vec2 p;
+  FrontierKind kind;
+};
+
+class HphsPlanner : public Planner {
+ public:
+  explicit HphsPlanner(const HphsOptions& options) : options_(options) {}
+  PlannerDecision plan(const PlannerInput& input) override;
+  PlannerDebug debug() const override { return debug_; }
+
+  const std::vector<Frontier>& frontiers() const { return frontiers_; }
+  const std::vector<Subregion>& subregions() const { return subregions_; }
+  int selected_subregion() const { return selected_; }
+
+  // Filter test for a new point against the map (validity window and
+  // obstacle clearance). Exposed for tests.
+  bool valid_on_map(const OccupancyGrid& map, Vec2 p) const;
+  // Eq. 5-8 over candidates: index of the best, -1 if none.
+  int select(const std::vector<Vec2>& candidates, const OccupancyGrid& map, const Pose2& pose) const;
+
+ private:
+  HphsOptions options_;
+  std::vector<Frontier> frontiers_;
+  std::array<std::vector<Vec2>, 3> memory_;  // every point ever added, per kind
+  std::vector<Vec2> unreachable_;
+  std::vector<Vec2> previous_order_;
+  std::vector<Subregion> subregions_;
+  int n_w_ = 0, n_h_ = 0;
+  int selected_ = -1;
+  bool has_goal_ = false;
+  Vec2 goal_;
+  PlannerDebug debug_;
+
+  void add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map);
+  void prune(const OccupancyGrid& map, const Pose2& pose);
+  bool line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const;
+};
+
+}  // namespace hphs

@@ -1,0 +1,119 @@
+#include "planner/hphs/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace hphs {
+
+std::vector<double> bin_slice(const Scan& scan, const LidarSamplingOptions& o) {
+  std::vector<double> r(o.bins, o.max_range_m);
+  const double per_bin = 360.0 / (o.bins - 1);
+  const double z_sensor = scan.mount_height_m;
+  for (int c = 0; c < scan.channels(); ++c) {
+    const double se = std::sin(scan.elevation_rad[c]), ce = std::cos(scan.elevation_rad[c]);
+    for (int k = 0; k < scan.columns(); ++k) {
+      float range = scan.range(c, k);
+      if (range == Scan::kNoReturn) continue;
+      double z = z_sensor + range * se;
+      if (std::fabs(z - z_sensor) > o.slice_half_height_m) continue;
+      double planar = range * ce;
+      if (planar < o.min_range_m || planar > o.max_range_m) continue;
+      int bin = static_cast<int>(std::lround((rad_to_deg(scan.azimuth_rad[k]) + 180.0) / per_bin));
+      bin = std::clamp(bin, 0, o.bins - 1);
+      r[bin] = std::min(r[bin], planar);
+    }
+  }
+  return r;
+}
+
+std::vector<FrontierPoint> sample_binned(const std::vector<double>& r, const Pose2& pose,
+                                         const LidarSamplingOptions& o) {
+  std::vector<FrontierPoint> out;
+  const int n = static_cast<int>(r.size());
+  const double per_bin = 360.0 / (n - 1);
+  auto angle_of = [&](double bin) { return deg_to_rad(-180.0 + bin * per_bin); };
+  auto point = [&](double range, double rel) {
+    double a = pose.yaw + rel;
+    return Vec2{pose.x + range * std::cos(a), pose.y + range * std::sin(a)};
+  };
+  // Eq. 1: a range jump between neighbouring bins (an occlusion edge).
+  for (int i = 0; i + 1 < n; ++i) {
+    if (std::fabs(r[i + 1] - r[i]) >= o.r_gap_m) {
+      out.push_back({point(0.5 * (r[i] + r[i + 1]), angle_of(i + 0.5)), FrontierKind::kGap});
+    }
+  }
+  // Eq. 2: a run of empty bins (no return up to the maximum range) spanning
+  // theta_inf, over the front half only; a run still open at its end gives none.
+  const double fov = o.open_sector_half_fov_deg;
+  int first = static_cast<int>(std::ceil((180.0 - fov) / per_bin));
+  int last = static_cast<int>(std::floor((180.0 + fov) / per_bin));
+  int run_start = -1;
+  for (int i = first; i <= last; ++i) {
+    bool empty = r[i] >= o.max_range_m;
+    if (empty && run_start < 0) run_start = i;
+    if (!empty && run_start >= 0) {
+      int len = i - run_start;
+      if (len >= o.theta_inf_bins) {
+        out.push_back({point(o.max_range_m, angle_of(0.5 * (run_start + i - 1))), FrontierKind::kOpenSector});
+      }
+      run_start = -1;
+    }
+  }
+  return out;
+}
+
+std::vector<FrontierPoint> sample_lidar_frontiers(const Scan& scan, const LidarSamplingOptions& o) {
+  return sample_binned(bin_slice(scan, o), scan.pose, o);
+}
+
+std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2 centre, double half_m,
+                                                  const ImageSamplingOptions& o) {
+  std::vector<FrontierPoint> out;
+  CellIndex c = map.cell_of(centre);
+  int h = static_cast<int>(std::ceil(half_m / map.resolution()));
+  int x0 = std::max(map.origin_x(), c.x - h), y0 = std::max(map.origin_y(), c.y - h);
+  int x1 = std::min(map.origin_x() + map.width() - 1, c.x + h);
+  int y1 = std::min(map.origin_y() + map.height() - 1, c.y + h);
+  if (x1 - x0 < 3 || y1 - y0 < 3) return out;
+  cv::Mat img(y1 - y0 + 1, x1 - x0 + 1, CV_8UC1);
+  cv::Mat obstacles(img.size(), CV_8UC1, cv::Scalar(0));
+  for (int y = y0; y <= y1; ++y) {
+    uchar* row = img.ptr<uchar>(y - y0);
+    uchar* orow = obstacles.ptr<uchar>(y - y0);
+    for (int x = x0; x <= x1; ++x) {
+      CellState s = map.state_at(map.index({x, y}));
+      row[x - x0] = s == CellState::kOccupied ? 0 : (s == CellState::kFree ? 255 : 205);
+      orow[x - x0] = s == CellState::kOccupied ? 255 : 0;
+    }
+  }
+  cv::Mat edges;
+  cv::Canny(img, edges, 50, 150);
+  // Grow the obstacles by drawing their contours thick, and remove those
+  // edges: what is left separates free from unknown space.
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(obstacles, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  cv::drawContours(edges, contours, -1, cv::Scalar(0), o.obstacle_grow_px);
+  contours.clear();
+  cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  for (const auto& ct : contours) {
+    cv::Moments m = cv::moments(ct);
+    double cx = 0, cy = 0;
+    if (std::fabs(m.m00) > 1e-9) {
+      cx = m.m10 / m.m00;
+      cy = m.m01 / m.m00;
+    } else {  // a line-like contour has zero area: use the mean of its points
+      for (const cv::Point& p : ct) {
+        cx += p.x;
+        cy += p.y;
+      }
+      cx /= ct.size();
+      cy /= ct.size();
+    }
+    Vec2 p{(x0 + cx + 0.5) * map.resolution(), (y0 + cy + 0.5) * map.resolution()};
+    out.push_back({p, FrontierKind::kImage});
+  }
+  return out;
+}
+
+}  // namespace hphs

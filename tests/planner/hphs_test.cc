@@ -1,0 +1,160 @@
+#include "planner/hphs/hphs_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/runner.h"
+#include "test_util.h"
+
+namespace hphs {
+namespace {
+
+LidarSamplingOptions lidar_options() { return LidarSamplingOptions{}; }
+
+double bin_angle_deg(double bin) { return -180.0 + bin; }  // 361 bins of 1 degree
+
+TEST(LidarSampling, RangeJumpGivesAGapFrontierBetweenTheReturns) {
+  std::vector<double> r(361, 3.0);
+  for (int i = 200; i < 361; ++i) r[i] = 5.0;  // a 2 m jump between bins 199 and 200
+  std::vector<FrontierPoint> f = sample_binned(r, {0, 0, 0}, lidar_options());
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].kind, FrontierKind::kGap);
+  double a = deg_to_rad(bin_angle_deg(199.5));
+  EXPECT_NEAR(f[0].p.x, 4.0 * std::cos(a), 1e-9);
+  EXPECT_NEAR(f[0].p.y, 4.0 * std::sin(a), 1e-9);
+  // Below r_gap (1.2 m): nothing.
+  for (int i = 200; i < 361; ++i) r[i] = 4.0;
+  EXPECT_TRUE(sample_binned(r, {0, 0, 0}, lidar_options()).empty());
+}
+
+TEST(LidarSampling, EmptySectorGivesAnOpenSectorFrontierOnItsMiddleAngle) {
+  LidarSamplingOptions o = lidar_options();
+  std::vector<double> r(361, 3.0);
+  for (int i = 170; i < 190; ++i) r[i] = o.max_range_m;  // 20 deg without returns, ahead
+  std::vector<FrontierPoint> f = sample_binned(r, {1.0, 2.0, kPi / 2}, o);
+  std::vector<FrontierPoint> open;
+  for (const auto& p : f) {
+    if (p.kind == FrontierKind::kOpenSector) open.push_back(p);
+  }
+  ASSERT_EQ(open.size(), 1u);
+  double a = kPi / 2 + deg_to_rad(bin_angle_deg(179.5));
+  EXPECT_NEAR(open[0].p.x, 1.0 + 10.0 * std::cos(a), 1e-9);
+  EXPECT_NEAR(open[0].p.y, 2.0 + 10.0 * std::sin(a), 1e-9);
+  // A 10 deg sector is below theta_inf (15 deg): no open-sector frontier.
+  std::fill(r.begin(), r.end(), 3.0);
+  for (int i = 170; i < 180; ++i) r[i] = o.max_range_m;
+  for (const auto& p : sample_binned(r, {0, 0, 0}, o)) EXPECT_NE(p.kind, FrontierKind::kOpenSector);
+}
+
+TEST(Dtw, IdenticalSequencesAreZeroAndShiftsCost) {
+  std::vector<Vec2> a = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+  EXPECT_DOUBLE_EQ(dtw(a, a), 0.0);
+  std::vector<Vec2> b = a, c = a;
+  for (auto& p : b) p.y += 0.5;
+  for (auto& p : c) p.y += 2.0;
+  EXPECT_GT(dtw(a, b), 0.0);
+  EXPECT_GT(dtw(a, c), dtw(a, b));
+  EXPECT_DOUBLE_EQ(dtw(a, b), 4 * 0.5);
+}
+
+TEST(Arrangement, BestOrderIsTheBruteForceMaximumOfEq3) {
+  std::vector<Vec2> centres = {{5, 0}, {-3, 4}, {10, 10}, {0, -6}, {-8, -2}};
+  std::vector<Vec2> previous = {{-3, 4}, {5, 0}, {10, 10}};
+  ArrangementOptions o;
+  Vec2 robot{1, 1};
+  std::vector<int> got = arrange(centres, robot, previous, o);
+  std::vector<int> perm = {0, 1, 2, 3, 4};
+  double best = -1;
+  std::vector<int> best_perm;
+  do {
+    std::vector<Vec2> order;
+    for (int i : perm) order.push_back(centres[i]);
+    double rev = revenue(order, robot, previous, o);
+    if (rev > best) {
+      best = rev;
+      best_perm = perm;
+    }
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  EXPECT_EQ(got, best_perm);
+  // Without a previous order, Eq. 4's lambda3 makes the first leg
+  // dominant: the order starts at the subregion nearest the robot.
+  EXPECT_EQ(arrange(centres, robot, {}, o)[0], 0);
+}
+
+TEST(Selection, PrefersNearPointsAheadAndUnknownSurroundings) {
+  OccupancyGrid g = test::grid_from_ascii(std::vector<std::string>(100, std::string(100, '.')));
+  HphsPlanner p{HphsOptions{}};
+  Pose2 pose{5.0, 5.0, 0.0};
+  // Same surroundings: at equal distance the point ahead wins; ahead, the
+  // nearer one wins.
+  std::vector<Vec2> cand = {{5.0 - 3.0, 5.0}, {5.0 + 3.0, 5.0}};
+  EXPECT_EQ(p.select(cand, g, pose), 1);
+  std::vector<Vec2> ahead = {{9.0, 5.0}, {6.5, 5.0}};
+  EXPECT_EQ(p.select(ahead, g, pose), 1);
+  // Information gain decides between equally far points (tau3 vs nothing else).
+  OccupancyGrid h = g;
+  for (int y = 60; y < 100; ++y) {
+    for (int x = 0; x < 100; ++x) h.data()[h.index({x, y})] = 0.0f;  // unknown above y = 6 m
+  }
+  std::vector<Vec2> two = {{7.0, 3.0}, {7.0, 7.0}};  // symmetric about the heading
+  EXPECT_EQ(p.select(two, h, pose), 1);
+}
+
+TEST(Filter, ValidityWindowRejectsKnownAndObstructedPoints) {
+  OccupancyGrid g = test::grid_from_ascii({
+      "????????????????????",
+      "????????????????????",
+      "????????????????????",
+      "????????????????????",
+      "????????????????????",
+      "....................",
+      "....................",
+      "....................",
+      "....................",
+      "....................",
+      "....................",
+      "....................",
+      "....................",
+      "..........#.........",
+  });
+  HphsPlanner p{HphsOptions{}};
+  EXPECT_TRUE(p.valid_on_map(g, {0.55, 0.95}));    // on the free/unknown border
+  EXPECT_FALSE(p.valid_on_map(g, {0.55, 0.45}));   // all known
+  EXPECT_FALSE(p.valid_on_map(g, {0.55, 1.35}));   // all unknown
+  EXPECT_FALSE(p.valid_on_map(g, {1.05, 0.05}));   // on an obstacle
+}
+
+// A small scene: two rooms joined by a door, explored with every ablation.
+World two_rooms() {
+  World w = test::square_room(4.0);
+  w.name = "two_rooms";
+  w.start = {-2.0, 0.0, 0.0};
+  w.primitives.push_back(test::box(-0.1, -4.0, 0.1, -0.6));
+  w.primitives.push_back(test::box(-0.1, 0.6, 0.1, 4.0));
+  return w;
+}
+
+class Ablation : public ::testing::TestWithParam<int> {};
+
+TEST_P(Ablation, StillExploresToCompletion) {
+  RunConfig c;
+  c.sim.max_time_s = 300;
+  switch (GetParam()) {
+    case 1: c.hphs.lidar_sampling = false; break;
+    case 2: c.hphs.image_sampling = false; break;
+    case 3: c.hphs.subregions = false; break;
+    case 4: c.hphs.arrangement.lambda2 = 0.0; break;
+    default: break;
+  }
+  RunResult r = run_exploration(two_rooms(), c, "hphs", 1);
+  EXPECT_EQ(r.summary.status, "complete");
+  // Without LiDAR sampling a few corners stay unseen (0.949 measured).
+  EXPECT_GE(r.summary.completion, 0.93);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hphs, Ablation, ::testing::Values(0, 1, 2, 3, 4));
+
+}  // namespace
+}  // namespace hphs
