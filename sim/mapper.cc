@@ -55,40 +55,25 @@ void Mapper::insert(const Scan& scan) {
     stamp_[i] = hit_stamp;
     data[i] = std::min(max_, data[i] + hit_);
   }
-  // Bresenham from the sensor cell to each endpoint, the endpoint excluded.
+  auto miss = [&](CellIndex c) {
+    int i = grid_.index(c);
+    if (stamp_[i] < miss_stamp) {
+      stamp_[i] = miss_stamp;
+      data[i] = std::max(min_, data[i] + miss_);
+    }
+  };
+  // Bresenham from the sensor cell to each endpoint; a return's cell keeps
+  // its hit, a column without one is free up to its end.
   for (int k = 0; k < nk; ++k) {
-    int x = c0.x, y = c0.y;
-    const int x1 = ends_[k].x, y1 = ends_[k].y;
-    const int dx = std::abs(x1 - x), dy = -std::abs(y1 - y);
-    const int sx = x < x1 ? 1 : -1, sy = y < y1 ? 1 : -1;
-    int err = dx + dy;
+    const CellIndex end = ends_[k];
     const bool hit = end_hit_[k] != 0;
-    while (x != x1 || y != y1) {
+    walk_line(c0, end, [&](CellIndex c) {
       // The cells next to a return's cell may hold the same surface (a wall
       // met at a grazing angle): no miss there, or walls get holes.
-      if (hit && std::abs(x - x1) <= 1 && std::abs(y - y1) <= 1) break;
-      int i = grid_.index({x, y});
-      if (stamp_[i] < miss_stamp) {
-        stamp_[i] = miss_stamp;
-        data[i] = std::max(min_, data[i] + miss_);
-      }
-      int e2 = 2 * err;
-      if (e2 >= dy) {
-        err += dy;
-        x += sx;
-      }
-      if (e2 <= dx) {
-        err += dx;
-        y += sy;
-      }
-    }
-    if (!end_hit_[k]) {
-      int i = grid_.index(ends_[k]);
-      if (stamp_[i] < miss_stamp) {
-        stamp_[i] = miss_stamp;
-        data[i] = std::max(min_, data[i] + miss_);
-      }
-    }
+      if (hit && std::abs(c.x - end.x) <= 1 && std::abs(c.y - end.y) <= 1) return false;
+      miss(c);
+      return true;
+    });
   }
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <vector>
 
@@ -82,6 +83,29 @@ class OccupancyGrid {
   int generation_ = 0;
   std::vector<float> data_;
 };
+
+// Walks the cells of the Bresenham line from `from` to `to`, both included,
+// calling visit(CellIndex); stops early when visit returns false. Shared by
+// the mapper's ray tracing and the planners' line-of-sight tests.
+template <typename Visit>
+void walk_line(CellIndex from, CellIndex to, Visit&& visit) {
+  int x = from.x, y = from.y;
+  const int dx = std::abs(to.x - x), dy = -std::abs(to.y - y);
+  const int sx = x < to.x ? 1 : -1, sy = y < to.y ? 1 : -1;
+  int err = dx + dy;
+  while (visit(CellIndex{x, y})) {
+    if (x == to.x && y == to.y) return;
+    int e2 = 2 * err;
+    if (e2 >= dy) {
+      err += dy;
+      x += sx;
+    }
+    if (e2 <= dx) {
+      err += dx;
+      y += sy;
+    }
+  }
+}
 
 // Converts a probability to log-odds.
 inline float prob_to_log_odds(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }

@@ -39,24 +39,12 @@ bool HphsPlanner::valid_on_map(const OccupancyGrid& map, Vec2 p) const {
 }
 
 bool HphsPlanner::line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const {
-  CellIndex c0 = map.cell_of(a), c1 = map.cell_of(b);
-  int x = c0.x, y = c0.y;
-  const int dx = std::abs(c1.x - x), dy = -std::abs(c1.y - y);
-  const int sx = x < c1.x ? 1 : -1, sy = y < c1.y ? 1 : -1;
-  int err = dx + dy;
-  while (true) {
-    if (map.state({x, y}) == CellState::kOccupied) return false;
-    if (x == c1.x && y == c1.y) return true;
-    int e2 = 2 * err;
-    if (e2 >= dy) {
-      err += dy;
-      x += sx;
-    }
-    if (e2 <= dx) {
-      err += dx;
-      y += sy;
-    }
-  }
+  bool clear = true;
+  walk_line(map.cell_of(a), map.cell_of(b), [&](CellIndex c) {
+    clear = map.state(c) != CellState::kOccupied;
+    return clear;
+  });
+  return clear;
 }
 
 void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map) {
