@@ -36,8 +36,11 @@ hphs:
     dedup_any_m: 1.5            # duplicate of any current frontier within this (m) [code]
     fov_radius_m: 2.5           # field-of-view test: dropped if a current frontier is in line of sight
                                 #   within this (m) [paper; radius ours]
-    visited_radius_m: 2.0       # visited: removed when the robot comes this close (m) [code]
-    visited_goal_radius_m: 1.5  #   or this close for the current goal (m) [code]
+    visited_radius_m: 0.0       # visited: any frontier is removed when the robot comes this close (m);
+                                #   the code's 2.0 drops frontiers the robot only passed by and leaves
+                                #   their rooms for a long trip back at the end (indoor 2: 339 m mean
+                                #   over seeds 1-3 against 284 m with 0) [ours; code 2.0]
+    visited_goal_radius_m: 1.5  # the current goal is removed this close: visited [paper, code 1.5 m]
     recheck_half_m: 0.6         # each cycle, removed if this window (m) holds [code]
     recheck_max_occupied: 5     #   at least this many occupied cells [code]
     recheck_min_unknown: 1      #   or at most this many unknown cells [code]
@@ -62,3 +65,5 @@ hphs:
     s_occupied: 1.0             # s_o, Eq. 7: cell scores with 0 <= s_o <= s_f <= s_u [paper; values
     s_free: 3.0                 # s_f      mirror the code's 5 / 3 / 1 costs]
     s_unknown: 5.0              # s_u
+    switch_margin: 0.1          # the current goal is kept unless a new best beats its Gain by this;
+                                #   0 = pure argmax every cycle (Algorithm 1) [ours]

@@ -38,6 +38,11 @@ bool HphsPlanner::valid_on_map(const OccupancyGrid& map, Vec2 p) const {
   return count_window(map, p, options_.obstacle_clearance_m).occupied == 0;
 }
 
+bool HphsPlanner::settled(const OccupancyGrid& map, Vec2 p) const {
+  WindowCount w = count_window(map, p, options_.recheck_half_m);
+  return w.occupied >= options_.recheck_max_occupied || w.unknown <= options_.recheck_min_unknown;
+}
+
 bool HphsPlanner::line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const {
   bool clear = true;
   walk_line(map.cell_of(a), map.cell_of(b), [&](CellIndex c) {
@@ -47,14 +52,18 @@ bool HphsPlanner::line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const 
   return clear;
 }
 
-void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map) {
+void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map,
+                              bool global) {
   for (const FrontierPoint& s : samples) {
     const int kind = static_cast<int>(s.kind);
     bool skip = false;
     for (const Vec2& u : unreachable_) skip = skip || distance(u, s.p) < options_.unreachable_radius_m;
-    if (skip || !valid_on_map(map, s.p)) continue;
+    // A point the per-cycle recheck would drop at once is not added either:
+    // it would only shadow a better one through the duplicate tests.
+    if (skip || !valid_on_map(map, s.p) || settled(map, s.p)) continue;
     // Published code: against its own kind's memory, and every current one.
-    for (const Vec2& m : memory_[kind]) {
+    // The termination search looks afresh, without the memory.
+    for (const Vec2& m : global ? std::vector<Vec2>{} : memory_[kind]) {
       if (distance(m, s.p) < options_.dedup_radius_m[kind]) {
         skip = true;
         break;
@@ -70,7 +79,7 @@ void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const O
       }
     }
     if (skip) continue;
-    frontiers_.push_back({s.p, s.kind});
+    frontiers_.push_back({s.p, s.kind, global});
     memory_[kind].push_back(s.p);
   }
 }
@@ -80,15 +89,14 @@ void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
   auto gone = [&](const Frontier& f) {
     bool is_goal = has_goal_ && distance(f.p, goal_) < 1e-9;
     double visited = is_goal ? options_.visited_goal_radius_m : options_.visited_radius_m;
-    if (distance(f.p, robot) < visited) return true;
-    WindowCount w = count_window(map, f.p, options_.recheck_half_m);
-    return w.occupied >= options_.recheck_max_occupied || w.unknown <= options_.recheck_min_unknown;
+    if (!f.global && distance(f.p, robot) < visited) return true;
+    return settled(map, f.p);
   };
   frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(), gone), frontiers_.end());
 }
 
-int HphsPlanner::select(const std::vector<Vec2>& cand, const OccupancyGrid& map, const Pose2& pose) const {
-  if (cand.empty()) return -1;
+std::vector<double> HphsPlanner::gains(const std::vector<Vec2>& cand, const OccupancyGrid& map,
+                                       const Pose2& pose) const {
   const size_t n = cand.size();
   std::vector<double> gd(n), go(n), gi(n);
   const int half = static_cast<int>(std::lround(0.5 * options_.kernel_m / map.resolution()));
@@ -119,16 +127,17 @@ int HphsPlanner::select(const std::vector<Vec2>& cand, const OccupancyGrid& map,
   normalise(gd);
   normalise(go);
   normalise(gi);
-  int best = 0;
-  double best_gain = -std::numeric_limits<double>::infinity();
+  std::vector<double> gain(n);
   for (size_t j = 0; j < n; ++j) {
-    double gain = options_.tau3 * gi[j] - options_.tau1 * gd[j] - options_.tau2 * go[j];  // Eq. 8
-    if (gain > best_gain) {
-      best_gain = gain;
-      best = static_cast<int>(j);
-    }
+    gain[j] = options_.tau3 * gi[j] - options_.tau1 * gd[j] - options_.tau2 * go[j];  // Eq. 8
   }
-  return best;
+  return gain;
+}
+
+int HphsPlanner::select(const std::vector<Vec2>& cand, const OccupancyGrid& map, const Pose2& pose) const {
+  if (cand.empty()) return -1;
+  std::vector<double> g = gains(cand, map, pose);
+  return static_cast<int>(std::max_element(g.begin(), g.end()) - g.begin());  // Eq. 9
 }
 
 PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
@@ -136,8 +145,11 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   const Pose2& pose = in.pose;
   for (const NavEvent& e : in.events) {
     if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
-    if (e.kind == NavEvent::Kind::kUnreachable) {
-      // Paper: unreachable frontiers are deleted; remember the place.
+    // Reached and still a frontier (the robot stood there and it did not
+    // clear), or unreachable: deleted, and the place remembered.
+    bool still_there = std::any_of(frontiers_.begin(), frontiers_.end(),
+                                   [&](const Frontier& f) { return distance(f.p, goal_) < 1e-9; });
+    if (e.kind == NavEvent::Kind::kUnreachable || still_there) {
       unreachable_.push_back(goal_);
       frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(),
                                       [&](const Frontier& f) {
@@ -158,7 +170,7 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   if (frontiers_.empty()) {
     // Algorithm 1's termination, as the published code: one global search.
     add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
-                map);
+                map, /*global=*/true);
     prune(map, pose);
     if (frontiers_.empty()) {
       debug_ = {};
@@ -206,7 +218,14 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   for (size_t i = 0; i < frontiers_.size(); ++i) {
     if (region_of[i] == selected_) cand.push_back(frontiers_[i].p);
   }
-  Vec2 target = cand[select(cand, map, pose)];
+  std::vector<double> gain = gains(cand, map, pose);
+  size_t best = static_cast<size_t>(std::max_element(gain.begin(), gain.end()) - gain.begin());
+  if (has_goal_ && in.navigating) {
+    for (size_t j = 0; j < cand.size(); ++j) {
+      if (distance(cand[j], goal_) < 1e-9 && gain[best] - gain[j] < options_.switch_margin) best = j;
+    }
+  }
+  Vec2 target = cand[best];
 
   debug_.frontiers.clear();
   for (const Frontier& f : frontiers_) debug_.frontiers.push_back(f.p);

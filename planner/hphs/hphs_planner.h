@@ -32,7 +32,7 @@ struct HphsOptions {
   std::array<double, 3> dedup_radius_m = {0.3, 2.0, 0.5};  // against its own kind: gap, open, image
   double dedup_any_m = 1.5;            // against every current frontier
   double fov_radius_m = 2.5;           // paper: dropped if a frontier lies in its field of view (line of sight within this)
-  double visited_radius_m = 2.0;       // removed when the robot comes this close
+  double visited_radius_m = 0.0;       // removed when the robot comes this close (0: only the goal)
   double visited_goal_radius_m = 1.5;  // ... or this close for the current goal
   double recheck_half_m = 0.6;         // each cycle: removed if this window holds
   int recheck_max_occupied = 5;        //   at least this many occupied cells
@@ -47,11 +47,19 @@ struct HphsOptions {
   double s_occupied = 1.0;             // Eq. 7: 0 <= s_o <= s_f <= s_u
   double s_free = 3.0;
   double s_unknown = 5.0;
+  // Ours: the current goal is kept while a new best beats its Gain by less
+  // than this, so min-max normalisation noise does not flip the target
+  // between two near-equal points every cycle. 0 = the paper's pure argmax.
+  double switch_margin = 0.1;
 };
 
 struct Frontier {
   Vec2 p;
   FrontierKind kind;
+  // Found by the termination test's global search: exempt from the
+  // visited-radius rule (the robot was near but did not see it), dropped
+  // instead when reached without clearing it.
+  bool global = false;
 };
 
 class HphsPlanner : public Planner {
@@ -67,7 +75,10 @@ class HphsPlanner : public Planner {
   // Filter test for a new point against the map (validity window and
   // obstacle clearance). Exposed for tests.
   bool valid_on_map(const OccupancyGrid& map, Vec2 p) const;
-  // Eq. 5-8 over candidates: index of the best, -1 if none.
+  // Eq. 8's Gain of each candidate (min-max normalised over them).
+  std::vector<double> gains(const std::vector<Vec2>& candidates, const OccupancyGrid& map,
+                            const Pose2& pose) const;
+  // Eq. 9: index of the best candidate, -1 if none.
   int select(const std::vector<Vec2>& candidates, const OccupancyGrid& map, const Pose2& pose) const;
 
  private:
@@ -83,9 +94,11 @@ class HphsPlanner : public Planner {
   Vec2 goal_;
   PlannerDebug debug_;
 
-  void add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map);
+  void add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map, bool global = false);
   void prune(const OccupancyGrid& map, const Pose2& pose);
   bool line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const;
+  // The per-cycle recheck: too many obstacles or too little unknown around p.
+  bool settled(const OccupancyGrid& map, Vec2 p) const;
 };
 
 }  // namespace hphs
