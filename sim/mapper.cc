@@ -68,9 +68,7 @@ void Mapper::insert(const Scan& scan) {
     const CellIndex end = ends_[k];
     const bool hit = end_hit_[k] != 0;
     walk_line(c0, end, [&](CellIndex c) {
-      // The cells next to a return's cell may hold the same surface (a wall
-      // met at a grazing angle): no miss there, or walls get holes.
-      if (hit && std::abs(c.x - end.x) <= 1 && std::abs(c.y - end.y) <= 1) return false;
+      if (hit && c == end) return false;  // the return's cell keeps its hit
       miss(c);
       return true;
     });

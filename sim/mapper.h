@@ -5,9 +5,11 @@
 // return within mapping_range_m is traced free up to mapping_range_m (the
 // published implementation caps rays at 10 m). Within one scan a cell is
 // updated once, and a hit wins over a miss; a hit is placed half a cell
-// behind the measured surface (inside the obstacle) and no miss is given to
-// the cells around it. Hits weigh more than misses. Together these keep rays
-// that graze a wall from punching holes into it.
+// behind the measured surface (inside the obstacle), and hits weigh more
+// than misses. Together these keep rays that graze a wall from punching
+// holes into it. (Sparing the hit's neighbours from misses as well was
+// tried: it left the wall cells in front of the surface unknown for good,
+// 0.5 % of completion on indoor 1.)
 #pragma once
 
 #include <cstdint>
