@@ -40,6 +40,7 @@ add_library(hphs_planner STATIC
   planner/frontier_planner.cc
   planner/hphs/sampling.cc
   planner/hphs/arrangement.cc
+  planner/hphs/path_field.cc
   planner/hphs/hphs_planner.cc)
 target_link_libraries(hphs_planner PUBLIC hphs_sim PRIVATE opencv_core opencv_imgproc)
 target_include_directories(hphs_planner SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

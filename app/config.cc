@@ -105,6 +105,8 @@ void read_hphs(MapReader r, HphsOptions* o) {
   r.get("lidar_sampling", &o->lidar_sampling);
   r.get("image_sampling", &o->image_sampling);
   r.get("subregions", &o->subregions);
+  r.get("path_distances", &o->path_distances);
+  r.get("path_cell_factor", &o->path_cell_factor, Range::closed(1, 10));
   if (r.has("lidar")) {
     MapReader l = r.child_map("lidar");
     l.get("slice_half_height_m", &o->lidar.slice_half_height_m, Range::positive());
@@ -137,6 +139,7 @@ void read_hphs(MapReader r, HphsOptions* o) {
     f.get("fov_radius_m", &o->fov_radius_m, Range::non_negative());
     f.get("visited_radius_m", &o->visited_radius_m, Range::non_negative());
     f.get("visited_goal_radius_m", &o->visited_goal_radius_m, Range::non_negative());
+    f.get("min_sample_distance_m", &o->min_sample_distance_m, Range::non_negative());
     f.get("recheck_half_m", &o->recheck_half_m, Range::positive());
     f.get("recheck_max_occupied", &o->recheck_max_occupied, Range::closed(0, 100000));
     f.get("recheck_min_unknown", &o->recheck_min_unknown, Range::closed(0, 100000));

@@ -75,7 +75,7 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
 }
 
 void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distance_m,
-                          const std::function<bool(CellIndex, double)>& visit) {
+                          const std::function<bool(CellIndex, double)>& visit, bool known_free_only) {
   const OccupancyGrid& map = cm.map();
   if (!map.contains(start)) return;
   int s = map.index(start);
@@ -103,6 +103,7 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       int j = ny * w + nx;
       if (stamp_[j] == closed || !cm.traversable_at(j)) continue;
+      if (known_free_only && map.state_at(j) != CellState::kFree) continue;
       float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
       if (ng > limit) continue;
       if (stamp_[j] == open && ng >= g_[j]) continue;
@@ -112,6 +113,14 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
       std::push_heap(heap_.begin(), heap_.end(), greater);
     }
   }
+}
+
+double GridSearch::settled_distance(const Costmap& cm, CellIndex c) const {
+  const OccupancyGrid& map = cm.map();
+  if (!map.contains(c)) return -1.0;
+  int i = map.index(c);
+  if (static_cast<size_t>(i) >= stamp_.size() || stamp_[i] != search_id_) return -1.0;
+  return g_[i] * map.resolution();
 }
 
 bool GridSearch::nearest_traversable(const Costmap& cm, CellIndex c, double radius_m,

@@ -20,9 +20,15 @@ class GridSearch {
   bool astar(const Costmap& costmap, CellIndex start, CellIndex goal, std::vector<CellIndex>* path);
 
   // Dijkstra from start; calls visit(cell, distance_m) for each settled cell
-  // in order of distance. visit returns false to stop the expansion.
+  // in order of distance. visit returns false to stop the expansion. With
+  // known_free_only, only free map cells are entered (planners measuring
+  // distances inside the known map need not flood the unknown).
   void dijkstra(const Costmap& costmap, CellIndex start, double max_distance_m,
-                const std::function<bool(CellIndex, double)>& visit);
+                const std::function<bool(CellIndex, double)>& visit, bool known_free_only = false);
+
+  // After dijkstra(): the path distance (m) of a settled cell, or a
+  // negative value if the last expansion did not settle it.
+  double settled_distance(const Costmap& costmap, CellIndex c) const;
 
   // Nearest traversable cell to c within radius_m (by breadth-first rings);
   // false if none.

@@ -39,12 +39,16 @@ double dtw(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 }
 
 double revenue(const std::vector<Vec2>& order, Vec2 robot, const std::vector<Vec2>& previous,
-               const ArrangementOptions& o) {
+               const ArrangementOptions& o, double first_leg) {
   double sum = 0.0;
   double d = 0.0;
   for (size_t i = 0; i < order.size(); ++i) {
     // Eq. 4: lambda3 * E(robot, c_0) + E(c_0, c_1) + ... + E(c_{i-1}, c_i).
-    d += i == 0 ? o.lambda3 * distance(robot, order[0]) : distance(order[i - 1], order[i]);
+    if (i == 0) {
+      d = o.lambda3 * (first_leg >= 0.0 ? first_leg : distance(robot, order[0]));
+    } else {
+      d += distance(order[i - 1], order[i]);
+    }
     sum += std::exp(-o.lambda1 * d);
   }
   double similarity = o.lambda2 > 0.0 ? std::exp(-o.lambda2 * dtw(order, previous)) : 1.0;
@@ -52,12 +56,11 @@ double revenue(const std::vector<Vec2>& order, Vec2 robot, const std::vector<Vec
 }
 
 std::vector<int> arrange(const std::vector<Vec2>& centres, Vec2 robot, const std::vector<Vec2>& previous,
-                         const ArrangementOptions& o) {
+                         const ArrangementOptions& o, const std::vector<double>& first_leg) {
   std::vector<int> idx(centres.size());
   std::iota(idx.begin(), idx.end(), 0);
-  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
-    return distance(robot, centres[a]) < distance(robot, centres[b]);
-  });
+  auto leg = [&](int a) { return first_leg.empty() ? distance(robot, centres[a]) : first_leg[a]; };
+  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return leg(a) < leg(b); });
   const size_t k = std::min(idx.size(), static_cast<size_t>(std::max(1, o.exact_count)));
   std::vector<int> head(idx.begin(), idx.begin() + static_cast<long>(k));
   std::vector<int> rest(idx.begin() + static_cast<long>(k), idx.end());
@@ -69,7 +72,7 @@ std::vector<int> arrange(const std::vector<Vec2>& centres, Vec2 robot, const std
   std::vector<Vec2> order(k);
   do {
     for (size_t i = 0; i < k; ++i) order[i] = centres[head[i]];
-    double rev = revenue(order, robot, prev, o);
+    double rev = revenue(order, robot, prev, o, first_leg.empty() ? -1.0 : first_leg[head[0]]);
     if (rev > best_rev + 1e-12) {
       best_rev = rev;
       best = head;

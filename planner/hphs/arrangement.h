@@ -37,9 +37,10 @@ std::vector<Subregion> segment(const Box2& bounds, int n_w, int n_h);
 // sequence empty gives 0 (nothing to compare with).
 double dtw(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
-// Eq. 3 for one order of centres.
+// Eq. 3 for one order of centres. first_leg (optional): the robot's
+// distance to order[0] to use instead of the Euclidean one (a path distance).
 double revenue(const std::vector<Vec2>& order, Vec2 robot, const std::vector<Vec2>& previous,
-               const ArrangementOptions& o);
+               const ArrangementOptions& o, double first_leg = -1.0);
 
 // The best order of `centres` (indices into it). With more than
 // exact_count candidates, the exact_count nearest to the robot are ordered
@@ -47,7 +48,9 @@ double revenue(const std::vector<Vec2>& order, Vec2 robot, const std::vector<Vec
 // nearest neighbour from the last; only the first entry decides where the
 // robot goes next, and Eq. 3's exponential decay makes far subregions
 // contribute little.
+// first_leg (optional, one per centre): the robot's path distance to each
+// subregion, used for Eq. 4's first leg and to pick the K nearest.
 std::vector<int> arrange(const std::vector<Vec2>& centres, Vec2 robot, const std::vector<Vec2>& previous,
-                         const ArrangementOptions& o);
+                         const ArrangementOptions& o, const std::vector<double>& first_leg = {});
 
 }  // namespace hphs

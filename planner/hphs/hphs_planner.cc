@@ -53,10 +53,12 @@ bool HphsPlanner::line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const 
 }
 
 void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map,
-                              bool global) {
+                              Vec2 robot, bool global) {
   for (const FrontierPoint& s : samples) {
     const int kind = static_cast<int>(s.kind);
-    bool skip = false;
+    // A point at the robot's feet is being seen to already; taken as a
+    // goal it would be visited at once and sampled again next cycle.
+    bool skip = distance(s.p, robot) < options_.min_sample_distance_m;
     for (const Vec2& u : unreachable_) skip = skip || distance(u, s.p) < options_.unreachable_radius_m;
     // A point the per-cycle recheck would drop at once is not added either:
     // it would only shadow a better one through the duplicate tests.
@@ -96,13 +98,13 @@ void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
 }
 
 std::vector<double> HphsPlanner::gains(const std::vector<Vec2>& cand, const OccupancyGrid& map,
-                                       const Pose2& pose) const {
+                                       const Pose2& pose, const std::vector<double>& travel) const {
   const size_t n = cand.size();
   std::vector<double> gd(n), go(n), gi(n);
   const int half = static_cast<int>(std::lround(0.5 * options_.kernel_m / map.resolution()));
   for (size_t j = 0; j < n; ++j) {
     Vec2 d = cand[j] - pose.position();
-    gd[j] = norm(d);  // Eq. 5: Euclidean travelling distance
+    gd[j] = travel.empty() ? norm(d) : travel[j];  // Eq. 5: travelling distance
     double theta = std::fabs(wrap_angle(std::atan2(d.y, d.x) - pose.yaw));
     go[j] = std::exp(2.0 * (2.0 * theta / kPi - 1.0));  // Eq. 6
     // Eq. 7: mean cell score over the k x k kernel, exponentiated.
@@ -140,6 +142,13 @@ int HphsPlanner::select(const std::vector<Vec2>& cand, const OccupancyGrid& map,
   return static_cast<int>(std::max_element(g.begin(), g.end()) - g.begin());  // Eq. 9
 }
 
+std::vector<double> HphsPlanner::path_distances(const PlannerInput& in) {
+  field_.compute(*in.costmap, in.pose.position(), options_.path_cell_factor);
+  std::vector<double> out(frontiers_.size());
+  for (size_t j = 0; j < frontiers_.size(); ++j) out[j] = field_.distance_to(frontiers_[j].p);
+  return out;
+}
+
 PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   const Pose2& pose = in.pose;
@@ -162,15 +171,16 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   if (map.state(map.cell_of(pose.position())) != CellState::kFree) return PlannerDecision::keep();
 
   // Hybrid sampling, filter.
-  if (options_.lidar_sampling) add_samples(sample_lidar_frontiers(*in.scan, options_.lidar), map);
+  if (options_.lidar_sampling) add_samples(sample_lidar_frontiers(*in.scan, options_.lidar), map, pose.position());
   if (options_.image_sampling) {
-    add_samples(sample_image_frontiers(map, pose.position(), options_.image.window_half_m, options_.image), map);
+    add_samples(sample_image_frontiers(map, pose.position(), options_.image.window_half_m, options_.image), map,
+                pose.position());
   }
   prune(map, pose);
   if (frontiers_.empty()) {
     // Algorithm 1's termination, as the published code: one global search.
     add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
-                map, /*global=*/true);
+                map, pose.position(), /*global=*/true);
     prune(map, pose);
     if (frontiers_.empty()) {
       debug_ = {};
@@ -200,25 +210,53 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
     region_of[i] = cy * nw + cx;
     ++subregions_[region_of[i]].frontiers;
   }
+  // Path distances; frontiers no path reaches sit this cycle out (unless
+  // none is reachable: then Euclidean for all, and navigation decides).
+  std::vector<double> travel;
+  if (options_.path_distances && in.costmap != nullptr) {
+    travel = path_distances(in);
+    bool any = std::any_of(travel.begin(), travel.end(), [](double d) { return d >= 0.0; });
+    if (any) {
+      for (size_t i = 0; i < frontiers_.size(); ++i) {
+        if (travel[i] < 0.0) {
+          --subregions_[region_of[i]].frontiers;
+          region_of[i] = -1;
+        }
+      }
+    } else {
+      travel.clear();
+    }
+  }
   std::vector<int> active;
   std::vector<Vec2> centres;
+  std::vector<double> first_leg;
   for (size_t r = 0; r < subregions_.size(); ++r) {
     if (subregions_[r].frontiers > 0) {
       active.push_back(static_cast<int>(r));
       centres.push_back(subregions_[r].center);
+      if (!travel.empty()) {
+        double best = std::numeric_limits<double>::infinity();
+        for (size_t i = 0; i < frontiers_.size(); ++i) {
+          if (region_of[i] == static_cast<int>(r)) best = std::min(best, travel[i]);
+        }
+        first_leg.push_back(best);
+      }
     }
   }
-  std::vector<int> order = arrange(centres, pose.position(), previous_order_, options_.arrangement);
+  std::vector<int> order = arrange(centres, pose.position(), previous_order_, options_.arrangement, first_leg);
   previous_order_.clear();
   for (int k : order) previous_order_.push_back(centres[k]);
   selected_ = active[order[0]];
 
   // Frontier selection inside the chosen subregion (Eq. 5-8).
   std::vector<Vec2> cand;
+  std::vector<double> cand_travel;
   for (size_t i = 0; i < frontiers_.size(); ++i) {
-    if (region_of[i] == selected_) cand.push_back(frontiers_[i].p);
+    if (region_of[i] != selected_) continue;
+    cand.push_back(frontiers_[i].p);
+    if (!travel.empty()) cand_travel.push_back(travel[i]);
   }
-  std::vector<double> gain = gains(cand, map, pose);
+  std::vector<double> gain = gains(cand, map, pose, cand_travel);
   size_t best = static_cast<size_t>(std::max_element(gain.begin(), gain.end()) - gain.begin());
   if (has_goal_ && in.navigating) {
     for (size_t j = 0; j < cand.size(); ++j) {

@@ -11,6 +11,7 @@
 #include <array>
 #include <vector>
 
+#include "planner/hphs/path_field.h"
 #include "planner/hphs/arrangement.h"
 #include "planner/hphs/sampling.h"
 #include "planner/planner.h"
@@ -33,12 +34,20 @@ struct HphsOptions {
   double dedup_any_m = 1.5;            // against every current frontier
   double fov_radius_m = 2.5;           // paper: dropped if a frontier lies in its field of view (line of sight within this)
   double visited_radius_m = 0.0;       // removed when the robot comes this close (0: only the goal)
+  double min_sample_distance_m = 2.0;  // new points closer than this to the robot are not added
   double visited_goal_radius_m = 1.5;  // ... or this close for the current goal
   double recheck_half_m = 0.6;         // each cycle: removed if this window holds
   int recheck_max_occupied = 5;        //   at least this many occupied cells
   int recheck_min_unknown = 1;         //   or at most this many unknown cells
   double unreachable_radius_m = 0.5;   // nothing is sampled again this close to an unreachable goal
   ArrangementOptions arrangement;
+  // Path distances (ours, as the published code's notes suggest): one
+  // Dijkstra per cycle through the known free space gives the robot's
+  // distance to every frontier; Eq. 4's first leg (to a subregion: to its
+  // nearest frontier) and Eq. 5's travelling gain use it, and frontiers it
+  // cannot reach are passed over for the cycle. Off: Euclidean, as the paper.
+  bool path_distances = true;
+  int path_cell_factor = 3;            // coarse cells of the path-distance field, in map cells
   // Selection, Eq. 5-8.
   double tau1 = 0.8;                   // travelling (published code's weight 0.8)
   double tau2 = 0.1;                   // orientation
@@ -76,8 +85,10 @@ class HphsPlanner : public Planner {
   // obstacle clearance). Exposed for tests.
   bool valid_on_map(const OccupancyGrid& map, Vec2 p) const;
   // Eq. 8's Gain of each candidate (min-max normalised over them).
+  // travel (optional): the travelling distance of each candidate (Eq. 5);
+  // Euclidean when empty.
   std::vector<double> gains(const std::vector<Vec2>& candidates, const OccupancyGrid& map,
-                            const Pose2& pose) const;
+                            const Pose2& pose, const std::vector<double>& travel = {}) const;
   // Eq. 9: index of the best candidate, -1 if none.
   int select(const std::vector<Vec2>& candidates, const OccupancyGrid& map, const Pose2& pose) const;
 
@@ -93,8 +104,11 @@ class HphsPlanner : public Planner {
   bool has_goal_ = false;
   Vec2 goal_;
   PlannerDebug debug_;
+  PathField field_;
+  std::vector<double> path_distances(const PlannerInput& in);
 
-  void add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map, bool global = false);
+  void add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map, Vec2 robot,
+                   bool global = false);
   void prune(const OccupancyGrid& map, const Pose2& pose);
   bool line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const;
   // The per-cycle recheck: too many obstacles or too little unknown around p.

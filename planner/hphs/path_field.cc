@@ -1,0 +1,93 @@
+#include "planner/hphs/path_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace hphs {
+
+namespace {
+// floor division, so negative global cells map to the right coarse cell
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+}  // namespace
+
+void PathField::compute(const Costmap& cm, Vec2 from, int factor) {
+  const OccupancyGrid& map = cm.map();
+  factor_ = factor;
+  cell_m_ = map.resolution() * factor;
+  ox_ = floor_div(map.origin_x(), factor);
+  oy_ = floor_div(map.origin_y(), factor);
+  w_ = floor_div(map.origin_x() + map.width() - 1, factor) - ox_ + 1;
+  h_ = floor_div(map.origin_y() + map.height() - 1, factor) - oy_ + 1;
+  passable_.assign(static_cast<size_t>(w_) * h_, 0);
+  dist_.assign(passable_.size(), -1.0f);
+  for (int y = 0; y < map.height(); ++y) {
+    int cy = floor_div(map.origin_y() + y, factor) - oy_;
+    for (int x = 0; x < map.width(); ++x) {
+      int i = y * map.width() + x;
+      if (map.state_at(i) != CellState::kFree || !cm.traversable_at(i)) continue;
+      int cx = floor_div(map.origin_x() + x, factor) - ox_;
+      passable_[static_cast<size_t>(cy) * w_ + cx] = 1;
+    }
+  }
+  int sx, sy;
+  int s = coarse_index(from, &sx, &sy);
+  if (s < 0) return;
+  passable_[s] = 1;  // the robot's own cell, even when inside the inflation
+  const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const float step[8] = {1.f, 1.f, 1.f, 1.f, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
+  const float cell = static_cast<float>(cell_m_);
+  auto greater = std::greater<Node>();
+  heap_.clear();
+  dist_[s] = 0.0f;
+  heap_.push_back({0.0f, s});
+  std::vector<uint8_t> done(passable_.size(), 0);
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), greater);
+    Node n = heap_.back();
+    heap_.pop_back();
+    if (done[n.i]) continue;
+    done[n.i] = 1;
+    int x = n.i % w_, y = n.i / w_;
+    for (int k = 0; k < 8; ++k) {
+      int nx = x + dx[k], ny = y + dy[k];
+      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
+      int j = ny * w_ + nx;
+      if (!passable_[j] || done[j]) continue;
+      float nd = n.d + step[k] * cell;
+      if (dist_[j] >= 0.0f && nd >= dist_[j]) continue;
+      dist_[j] = nd;
+      heap_.push_back({nd, j});
+      std::push_heap(heap_.begin(), heap_.end(), greater);
+    }
+  }
+}
+
+int PathField::coarse_index(Vec2 p, int* cx, int* cy) const {
+  *cx = static_cast<int>(std::floor(p.x / cell_m_)) - ox_;
+  *cy = static_cast<int>(std::floor(p.y / cell_m_)) - oy_;
+  if (*cx < 0 || *cy < 0 || *cx >= w_ || *cy >= h_) return -1;
+  return *cy * w_ + *cx;
+}
+
+double PathField::distance_to(Vec2 p) const {
+  int cx, cy;
+  int i = coarse_index(p, &cx, &cy);
+  if (i < 0) return -1.0;
+  if (dist_[i] >= 0.0f) return dist_[i];
+  double best = -1.0;
+  for (int ddy = -1; ddy <= 1; ++ddy) {
+    for (int ddx = -1; ddx <= 1; ++ddx) {
+      int x = cx + ddx, y = cy + ddy;
+      if (x < 0 || y < 0 || x >= w_ || y >= h_) continue;
+      float d = dist_[y * w_ + x];
+      if (d < 0.0f) continue;
+      double total = d + cell_m_ * std::hypot(ddx, ddy);
+      if (best < 0.0 || total < best) best = total;
+    }
+  }
+  return best;
+}
+
+}  // namespace hphs

@@ -1,0 +1,44 @@
+// Path distances from the robot over the known free space, on a coarse
+// copy of the costmap, for the HPHS arrangement (Eq. 4's first leg) and
+// selection (Eq. 5). Ranking frontiers needs distances to within a cell or
+// so, not a drivable path; a coarse cell of factor x factor map cells is
+// passable when any of its cells is free and traversable. A wall with its
+// inflation is wider than a coarse cell's diagonal (0.15 + 2 x 0.35 m
+// against 0.42 m at factor 3), so no path leaks through one. Nine times
+// fewer cells keep the per-cycle Dijkstra well under a millisecond.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/costmap.h"
+#include "sim/geometry.h"
+
+namespace hphs {
+
+class PathField {
+ public:
+  // Rebuilds the coarse grid from the costmap and expands from `from`.
+  void compute(const Costmap& costmap, Vec2 from, int factor);
+
+  // Path distance (m) from `from` to p's coarse cell, or to its nearest
+  // reached 8-neighbour (frontiers sit at the edge of the known space);
+  // negative if unreached.
+  double distance_to(Vec2 p) const;
+
+ private:
+  int factor_ = 3;
+  double cell_m_ = 0.3;
+  int ox_ = 0, oy_ = 0, w_ = 0, h_ = 0;  // coarse origin (global coarse index) and size
+  std::vector<uint8_t> passable_;
+  std::vector<float> dist_;  // metres; < 0 unreached
+  struct Node {
+    float d;
+    int i;
+    bool operator>(const Node& o) const { return d > o.d || (d == o.d && i > o.i); }
+  };
+  std::vector<Node> heap_;
+  int coarse_index(Vec2 p, int* cx, int* cy) const;
+};
+
+}  // namespace hphs
