@@ -13,10 +13,12 @@ option(HPHS_BUILD_TESTS "Build the unit tests" ON)
 
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_compile_options(-Wall -Wextra)
 
@@ -50,9 +52,11 @@ add_library(hphs_app STATIC
   app/config.cc
   app/runner.cc
   app/outputs.cc
-  app/render_map.cc)
+  app/render/canvas.cc
+  app/render/map_render.cc
+  app/video.cc)
 target_link_libraries(hphs_app PUBLIC hphs_planner PRIVATE nlohmann_json::nlohmann_json
-  opencv_core opencv_imgproc opencv_imgcodecs)
+  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PkgConfig::OSMESA)
 target_include_directories(hphs_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 add_executable(hphs-sim app/main.cc)

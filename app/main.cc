@@ -16,6 +16,7 @@
 #include "app/config.h"
 #include "app/outputs.h"
 #include "app/runner.h"
+#include "app/video.h"
 #include "sim/world.h"
 #include "sim/yaml_reader.h"
 
@@ -45,6 +46,7 @@ struct RunArgs {
   uint64_t seed = 1;
   double max_time_s = -1;
   std::string out;
+  std::string video;
   bool quiet = false;
 };
 
@@ -66,8 +68,16 @@ int cmd_run(const RunArgs& a) {
   };
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::unique_ptr<hphs::VideoRecorder> video;
+  std::function<void(const hphs::CycleView&)> on_cycle;
+  if (!a.video.empty()) {
+    video = std::make_unique<hphs::VideoRecorder>(a.video, world,
+                                                  world.name + " | " + a.planner + " | seed " + std::to_string(a.seed));
+    on_cycle = [&](const hphs::CycleView& v) { video->on_cycle(v); };
+  }
   hphs::RunResult r = hphs::run_exploration(world, config, a.planner, a.seed, progress,
-                                            [] { return g_signal.load() != 0; });
+                                            [] { return g_signal.load() != 0; }, on_cycle);
+  video.reset();  // closes the file
   if (tty) std::fprintf(stderr, "\n");
   if (g_signal) {
     std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
@@ -98,6 +108,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--max-time", run.max_time_s, "simulated-time limit in seconds")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--out", run.out, "output folder");
+  run_cmd->add_option("--video", run.video, "also write an MP4 of the exploration (a frame every 0.5 s)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line and no result line");
   try {
     app.parse(argc, argv);

@@ -1,5 +1,6 @@
 #include "app/outputs.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/render_map.h"
+#include "app/render/map_render.h"
 
 namespace hphs {
 
@@ -61,6 +62,7 @@ std::string timing_json(const RunTiming& t) {
   j["planner_ms_mean"] = round_to(t.planner_ms_mean, 4);
   j["planner_ms_p99"] = round_to(t.planner_ms_p99, 4);
   j["peak_rss_mb"] = round_to(t.peak_rss_mb, 1);
+  j["render_ms"] = round_to(t.render_ms, 2);
   return j.dump(2) + "\n";
 }
 
@@ -108,7 +110,6 @@ void write_run(const RunResult& r, const World& world, const std::string& dir) {
   if (ec) throw std::runtime_error(tmp.string() + ": cannot create folder: " + ec.message());
 
   write_text(tmp / "summary.json", summary_json(r.summary));
-  write_text(tmp / "timing.json", timing_json(r.timing));
   {
     std::string csv = "t_s,x_m,y_m,yaw_rad\n";
     char line[128];
@@ -129,7 +130,11 @@ void write_run(const RunResult& r, const World& world, const std::string& dir) {
     write_text(tmp / "coverage.csv", csv);
   }
   write_map_server(r.map, tmp.string(), "map");
+  auto t0 = std::chrono::steady_clock::now();
   render_map_png(r, world, (tmp / "map.png").string());
+  RunTiming timing = r.timing;
+  timing.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  write_text(tmp / "timing.json", timing_json(timing));
 
   fs::remove_all(final_dir, ec);
   fs::rename(tmp, final_dir, ec);

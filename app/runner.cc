@@ -41,7 +41,8 @@ double peak_rss_mb() {
 
 RunResult run_exploration(const World& world, const RunConfig& config, const std::string& planner_name,
                           uint64_t seed, const std::function<void(const Progress&)>& progress,
-                          const std::function<bool()>& should_stop) {
+                          const std::function<bool()>& should_stop,
+                          const std::function<void(const CycleView&)>& on_cycle) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::unique_ptr<Planner> planner = make_planner(planner_name, config);
 
@@ -137,6 +138,19 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
         }
       }
       if (decision.kind == PlannerDecision::Kind::kGoal) nav.set_goal(decision.goal);
+      if (on_cycle) {
+        PlannerDebug dbg = planner->debug();
+        CycleView view;
+        view.t = t;
+        view.map = &mapper.grid();
+        view.pose = pose;
+        view.scan = &scan;
+        view.debug = &dbg;
+        view.trajectory = &result.trajectory;
+        view.completion = result.coverage.empty() ? 0.0 : result.coverage.back().completion;
+        view.distance_m = distance_m;
+        on_cycle(view);
+      }
     }
     if (tick % coverage_ticks == 0) {
       double completion = record_coverage(tick);

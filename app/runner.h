@@ -44,6 +44,7 @@ struct RunSummary {
 struct RunTiming {
   double wall_s = 0, real_time_factor = 0, planner_ms_mean = 0, planner_ms_p99 = 0;
   double peak_rss_mb = 0;
+  double render_ms = 0;  // map.png, measured when the outputs are written
 };
 
 struct RunResult {
@@ -59,11 +60,24 @@ struct Progress {
   double t, completion, distance_m;
 };
 
+// What the loop shows an observer after each planner cycle (for videos).
+struct CycleView {
+  double t = 0;
+  const OccupancyGrid* map = nullptr;
+  Pose2 pose;
+  const Scan* scan = nullptr;
+  const PlannerDebug* debug = nullptr;
+  const std::vector<TrajectoryRow>* trajectory = nullptr;
+  double completion = 0, distance_m = 0;
+};
+
 // Runs one exploration. `progress` (optional) is called about once per
 // simulated second; `should_stop` (optional) ends the run early with
 // status "interrupted" when it returns true.
+// `on_cycle` (optional) is called after every planner cycle.
 RunResult run_exploration(const World& world, const RunConfig& config, const std::string& planner,
                           uint64_t seed, const std::function<void(const Progress&)>& progress = {},
-                          const std::function<bool()>& should_stop = {});
+                          const std::function<bool()>& should_stop = {},
+                          const std::function<void(const CycleView&)>& on_cycle = {});
 
 }  // namespace hphs

@@ -50,8 +50,14 @@ struct PlannerDecision {
 // What a planner wants drawn or logged about its last cycle.
 struct PlannerDebug {
   std::vector<Vec2> frontiers;
+  std::vector<int> frontier_kinds;  // planner-specific labels, one per frontier (may be empty)
   bool has_target = false;
   Vec2 target;
+  // Subregions (HPHS): rectangles, and per rectangle 0 filtered out (no
+  // frontier), 1 remaining, 2 the one being visited.
+  std::vector<Box2> regions;
+  std::vector<int> region_states;
+  std::vector<int> order;  // indices into regions: the arranged visiting order
 };
 
 class Planner {

@@ -3,9 +3,9 @@
 # Sourced by test.sh and run_paper.sh. As root it runs apt-get; otherwise it
 # prints the exact command to run and exits non-zero.
 HPHS_PACKAGES=(
-  cmake g++ make
+  cmake g++ make pkg-config
   libbox2d-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libopencv-dev
+  libopencv-dev libosmesa6-dev libgl-dev
   libgtest-dev libbenchmark-dev
 )
 

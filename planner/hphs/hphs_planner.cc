@@ -183,7 +183,12 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
                 map, pose.position(), /*global=*/true);
     prune(map, pose);
     if (frontiers_.empty()) {
-      debug_ = {};
+      // Keep the last subregion grid for the result map, all filtered out.
+      debug_.frontiers.clear();
+      debug_.frontier_kinds.clear();
+      debug_.has_target = false;
+      debug_.order.clear();
+      for (int& st : debug_.region_states) st = 0;
       return PlannerDecision::done();
     }
   }
@@ -265,10 +270,18 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   }
   Vec2 target = cand[best];
 
-  debug_.frontiers.clear();
-  for (const Frontier& f : frontiers_) debug_.frontiers.push_back(f.p);
+  debug_ = {};
+  for (const Frontier& f : frontiers_) {
+    debug_.frontiers.push_back(f.p);
+    debug_.frontier_kinds.push_back(static_cast<int>(f.kind));
+  }
   debug_.has_target = true;
   debug_.target = target;
+  for (size_t r = 0; r < subregions_.size(); ++r) {
+    debug_.regions.push_back(subregions_[r].box);
+    debug_.region_states.push_back(static_cast<int>(r) == selected_ ? 2 : (subregions_[r].frontiers > 0 ? 1 : 0));
+  }
+  for (int k : order) debug_.order.push_back(active[k]);
   if (has_goal_ && in.navigating && distance(target, goal_) < 1e-9) return PlannerDecision::keep();
   has_goal_ = true;
   goal_ = target;

@@ -1,0 +1,48 @@
+// The paper-style pictures of a run (Fig. 1, 4, 5): the occupancy map (free
+// white, occupied black, unknown grey), the scene's true obstacles as a faint
+// outline, the trajectory from red (start) to purple (end), the frontiers
+// (yellow), the target (purple), the subregions (remaining green, the one
+// being visited dark blue), a scale bar, a legend and a title line. The same
+// function draws the final map.png and every video frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/render/canvas.h"
+#include "app/runner.h"
+#include "planner/planner.h"
+#include "sim/occupancy_grid.h"
+#include "sim/world.h"
+
+namespace hphs {
+
+struct FrameContent {
+  const World* world = nullptr;
+  const OccupancyGrid* map = nullptr;
+  const std::vector<TrajectoryRow>* trajectory = nullptr;
+  const PlannerDebug* debug = nullptr;
+  std::string title;
+  // Video frames: the robot and its LiDAR slice (world points).
+  bool has_robot = false;
+  Pose2 robot;
+  double robot_radius_m = 0.3;
+  std::vector<Vec2> lidar_points;
+};
+
+struct RenderOptions {
+  double pixels_per_m = 20.0;
+  int supersample = 2;
+};
+
+Image render_frame(const FrameContent& content, const RenderOptions& options = {});
+
+// The final map of a run as PNG (title: scene, planner, seed, distance,
+// time, completion). Throws std::runtime_error if it cannot be written.
+void render_map_png(const RunResult& result, const World& world, const std::string& path,
+                    const RenderOptions& options = {});
+
+// The title line for a run's summary.
+std::string run_title(const RunSummary& s);
+
+}  // namespace hphs
