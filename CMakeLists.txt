@@ -54,7 +54,9 @@ add_library(hphs_app STATIC
   app/outputs.cc
   app/render/canvas.cc
   app/render/map_render.cc
-  app/video.cc)
+  app/video.cc
+  app/batch.cc
+  app/aggregate.cc)
 target_link_libraries(hphs_app PUBLIC hphs_planner PRIVATE nlohmann_json::nlohmann_json
   opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PkgConfig::OSMESA)
 target_include_directories(hphs_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,7 +1,10 @@
 // hphs-sim: the command line.
 //
 //   hphs-sim run --world FILE [--planner NAME] [--config FILE]... [--seed N]
-//                [--max-time S] [--out DIR] [--quiet]
+//                [--max-time S] [--out DIR] [--video FILE.mp4] [--quiet]
+//   hphs-sim batch CONFIG [--jobs N] [--out DIR] [--resume] [--emit-jobs FILE]
+//   hphs-sim aggregate DIR
+//   hphs-sim check REGRESSION.yaml DIR
 //
 // Exit codes: 0 complete, 3 timeout, 4 stuck, 2 bad input or usage,
 // 1 internal error, 130 / 143 interrupted by SIGINT / SIGTERM.
@@ -11,8 +14,12 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
+#include "app/aggregate.h"
+#include "app/batch.h"
 #include "app/config.h"
 #include "app/outputs.h"
 #include "app/runner.h"
@@ -94,6 +101,52 @@ int cmd_run(const RunArgs& a) {
   return exit_code_for(s.status);
 }
 
+std::string self_exe() {
+  std::error_code ec;
+  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("hphs-sim") : p.string();
+}
+
+// Figures through Debian's matplotlib, when it is there.
+void plot(const std::string& dir) {
+  std::filesystem::path script =
+      std::filesystem::path(self_exe()).parent_path().parent_path() / "scripts" / "plot_runs.py";
+  if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) return;
+  std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + dir + "'";
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "hphs-sim: the figures were not made (%s)\n", cmd.c_str());
+}
+
+struct BatchArgs {
+  std::string config;
+  int jobs = 0;
+  std::string out;
+  bool resume = false;
+  std::string emit;
+};
+
+int cmd_batch(const BatchArgs& a) {
+  hphs::BatchConfig c = hphs::load_batch(a.config);
+  std::string out = a.out.empty() ? "results/" + c.name : a.out;
+  std::vector<hphs::BatchJob> jobs = hphs::batch_jobs(c, self_exe(), out);
+  if (!a.emit.empty()) {
+    std::ofstream f(a.emit);
+    f << hphs::emit_jobs(jobs);
+    if (!f) throw std::runtime_error(a.emit + ": cannot write");
+    std::printf("%zu commands written to %s\n", jobs.size(), a.emit.c_str());
+    return 0;
+  }
+  hphs::BatchOptions o;
+  o.jobs = a.jobs;
+  o.resume = a.resume;
+  o.progress_bar = isatty(STDERR_FILENO);
+  hphs::BatchOutcome r = hphs::run_batch(jobs, o);
+  if (r.signal) return r.signal == SIGINT ? 130 : 143;
+  std::string table = hphs::aggregate(out);
+  plot(out);
+  std::printf("table: %s\n", table.c_str());
+  return r.failed ? kExitInternal : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,6 +163,21 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "output folder");
   run_cmd->add_option("--video", run.video, "also write an MP4 of the exploration (a frame every 0.5 s)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line and no result line");
+  BatchArgs batch;
+  CLI::App* batch_cmd = app.add_subcommand("batch", "run every scene x planner x seed of a batch file");
+  batch_cmd->add_option("config", batch.config, "batch file (configs/paper.yaml)")->required();
+  batch_cmd->add_option("--jobs", batch.jobs, "runs at a time (default: the machine's cores)")
+      ->check(CLI::PositiveNumber);
+  batch_cmd->add_option("--out", batch.out, "output folder (default: results/<batch name>)");
+  batch_cmd->add_flag("--resume", batch.resume, "only the runs whose folder is missing");
+  batch_cmd->add_option("--emit-jobs", batch.emit, "write one command line per run instead of running");
+  std::string agg_dir;
+  CLI::App* agg_cmd = app.add_subcommand("aggregate", "summary.csv, table.md and figures of a batch folder");
+  agg_cmd->add_option("dir", agg_dir, "a folder with runs/<scene>/<planner>/seed-<k>/")->required();
+  std::string check_file, check_dir;
+  CLI::App* check_cmd = app.add_subcommand("check", "compare a batch folder with regression limits");
+  check_cmd->add_option("limits", check_file, "results/regression.yaml")->required();
+  check_cmd->add_option("dir", check_dir, "a folder with runs/")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -120,6 +188,19 @@ int main(int argc, char** argv) {
   }
   try {
     if (run_cmd->parsed()) return cmd_run(run);
+    if (batch_cmd->parsed()) return cmd_batch(batch);
+    if (agg_cmd->parsed()) {
+      std::printf("table: %s\n", hphs::aggregate(agg_dir).c_str());
+      plot(agg_dir);
+      return 0;
+    }
+    if (check_cmd->parsed()) {
+      std::vector<hphs::RunRecord> runs = hphs::collect_runs(check_dir);
+      std::vector<std::string> problems = hphs::check_regression(runs, check_file);
+      for (const std::string& p : problems) std::fprintf(stderr, "REGRESSION %s\n", p.c_str());
+      std::printf("%zu runs checked against %s: %zu problem(s)\n", runs.size(), check_file.c_str(), problems.size());
+      return problems.empty() ? 0 : 5;
+    }
   } catch (const hphs::InputError& e) {
     std::fprintf(stderr, "hphs-sim: %s\n", e.what());
     return kExitInput;

@@ -9,9 +9,10 @@ HPHS_PACKAGES=(
   libgtest-dev libbenchmark-dev
 )
 
+# hphs_install_deps [EXTRA_PACKAGE...]
 hphs_install_deps() {
   local missing=()
-  for p in "${HPHS_PACKAGES[@]}"; do
+  for p in "${HPHS_PACKAGES[@]}" "$@"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi

@@ -1,23 +1,14 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the main job: every planner on
-# the paper's four scenes. Results go to results/paper/<scene>/<planner>/seed-<k>/.
-#   scripts/run_paper.sh [SEEDS]     (default: 1)
+# Installs what is missing, builds, and runs the main job: configs/paper.yaml,
+# the paper's four scenes x every planner x 10 seeds, into results/paper/
+# (runs/<scene>/<planner>/seed-<k>/, summary.csv, table.md, figures).
+#   scripts/run_paper.sh [--jobs N] [--resume]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 # shellcheck source=deps.sh
 source "$root/scripts/deps.sh"
-hphs_install_deps
+hphs_install_deps python3-matplotlib python3-numpy
 hphs_build "$root" hphs-sim
-seeds="${1:-1}"
-out="$root/results/paper"
-status=0
-for scene in maze office indoor_1 indoor_2; do
-  for planner in hphs frontier; do
-    for seed in $(seq 1 "$seeds"); do
-      "$root/build/hphs-sim" run --world "$root/worlds/$scene.yaml" --planner "$planner" \
-        --seed "$seed" --out "$out/$scene/$planner/seed-$seed" || status=$?
-    done
-  done
-done
-echo "results in $out (summary.json, map.png per run)"
-exit $status
+start=$(date +%s)
+"$root/build/hphs-sim" batch "$root/configs/paper.yaml" --out "$root/results/paper" "$@"
+echo "run_paper: $(( $(date +%s) - start )) s; the table is $root/results/paper/table.md"

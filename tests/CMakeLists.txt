@@ -14,7 +14,8 @@ add_executable(hphs_tests
   planner/hphs_test.cc
   app/config_test.cc
   app/run_test.cc
-  app/render_test.cc)
+  app/render_test.cc
+  app/batch_test.cc)
 target_include_directories(hphs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hphs_tests PRIVATE hphs_app GTest::gtest_main opencv_core opencv_videoio)
 target_compile_definitions(hphs_tests PRIVATE HPHS_SIM_BINARY="$<TARGET_FILE:hphs-sim>")

@@ -1,3 +1,4 @@
+#include "app/batch.h"
 #include "app/config.h"
 
 #include <gtest/gtest.h>
@@ -29,8 +30,13 @@ TEST(Config, EveryShippedConfigAndWorldLoads) {
   int configs = 0, worlds = 0;
   for (const auto& e : fs::directory_iterator("configs")) {
     if (e.path().extension() != ".yaml") continue;
-    RunConfig c;
-    EXPECT_NO_THROW(apply_config_file(e.path().string(), &c)) << e.path();
+    // Batch files list scenes; the rest are run configs.
+    if (load_yaml_file(e.path().string())["scenes"]) {
+      EXPECT_NO_THROW(load_batch(e.path().string())) << e.path();
+    } else {
+      RunConfig c;
+      EXPECT_NO_THROW(apply_config_file(e.path().string(), &c)) << e.path();
+    }
     ++configs;
   }
   for (const auto& e : fs::directory_iterator("worlds")) {

@@ -1,0 +1,301 @@
+#include "app/aggregate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/yaml_reader.h"
+
+namespace hphs {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kSceneOrder = {"maze", "office", "indoor_1", "indoor_2"};
+const std::vector<std::string> kPlannerOrder = {"hphs", "frontier", "tdle", "tare", "oracle"};
+
+int rank(const std::vector<std::string>& order, const std::string& s) {
+  auto it = std::find(order.begin(), order.end(), s);
+  return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
+}
+
+// The paper's Table 1 and Table 2 (see ../shared/paper/reference-implementation.md).
+struct PaperRow {
+  double dist, dist_std, rate, time, time_std, completion;
+};
+const std::map<std::string, std::map<std::string, PaperRow>> kPaper = {
+    {"maze",
+     {{"frontier", {242.2, 42.5, 2.89, 345.2, 57.7, 1.000}},
+      {"tdle", {235.6, 38.7, 2.97, 281.7, 52.4, 1.000}},
+      {"tare", {145.2, 25.4, 4.82, 178.6, 20.9, 0.984}},
+      {"hphs", {131.7, 21.7, 5.32, 171.3, 28.3, 1.000}}}},
+    {"office",
+     {{"frontier", {212.2, 22.2, 3.06, 293.7, 43.3, 1.000}},
+      {"tdle", {294.5, 33.8, 2.21, 375.6, 46.7, 1.000}},
+      {"tare", {191.6, 29.8, 3.35, 230.4, 35.4, 0.972}},
+      {"hphs", {135.9, 22.5, 4.78, 167.7, 25.6, 0.994}}}},
+    {"indoor_1",
+     {{"frontier", {270.6, 42.1, 3.14, 390.5, 38.7, 1.000}},
+      {"tdle", {290.5, 35.6, 2.93, 509.8, 33.8, 0.984}},
+      {"tare", {190.3, 31.4, 4.31, 245.4, 31.5, 0.965}},
+      {"hphs", {176.9, 24.7, 4.78, 223.9, 32.7, 0.995}}}},
+    {"indoor_2",
+     {{"frontier", {298.5, 42.1, 2.68, 405.5, 42.5, 1.000}},
+      {"tdle", {390.6, 45.6, 1.49, 600.0, 0.0, 0.729}},
+      {"tare", {235.6, 18.1, 3.31, 268.1, 27.5, 0.975}},
+      {"hphs", {197.5, 25.9, 4.05, 208.2, 29.8, 0.998}}}},
+};
+
+double number(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
+}
+
+struct Stats {
+  double mean = 0, std = 0;
+  size_t n = 0;
+};
+
+Stats stats(const std::vector<double>& v) {
+  Stats s;
+  s.n = v.size();
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x;
+  s.mean /= v.size();
+  if (v.size() > 1) {
+    for (double x : v) s.std += (x - s.mean) * (x - s.mean);
+    s.std = std::sqrt(s.std / (v.size() - 1));  // sample standard deviation, as over 10 runs
+  }
+  return s;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+std::vector<RunRecord> collect_runs(const std::string& dir) {
+  std::vector<RunRecord> runs;
+  fs::path root = fs::path(dir) / "runs";
+  if (!fs::is_directory(root)) throw InputError(dir + ": no runs/ folder");
+  for (const auto& scene : fs::directory_iterator(root)) {
+    if (!scene.is_directory()) continue;
+    for (const auto& planner : fs::directory_iterator(scene.path())) {
+      if (!planner.is_directory()) continue;
+      for (const auto& run : fs::directory_iterator(planner.path())) {
+        fs::path summary = run.path() / "summary.json";
+        if (!run.is_directory() || !fs::exists(summary)) continue;
+        RunRecord r;
+        r.dir = run.path().string();
+        nlohmann::json s, t;
+        try {
+          std::ifstream(summary) >> s;
+          if (fs::exists(run.path() / "timing.json")) std::ifstream(run.path() / "timing.json") >> t;
+        } catch (const nlohmann::json::exception& e) {
+          throw InputError(summary.string() + ": not valid JSON: " + e.what());
+        }
+        for (const auto* j : {&s, &t}) {
+          for (auto it = j->begin(); it != j->end(); ++it) {
+            r.fields[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
+          }
+        }
+        r.scene = s.value("scene", "");
+        r.planner = s.value("planner", "");
+        r.status = s.value("status", "");
+        r.seed = static_cast<long>(number(s, "seed"));
+        r.completion = number(s, "completion");
+        r.distance_m = number(s, "distance_m");
+        r.sim_time_s = number(s, "sim_time_s");
+        r.rate = number(s, "exploration_rate_m2_per_m");
+        runs.push_back(r);
+      }
+    }
+  }
+  std::sort(runs.begin(), runs.end(), [](const RunRecord& a, const RunRecord& b) {
+    auto ka = std::make_tuple(rank(kSceneOrder, a.scene), a.scene, rank(kPlannerOrder, a.planner), a.planner, a.seed);
+    auto kb = std::make_tuple(rank(kSceneOrder, b.scene), b.scene, rank(kPlannerOrder, b.planner), b.planner, b.seed);
+    return ka < kb;
+  });
+  return runs;
+}
+
+std::string summary_csv(const std::vector<RunRecord>& runs) {
+  std::vector<std::string> keys = {"scene", "planner", "seed", "status", "sim_time_s", "distance_m",
+                                   "explored_area_m2", "gt_area_m2", "completion", "exploration_rate_m2_per_m",
+                                   "t90_s", "t95_s", "t99_s", "collisions", "planner_cycles"};
+  std::set<std::string> seen(keys.begin(), keys.end());
+  for (const RunRecord& r : runs) {
+    for (const auto& kv : r.fields) {
+      if (seen.insert(kv.first).second) keys.push_back(kv.first);
+    }
+  }
+  std::string out;
+  for (size_t i = 0; i < keys.size(); ++i) out += (i ? "," : "") + keys[i];
+  out += "\n";
+  for (const RunRecord& r : runs) {
+    for (size_t i = 0; i < keys.size(); ++i) {
+      auto it = r.fields.find(keys[i]);
+      std::string v = it == r.fields.end() || it->second == "null" ? "" : it->second;
+      out += (i ? "," : "") + v;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string table_markdown(const std::vector<RunRecord>& runs) {
+  // Group: scene -> planner -> runs.
+  std::vector<std::string> scenes, planners;
+  std::map<std::string, std::map<std::string, std::vector<const RunRecord*>>> g;
+  for (const RunRecord& r : runs) {
+    if (std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);
+    if (std::find(planners.begin(), planners.end(), r.planner) == planners.end()) planners.push_back(r.planner);
+    g[r.scene][r.planner].push_back(&r);
+  }
+  std::sort(planners.begin(), planners.end(), [](const std::string& a, const std::string& b) {
+    return std::make_pair(rank(kPlannerOrder, a), a) < std::make_pair(rank(kPlannerOrder, b), b);
+  });
+  std::ostringstream md;
+  md << "# Exploration results\n\n"
+     << "Mean over the runs of each scene and method (n runs; std is the sample standard deviation). "
+        "Paper: Table 1 and 2 of the HPHS paper. Ratio: distance / HPHS distance on the same scene.\n\n"
+     << "## Table 1\n\n"
+     << "| scene | method | n | distance avg (m) | std | exploration rate (m²/m) | time avg (s) | std | "
+        "paper distance | paper rate | paper time | distance / HPHS |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& sc : scenes) {
+    double hphs_dist = 0;
+    if (g[sc].count("hphs")) {
+      std::vector<double> d;
+      for (const RunRecord* r : g[sc]["hphs"]) d.push_back(r->distance_m);
+      hphs_dist = stats(d).mean;
+    }
+    for (const std::string& pl : planners) {
+      if (!g[sc].count(pl)) continue;
+      std::vector<double> d, t, rate;
+      for (const RunRecord* r : g[sc][pl]) {
+        d.push_back(r->distance_m);
+        t.push_back(r->sim_time_s);
+        rate.push_back(r->rate);
+      }
+      Stats sd = stats(d), st = stats(t), sr = stats(rate);
+      md << "| " << sc << " | " << pl << " | " << sd.n << " | " << fmt("%.1f", sd.mean) << " | "
+         << fmt("%.1f", sd.std) << " | " << fmt("%.2f", sr.mean) << " | " << fmt("%.1f", st.mean) << " | "
+         << fmt("%.1f", st.std) << " | ";
+      auto ps = kPaper.find(sc);
+      if (ps != kPaper.end() && ps->second.count(pl)) {
+        const PaperRow& p = ps->second.at(pl);
+        md << fmt("%.1f", p.dist) << " ± " << fmt("%.1f", p.dist_std) << " | " << fmt("%.2f", p.rate) << " | "
+           << fmt("%.1f", p.time) << " ± " << fmt("%.1f", p.time_std) << " | ";
+      } else {
+        md << "- | - | - | ";
+      }
+      md << (hphs_dist > 0 ? fmt("%.2f", sd.mean / hphs_dist) : std::string("-")) << " |\n";
+    }
+  }
+  md << "\n## Table 2: average completion\n\n| method |";
+  for (const std::string& sc : scenes) md << " " << sc << " | paper |";
+  md << "\n|---|";
+  for (size_t i = 0; i < scenes.size(); ++i) md << "---|---|";
+  md << "\n";
+  for (const std::string& pl : planners) {
+    md << "| " << pl << " |";
+    for (const std::string& sc : scenes) {
+      std::vector<double> c;
+      for (const RunRecord* r : g[sc][pl]) c.push_back(r->completion);
+      md << " " << (c.empty() ? std::string("-") : fmt("%.1f %%", 100.0 * stats(c).mean)) << " |";
+      auto ps = kPaper.find(sc);
+      md << " "
+         << (ps != kPaper.end() && ps->second.count(pl) ? fmt("%.1f %%", 100.0 * ps->second.at(pl).completion)
+                                                          : std::string("-"))
+         << " |";
+    }
+    md << "\n";
+  }
+  // Statuses, so a timeout or a stuck run does not hide in a mean.
+  md << "\n## Run statuses\n\n| scene | method | complete | timeout | stuck |\n|---|---|---|---|---|\n";
+  for (const std::string& sc : scenes) {
+    for (const std::string& pl : planners) {
+      if (!g[sc].count(pl)) continue;
+      int n[3] = {0, 0, 0};
+      for (const RunRecord* r : g[sc][pl]) n[r->status == "complete" ? 0 : r->status == "timeout" ? 1 : 2]++;
+      md << "| " << sc << " | " << pl << " | " << n[0] << " | " << n[1] << " | " << n[2] << " |\n";
+    }
+  }
+  return md.str();
+}
+
+std::vector<std::string> check_regression(const std::vector<RunRecord>& runs, const std::string& path) {
+  YAML::Node root = load_yaml_file(path);
+  MapReader r(root, path, "");
+  std::string note, source;
+  r.get("margin_note", &note);  // how the limits were set, for people
+  r.get("source", &source);
+  std::vector<std::string> problems;
+  YAML::Node limits = r.child("limits");
+  if (!limits || !limits.IsMap()) r.fail("limits", "expected limits: {scene: {planner: {...}}}");
+  r.finish();
+  for (const auto& sc : limits) {
+    const std::string scene = sc.first.Scalar();
+    MapReader sr(sc.second, path, "limits." + scene);
+    for (const auto& pl : sc.second) {
+      const std::string planner = pl.first.Scalar();
+      MapReader pr = sr.child_map(planner);
+      double floor = pr.require_number("completion_floor", Range::closed(0, 1));
+      double ceiling = pr.require_number("distance_ceiling_m", Range::positive());
+      pr.finish();
+      std::vector<double> d;
+      for (const RunRecord& run : runs) {
+        if (run.scene != scene || run.planner != planner) continue;
+        d.push_back(run.distance_m);
+        if (run.completion < floor) {
+          problems.push_back(scene + "/" + planner + " seed " + std::to_string(run.seed) + ": completion " +
+                             fmt("%.4f", run.completion) + " below its floor " + fmt("%.4f", floor));
+        }
+        if (run.status != "complete") {
+          problems.push_back(scene + "/" + planner + " seed " + std::to_string(run.seed) + ": status " + run.status);
+        }
+      }
+      if (d.empty()) {
+        problems.push_back(scene + "/" + planner + ": no runs to check");
+        continue;
+      }
+      double mean = stats(d).mean;
+      if (mean > ceiling) {
+        problems.push_back(scene + "/" + planner + ": mean distance " + fmt("%.1f", mean) + " m above its ceiling " +
+                           fmt("%.1f", ceiling) + " m (seeds: " + std::to_string(d.size()) + ")");
+      }
+    }
+    sr.finish();
+  }
+  return problems;
+}
+
+std::string aggregate(const std::string& dir) {
+  std::vector<RunRecord> runs = collect_runs(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    fs::path p = fs::path(dir) / name;
+    fs::path tmp = p;
+    tmp += ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary);
+      out << text;
+      if (!out) throw std::runtime_error(p.string() + ": cannot write");
+    }
+    fs::rename(tmp, p);
+    return p.string();
+  };
+  write("summary.csv", summary_csv(runs));
+  return write("table.md", table_markdown(runs));
+}
+
+}  // namespace hphs

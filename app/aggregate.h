@@ -1,0 +1,39 @@
+// Tables and checks over run folders gathered from anywhere: every
+// DIR/runs/<scene>/<planner>/seed-<k>/summary.json (+ timing.json).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace hphs {
+
+struct RunRecord {
+  std::string dir;
+  std::map<std::string, std::string> fields;  // every summary and timing field, as text
+  std::string scene, planner, status;
+  long seed = 0;
+  double completion = 0, distance_m = 0, sim_time_s = 0, rate = 0;
+};
+
+// Sorted by scene (the paper's order first), planner (hphs first), seed.
+std::vector<RunRecord> collect_runs(const std::string& dir);
+
+// One row per run, every summary and timing field.
+std::string summary_csv(const std::vector<RunRecord>& runs);
+
+// The paper's Table 1 (distance avg/std, exploration rate, time avg/std per
+// scene and method) and Table 2 (average completion), the paper's figures
+// beside ours, and each method's distance relative to HPHS.
+std::string table_markdown(const std::vector<RunRecord>& runs);
+
+// Checks the runs against results/regression.yaml: per scene and planner a
+// completion floor (every run) and a mean-distance ceiling. Returns the
+// violations, each naming scene, planner, seed and figure; throws
+// InputError for a bad file.
+std::vector<std::string> check_regression(const std::vector<RunRecord>& runs, const std::string& regression_yaml);
+
+// Writes summary.csv and table.md into dir; returns the table's path.
+std::string aggregate(const std::string& dir);
+
+}  // namespace hphs

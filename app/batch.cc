@@ -1,0 +1,279 @@
+#include "app/batch.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "sim/world.h"
+#include "sim/yaml_reader.h"
+
+extern char** environ;
+
+namespace hphs {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string resolve(const fs::path& base, const std::string& p) {
+  fs::path q(p);
+  return (q.is_absolute() ? q : base / q).lexically_normal().string();
+}
+
+std::string quote(const std::string& s) {
+  if (s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+") ==
+      std::string::npos) {
+    return s;
+  }
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::atomic<int> g_batch_signal{0};
+void on_batch_signal(int sig) { g_batch_signal = sig; }
+
+}  // namespace
+
+BatchConfig load_batch(const std::string& path) {
+  YAML::Node root = load_yaml_file(path);
+  MapReader r(root, path, "");
+  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+  BatchConfig c;
+  c.name = r.require_string("name");
+  YAML::Node scenes = r.child("scenes");
+  if (!scenes || !scenes.IsSequence() || scenes.size() == 0) {
+    r.fail("scenes", "expected a list of world files");
+  }
+  for (const auto& s : scenes) {
+    if (!s.IsScalar()) r.fail_at(s, "scenes", "each scene is a world file path");
+    std::string world = resolve(base, s.Scalar());
+    if (!fs::exists(world)) r.fail_at(s, "scenes", "no such world file: " + world);
+    c.worlds.push_back(world);
+    c.scenes.push_back(load_world(world).name);
+  }
+  YAML::Node planners = r.child("planners");
+  if (!planners || !planners.IsSequence() || planners.size() == 0) {
+    r.fail("planners", "expected a list of {name, configs}");
+  }
+  for (size_t i = 0; i < planners.size(); ++i) {
+    MapReader p(planners[i], path, "planners[" + std::to_string(i) + "]");
+    BatchPlanner bp;
+    bp.name = p.require_string("name");
+    YAML::Node cfgs = p.child("configs");
+    if (cfgs) {
+      if (!cfgs.IsSequence()) p.fail("configs", "expected a list of config files");
+      for (const auto& f : cfgs) {
+        std::string file = resolve(base, f.Scalar());
+        if (!fs::exists(file)) p.fail_at(f, "configs", "no such config file: " + file);
+        bp.configs.push_back(file);
+      }
+    }
+    p.finish();
+    c.planners.push_back(bp);
+  }
+  YAML::Node seeds = r.child("seeds");
+  if (!seeds) r.fail("seeds", "missing required key");
+  if (seeds.IsSequence()) {
+    for (const auto& s : seeds) {
+      int v = 0;
+      try {
+        v = s.as<int>();
+      } catch (const YAML::Exception&) {
+        r.fail_at(s, "seeds", "seeds are whole numbers");
+      }
+      if (v < 0) r.fail_at(s, "seeds", "seeds are >= 0");
+      c.seeds.push_back(static_cast<uint64_t>(v));
+    }
+  } else {
+    MapReader s(seeds, path, "seeds");
+    int first = 1, count = 1;
+    s.get("first", &first, Range::closed(0, 1e9));
+    s.get("count", &count, Range::closed(1, 100000));
+    s.finish();
+    for (int k = 0; k < count; ++k) c.seeds.push_back(static_cast<uint64_t>(first + k));
+  }
+  if (c.seeds.empty()) r.fail("seeds", "no seeds");
+  r.get("max_time_s", &c.max_time_s, Range::positive());
+  r.finish();
+  return c;
+}
+
+std::vector<BatchJob> batch_jobs(const BatchConfig& c, const std::string& exe, const std::string& out_root) {
+  std::vector<BatchJob> jobs;
+  const fs::path root = fs::absolute(out_root).lexically_normal();
+  for (size_t w = 0; w < c.worlds.size(); ++w) {
+    for (const BatchPlanner& p : c.planners) {
+      for (uint64_t seed : c.seeds) {
+        BatchJob j;
+        j.scene = c.scenes[w];
+        j.planner = p.name;
+        j.seed = seed;
+        j.out_dir = (root / "runs" / j.scene / p.name / ("seed-" + std::to_string(seed))).string();
+        j.argv = {exe, "run", "--world", c.worlds[w], "--planner", p.name};
+        for (const std::string& f : p.configs) {
+          j.argv.push_back("--config");
+          j.argv.push_back(f);
+        }
+        j.argv.insert(j.argv.end(), {"--seed", std::to_string(seed), "--quiet", "--out", j.out_dir});
+        if (c.max_time_s > 0) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%g", c.max_time_s);
+          j.argv.insert(j.argv.end(), {"--max-time", buf});
+        }
+        jobs.push_back(j);
+      }
+    }
+  }
+  return jobs;
+}
+
+std::string emit_jobs(const std::vector<BatchJob>& jobs) {
+  std::string out;
+  for (const BatchJob& j : jobs) {
+    for (size_t i = 0; i < j.argv.size(); ++i) out += (i ? " " : "") + quote(j.argv[i]);
+    out += "\n";
+  }
+  return out;
+}
+
+namespace {
+
+struct Running {
+  pid_t pid;
+  size_t job;
+  std::chrono::steady_clock::time_point start;
+};
+
+pid_t spawn(const BatchJob& j, const std::string& log) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> argv;
+  for (const std::string& a : j.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+std::string eta(double seconds) {
+  char buf[32];
+  int s = static_cast<int>(seconds + 0.5);
+  if (s >= 3600) {
+    std::snprintf(buf, sizeof buf, "%dh%02dm", s / 3600, s / 60 % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%dm%02ds", s / 60, s % 60);
+  }
+  return buf;
+}
+
+}  // namespace
+
+BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& o) {
+  BatchOutcome out;
+  const int slots = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (o.resume && fs::exists(fs::path(jobs[i].out_dir) / "summary.json")) {
+      ++out.skipped;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  g_batch_signal = 0;
+  // No SA_RESTART: a signal must wake the waitpid() below.
+  struct sigaction sa {}, old_int {}, old_term {};
+  sa.sa_handler = on_batch_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  std::vector<Running> running;
+  size_t next = 0;
+  double wall_sum = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const size_t total = todo.size();
+  auto report = [&](const std::string& line) {
+    size_t done = out.finished + out.failed;
+    if (o.progress_bar) {
+      const int width = 30;
+      int fill = total ? static_cast<int>(width * done / total) : width;
+      double per = done ? wall_sum / done : 0.0;
+      double left = done ? per * (total - done) / slots : 0.0;
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu done, %zu running%s%s   ", std::string(fill, '#').c_str(),
+                   std::string(width - fill, '.').c_str(), done, total, running.size(),
+                   done ? ", ETA " : "", done ? eta(left).c_str() : "");
+      if (!line.empty() && line.find("FAILED") != std::string::npos) std::fprintf(stderr, "\n%s\n", line.c_str());
+    } else if (!line.empty()) {
+      std::fprintf(stderr, "[%zu/%zu] %s\n", done, total, line.c_str());
+    }
+    std::fflush(stderr);
+  };
+  report("");
+  while ((next < todo.size() || !running.empty()) && g_batch_signal == 0) {
+    while (running.size() < static_cast<size_t>(slots) && next < todo.size() && g_batch_signal == 0) {
+      const BatchJob& j = jobs[todo[next]];
+      fs::create_directories(fs::path(j.out_dir).parent_path());
+      std::string log = j.out_dir + ".log";
+      pid_t pid = spawn(j, log);
+      if (pid < 0) {
+        ++out.failed;
+        report(j.scene + "/" + j.planner + "/seed-" + std::to_string(j.seed) + " FAILED to start");
+      } else {
+        running.push_back({pid, todo[next], std::chrono::steady_clock::now()});
+      }
+      ++next;
+    }
+    int status = 0;
+    pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) continue;  // EINTR from a signal: the loop condition sees it
+    auto it = std::find_if(running.begin(), running.end(), [&](const Running& r) { return r.pid == pid; });
+    if (it == running.end()) continue;
+    const BatchJob& j = jobs[it->job];
+    wall_sum += std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
+    int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::string name = j.scene + "/" + j.planner + "/seed-" + std::to_string(j.seed);
+    if ((code == 0 || code == 3 || code == 4) && fs::exists(fs::path(j.out_dir) / "summary.json")) {
+      ++out.finished;
+      std::error_code ec;
+      fs::remove(j.out_dir + ".log", ec);  // nothing to keep from a good run
+      report(name + (code == 0 ? " complete" : code == 3 ? " timeout" : " stuck"));
+    } else if (g_batch_signal == 0) {
+      ++out.failed;
+      report(name + " FAILED (exit " + std::to_string(code) + ", see " + j.out_dir + ".log)");
+    }
+    running.erase(it);
+  }
+  if (g_batch_signal != 0) {
+    out.signal = g_batch_signal;
+    for (const Running& r : running) kill(r.pid, SIGTERM);
+    for (const Running& r : running) {
+      int status = 0;
+      waitpid(r.pid, &status, 0);
+      std::error_code ec;
+      fs::remove_all(jobs[r.job].out_dir + ".partial", ec);
+      fs::remove(jobs[r.job].out_dir + ".log", ec);
+    }
+  }
+  if (o.progress_bar) std::fprintf(stderr, "\n");
+  std::fprintf(stderr, "batch: %d finished, %d skipped, %d failed in %.1f s%s\n", out.finished, out.skipped,
+               out.failed, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+               out.signal ? " (interrupted)" : "");
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return out;
+}
+
+}  // namespace hphs

@@ -1,0 +1,64 @@
+// Batches: every planner on every scene over many seeds, each run in its
+// own process (hphs-sim run), a bounded number at a time. A run's folder is
+// DIR/runs/<scene>/<planner>/seed-<k>/, written atomically by the run
+// itself, so an interrupted batch leaves only complete runs and --resume
+// does what is missing. Results do not depend on --jobs.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hphs {
+
+struct BatchPlanner {
+  std::string name;                  // --planner
+  std::vector<std::string> configs;  // --config files, absolute
+};
+
+struct BatchConfig {
+  std::string name;
+  std::vector<std::string> worlds;  // absolute paths
+  std::vector<std::string> scenes;  // their world names, same order
+  std::vector<BatchPlanner> planners;
+  std::vector<uint64_t> seeds;
+  double max_time_s = -1;  // -1: the run's default
+};
+
+// Loads a batch file. Paths inside are relative to the file's folder.
+// Throws InputError naming file, line and key.
+BatchConfig load_batch(const std::string& path);
+
+struct BatchJob {
+  std::string scene, planner;
+  uint64_t seed = 0;
+  std::vector<std::string> argv;  // the full command line of the run
+  std::string out_dir;
+};
+
+// Every run of the batch, in a fixed order (scene, planner, seed), with
+// its self-contained command line for `exe` writing under `out_root`.
+std::vector<BatchJob> batch_jobs(const BatchConfig& config, const std::string& exe,
+                                 const std::string& out_root);
+
+// One command line per job, shell-quoted, for GNU parallel or a Slurm array.
+std::string emit_jobs(const std::vector<BatchJob>& jobs);
+
+struct BatchOptions {
+  int jobs = 0;        // 0: the machine's cores
+  bool resume = false; // skip runs whose summary.json exists
+  bool progress_bar = false;
+};
+
+struct BatchOutcome {
+  int finished = 0;  // ended complete, timeout or stuck, with their files
+  int skipped = 0;   // already there (--resume)
+  int failed = 0;    // a run that exited with an error
+  int signal = 0;    // SIGINT / SIGTERM that stopped the batch, or 0
+};
+
+// Runs the jobs as child processes. On SIGINT / SIGTERM it stops the
+// running ones, removes their partial folders and returns with `signal` set.
+BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options);
+
+}  // namespace hphs

@@ -1,0 +1,136 @@
+#!/usr/bin/python3
+"""Figures of a batch folder, as the paper's Fig. 5 and 6.
+
+    /usr/bin/python3 scripts/plot_runs.py DIR
+
+DIR/runs/<scene>/<planner>/seed-<k>/ as hphs-sim writes them. For each scene:
+  DIR/coverage-<scene>.png      explored area against time per planner: the
+                                mean over seeds with a band from min to max
+  DIR/trajectories-<scene>.png  each planner's best run (the shortest that
+                                ended complete) over the HPHS best run's map
+Needs Debian's python3-matplotlib and python3-numpy (hence /usr/bin/python3).
+"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+SCENE_ORDER = ["maze", "office", "indoor_1", "indoor_2"]
+PLANNER_ORDER = ["hphs", "frontier", "tdle", "tare", "oracle"]
+COLOURS = {"hphs": "tab:red", "frontier": "tab:blue", "tdle": "tab:green", "tare": "tab:orange",
+           "oracle": "tab:gray"}
+
+
+def order(items, ref):
+    return sorted(items, key=lambda x: (ref.index(x) if x in ref else len(ref), x))
+
+
+def read_runs(root):
+    runs = {}
+    base = os.path.join(root, "runs")
+    for scene in os.listdir(base):
+        for planner in os.listdir(os.path.join(base, scene)):
+            pdir = os.path.join(base, scene, planner)
+            if not os.path.isdir(pdir):
+                continue
+            for seed in os.listdir(pdir):
+                d = os.path.join(pdir, seed)
+                if not os.path.exists(os.path.join(d, "summary.json")):
+                    continue
+                with open(os.path.join(d, "summary.json")) as f:
+                    s = json.load(f)
+                runs.setdefault(scene, {}).setdefault(planner, []).append((d, s))
+    return runs
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def read_map(run_dir):
+    meta = {}
+    with open(os.path.join(run_dir, "map.yaml")) as f:
+        for line in f:
+            k, _, v = line.partition(":")
+            meta[k.strip()] = v.strip()
+    with open(os.path.join(run_dir, "map.pgm"), "rb") as f:
+        assert f.readline().strip() == b"P5"
+        w, h = map(int, f.readline().split())
+        f.readline()
+        img = np.frombuffer(f.read(w * h), dtype=np.uint8).reshape(h, w)
+    res = float(meta["resolution"])
+    ox, oy = [float(v) for v in meta["origin"].strip("[]").split(",")[:2]]
+    return img, (ox, ox + w * res, oy, oy + h * res)
+
+
+def coverage_figure(root, scene, planners):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for planner in order(planners.keys(), PLANNER_ORDER):
+        curves = [read_csv(os.path.join(d, "coverage.csv")) for d, _ in planners[planner]]
+        t_end = max(float(c[-1]["t_s"]) for c in curves)
+        grid = np.linspace(0.0, t_end, 400)
+        ys = []
+        for c in curves:
+            t = np.array([float(r["t_s"]) for r in c])
+            a = np.array([float(r["explored_area_m2"]) for r in c])
+            ys.append(np.interp(grid, t, a))  # a finished run keeps its final area
+        ys = np.array(ys)
+        colour = COLOURS.get(planner)
+        ax.plot(grid, ys.mean(axis=0), color=colour, label=f"{planner} (n={len(curves)})")
+        ax.fill_between(grid, ys.min(axis=0), ys.max(axis=0), color=colour, alpha=0.2, linewidth=0)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("explored area (m²)")
+    ax.set_title(scene)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(root, f"coverage-{scene}.png"), dpi=120)
+    plt.close(fig)
+
+
+def trajectory_figure(root, scene, planners):
+    best = {}
+    for planner, runs in planners.items():
+        done = [(s["distance_m"], d, s) for d, s in runs if s["status"] == "complete"]
+        if done:
+            best[planner] = min(done, key=lambda x: x[0])
+    if not best:
+        return
+    back = best.get("hphs") or next(iter(best.values()))
+    img, extent = read_map(back[1])
+    fig, ax = plt.subplots(figsize=(7, 7 * (extent[3] - extent[2]) / max(1e-9, extent[1] - extent[0]) + 0.6))
+    ax.imshow(img, cmap="gray", extent=extent, vmin=0, vmax=255, interpolation="nearest")
+    for planner in order(best.keys(), PLANNER_ORDER):
+        dist, d, _ = best[planner]
+        rows = read_csv(os.path.join(d, "trajectory.csv"))
+        x = [float(r["x_m"]) for r in rows]
+        y = [float(r["y_m"]) for r in rows]
+        ax.plot(x, y, color=COLOURS.get(planner), linewidth=1.4, label=f"{planner}: {dist:.1f} m")
+    ax.plot([x[0]], [y[0]], "o", color="black", markersize=5)
+    ax.set_title(f"{scene}: best run of each method")
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(root, f"trajectories-{scene}.png"), dpi=120)
+    plt.close(fig)
+
+
+def main():
+    root = sys.argv[1]
+    runs = read_runs(root)
+    for scene in order(runs.keys(), SCENE_ORDER):
+        coverage_figure(root, scene, runs[scene])
+        trajectory_figure(root, scene, runs[scene])
+        print(f"figures: {root}/coverage-{scene}.png, {root}/trajectories-{scene}.png")
+
+
+if __name__ == "__main__":
+    main()

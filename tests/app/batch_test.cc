@@ -1,0 +1,169 @@
+#include "app/batch.h"
+
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "app/aggregate.h"
+#include "sim/yaml_reader.h"
+
+extern char** environ;
+
+namespace hphs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string write_file(const std::string& name, const std::string& text) {
+  fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string batch_file(const std::string& name, const std::string& seeds, double max_time) {
+  std::string root = fs::current_path().string();
+  return write_file(name, "name: " + name + "\nscenes: [" + root + "/worlds/maze.yaml, " + root +
+                              "/worlds/office.yaml]\nplanners:\n  - {name: hphs, configs: [" + root +
+                              "/configs/hphs.yaml]}\n  - {name: frontier}\nseeds: " + seeds +
+                              "\nmax_time_s: " + std::to_string(max_time) + "\n");
+}
+
+TEST(Batch, JobsComeInAFixedOrderWithSelfContainedCommandLines) {
+  BatchConfig c = load_batch(batch_file("order.yaml", "{first: 3, count: 2}", 10));
+  EXPECT_EQ(c.scenes, (std::vector<std::string>{"maze", "office"}));
+  EXPECT_EQ(c.seeds, (std::vector<uint64_t>{3, 4}));
+  std::vector<BatchJob> jobs = batch_jobs(c, "/bin/hphs-sim", "/tmp/out");
+  ASSERT_EQ(jobs.size(), 8u);
+  EXPECT_EQ(jobs[0].scene, "maze");
+  EXPECT_EQ(jobs[0].planner, "hphs");
+  EXPECT_EQ(jobs[1].seed, 4u);
+  EXPECT_EQ(jobs[2].planner, "frontier");
+  EXPECT_EQ(jobs[7].out_dir, "/tmp/out/runs/office/frontier/seed-4");
+  std::string lines = emit_jobs(jobs);
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 8);
+  EXPECT_NE(lines.find("/bin/hphs-sim run --world "), std::string::npos);
+  EXPECT_NE(lines.find("--seed 4 --quiet --out /tmp/out/runs/office/frontier/seed-4 --max-time 10"),
+            std::string::npos);
+}
+
+TEST(Batch, BadFilesNameTheKey) {
+  std::string e;
+  try {
+    load_batch(write_file("bad.yaml", "name: x\nscenes: [nowhere.yaml]\nplanners: [{name: hphs}]\nseeds: [1]\n"));
+  } catch (const InputError& err) {
+    e = err.what();
+  }
+  EXPECT_NE(e.find("no such world file"), std::string::npos) << e;
+  try {
+    e.clear();
+    load_batch(write_file("bad2.yaml", std::string("name: x\nscenes: [") + fs::current_path().string() +
+                                           "/worlds/maze.yaml]\nplanners: [{name: hphs, colour: red}]\nseeds: [1]\n"));
+  } catch (const InputError& err) {
+    e = err.what();
+  }
+  EXPECT_NE(e.find("unknown key 'planners[0].colour'"), std::string::npos) << e;
+}
+
+// The deterministic columns of summary.csv (the summary fields, not timing).
+std::string deterministic_csv(const std::string& dir) {
+  std::vector<RunRecord> runs = collect_runs(dir);
+  std::string out;
+  for (const RunRecord& r : runs) {
+    for (const char* k : {"scene", "planner", "seed", "status", "sim_time_s", "distance_m", "completion",
+                          "collisions", "planner_cycles"}) {
+      out += r.fields.at(k) + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+int spawn_cli(const std::vector<std::string>& args, pid_t* pid) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(HPHS_SIM_BINARY));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  int rc = posix_spawn(pid, HPHS_SIM_BINARY, &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  return rc;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool any_partial(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().string().find(".partial") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(Batch, InterruptedThenResumedEqualsUninterruptedAndJobsDoNotMatter) {
+  std::string cfg = batch_file("resume.yaml", "[1, 2]", 25);
+  fs::path whole = fs::temp_directory_path() / "hphs_batch_whole";
+  fs::path cut = fs::temp_directory_path() / "hphs_batch_cut";
+  fs::remove_all(whole);
+  fs::remove_all(cut);
+  pid_t pid;
+  ASSERT_EQ(spawn_cli({"batch", cfg, "--out", whole.string(), "--jobs", "2"}, &pid), 0);
+  ASSERT_EQ(wait_exit(pid), 0);
+
+  ASSERT_EQ(spawn_cli({"batch", cfg, "--out", cut.string(), "--jobs", "1"}, &pid), 0);
+  // Interrupt once the first run is in place.
+  fs::path first = cut / "runs" / "maze" / "hphs" / "seed-1" / "summary.json";
+  for (int i = 0; i < 600 && !fs::exists(first); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(first));
+  kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit(pid), 130);
+  EXPECT_FALSE(any_partial(cut));
+  EXPECT_LT(collect_runs(cut.string()).size(), 8u);
+
+  ASSERT_EQ(spawn_cli({"batch", cfg, "--out", cut.string(), "--jobs", "2", "--resume"}, &pid), 0);
+  ASSERT_EQ(wait_exit(pid), 0);
+  EXPECT_EQ(collect_runs(cut.string()).size(), 8u);
+  EXPECT_EQ(deterministic_csv(cut.string()), deterministic_csv(whole.string()));
+  EXPECT_TRUE(fs::exists(cut / "table.md"));
+  EXPECT_TRUE(fs::exists(cut / "summary.csv"));
+}
+
+TEST(Regression, LimitsAreCheckedPerSceneAndPlanner) {
+  std::vector<RunRecord> runs(2);
+  runs[0].scene = runs[1].scene = "maze";
+  runs[0].planner = runs[1].planner = "hphs";
+  runs[0].status = runs[1].status = "complete";
+  runs[0].seed = 1;
+  runs[1].seed = 2;
+  runs[0].completion = 0.995;
+  runs[1].completion = 0.97;
+  runs[0].distance_m = 120;
+  runs[1].distance_m = 160;
+  std::string limits = write_file("limits.yaml",
+                                  "limits:\n  maze:\n    hphs: {completion_floor: 0.98, distance_ceiling_m: 150}\n");
+  std::vector<std::string> p = check_regression(runs, limits);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("maze/hphs seed 2: completion"), std::string::npos) << p[0];
+  runs[1].completion = 0.99;
+  runs[1].distance_m = 200;  // mean 160 > 150
+  p = check_regression(runs, limits);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("mean distance 160.0 m above its ceiling 150.0 m"), std::string::npos) << p[0];
+}
+
+}  // namespace
+}  // namespace hphs
