@@ -70,6 +70,7 @@ void read_costmap(MapReader r, CostmapOptions* o) {
   r.get("soft_radius_m", &o->soft_radius_m, Range::positive());
   r.get("soft_cost", &o->soft_cost, Range::non_negative());
   r.get("unknown_cost", &o->unknown_cost, Range::non_negative());
+  r.get("escape_radius_m", &o->escape_radius_m, Range::non_negative());
   r.finish();
   if (o->soft_radius_m < o->lethal_radius_m) r.fail("soft_radius_m", "must be >= lethal_radius_m");
 }
@@ -97,6 +98,7 @@ void read_frontier(MapReader r, FrontierOptions* o) {
   r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::non_negative());
   r.get("progress_timeout_s", &o->progress_timeout_s, Range::positive());
   r.get("goal_check_radius_m", &o->goal_check_radius_m, Range::non_negative());
+  r.get("boxed_in_cells", &o->boxed_in_cells, Range::closed(0, 1e9));
   r.finish();
 }
 

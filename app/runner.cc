@@ -60,6 +60,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   nav_options.max_speed_mps = config.robot.max_speed_mps;
   nav_options.max_yaw_rate_dps = config.robot.max_yaw_rate_dps;
   nav_options.max_accel_mps2 = config.robot.max_accel_mps2;
+  nav_options.costmap.body_radius_m = config.robot.radius_m;
   Navigation nav(nav_options);
   GroundTruth truth(world, config.mapper.resolution_m, config.lidar.band_min_m, config.lidar.band_max_m);
 

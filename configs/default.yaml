@@ -49,6 +49,8 @@ navigation:
     soft_radius_m: 0.8      # beyond lethal, an extra cost decays to zero at this distance (m)
     soft_cost: 4.0          # extra cost at the lethal edge (multiples of a cell step)
     unknown_cost: 0.5       # extra cost of a step through unknown space (multiples of a cell step)
+    escape_radius_m: 1.0    # within this of the robot, searches may cross lethal cells the body still fits
+                            #   in, so a robot that grazed into a narrow spot can leave it (m)
   lookahead_m: 1.5          # pure-pursuit waypoint along the path (published code: 15 poses at 0.1 m) (m)
   goal_tolerance_m: 0.5     # a goal this close counts as reached (m)
   goal_snap_radius_m: 1.0   # a goal inside the inflation moves to the nearest free cell within this (m)
@@ -68,3 +70,4 @@ frontier:                   # --planner frontier (Orsulic et al. detection, Yama
   blacklist_radius_m: 1.0   # frontier cells this close to a dropped goal are ignored (m)
   progress_timeout_s: 30.0  # a goal not reached in this long is dropped (s; explore_lite's default)
   goal_check_radius_m: 0.5  # the current goal stays while a frontier cell lies this close (m)
+  boxed_in_cells: 400       # a path search that reaches fewer cells means the robot is wedged, not done

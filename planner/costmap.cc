@@ -9,6 +9,7 @@ void Costmap::update(const OccupancyGrid& map, CellIndex dirty_lo, CellIndex dir
   const double res = map.resolution();
   lethal2_ = static_cast<int>(std::floor(std::pow(options_.lethal_radius_m / res, 2)));
   soft_cells_ = static_cast<int>(std::ceil(options_.soft_radius_m / res));
+  body2_ = static_cast<int>(std::floor(std::pow(options_.body_radius_m / res, 2)));
   if (map_ != &map || generation_ != map.generation()) {
     map_ = &map;
     generation_ = map.generation();

@@ -19,6 +19,12 @@ struct CostmapOptions {
   double soft_radius_m = 0.8;     // beyond lethal, cost decays to zero here
   double soft_cost = 4.0;         // extra cost (in cells of travel) at the lethal edge
   double unknown_cost = 0.5;      // extra cost factor per step through unknown
+  // Around the robot, searches may also enter cells that are lethal but
+  // physically clear (farther than the body radius from any obstacle): the
+  // robot stands there, so it can leave the way it came. Without it a
+  // robot that grazed into a narrow spot is boxed in by its own margin.
+  double body_radius_m = 0.3;
+  double escape_radius_m = 1.0;
 };
 
 class Costmap {
@@ -36,12 +42,14 @@ class Costmap {
   // Extra step cost multiplier for entering cell i (>= 0).
   float extra_cost_at(int i) const { return extra_[i]; }
   bool traversable_at(int i) const { return !lethal_at(i); }
+  // Physically clear of obstacles (the body fits), even if lethal.
+  bool clear_at(int i) const { return dist2_[i] > body2_; }
 
  private:
   CostmapOptions options_;
   const OccupancyGrid* map_ = nullptr;
   int generation_ = -1;
-  int lethal2_ = 0, soft_cells_ = 0;
+  int lethal2_ = 0, soft_cells_ = 0, body2_ = 0;
   std::vector<uint16_t> dist2_;  // squared cell distance to nearest occupied, capped
   std::vector<float> extra_;
   void recompute(CellIndex lo, CellIndex hi);

@@ -117,13 +117,14 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   const Costmap& cm = *in.costmap;
   // Until the robot's own surroundings are mapped there is nothing to judge.
   if (!map.contains(start) || map.state(start) != CellState::kFree) return PlannerDecision::keep();
-  if (!cm.traversable_at(map.index(start)) &&
-      !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
+  if (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
     return PlannerDecision::keep();  // boxed in by inflation: let recovery act
   }
   bool found = false;
   Vec2 goal;
+  int settled = 0;
   search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
+    ++settled;
     int i = map.index(c);
     if (!flags_[i] || sizes[group_of_[i]] < options_.min_group_cells) return true;
     Vec2 p = map.center_of(c);
@@ -132,6 +133,24 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
     found = true;
     return false;
   });
+  if (!found && settled < options_.boxed_in_cells) {
+    // The robot is wedged in a pocket of the inflation (it grazed into a
+    // narrow spot): that is not the end of the exploration. Aim at the
+    // nearest frontier cell in a straight line and let navigation's
+    // recovery free the robot; blacklisting ends this if it cannot.
+    double best = 1e18;
+    for (size_t i = 0; i < flags_.size(); ++i) {
+      if (!flags_[i] || sizes[group_of_[i]] < options_.min_group_cells) continue;
+      Vec2 p = map.center_of(map.cell_at(static_cast<int>(i)));
+      if (blacklisted(p)) continue;
+      double d = distance(p, in.pose.position());
+      if (d < best) {
+        best = d;
+        goal = p;
+        found = true;
+      }
+    }
+  }
   if (!found) {
     debug_.has_target = false;
     return PlannerDecision::done();

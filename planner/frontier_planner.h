@@ -28,6 +28,7 @@ struct FrontierOptions {
   double blacklist_radius_m = 1.0;  // frontier cells this close to a blacklisted goal are ignored
   double progress_timeout_s = 30.0; // a goal held this long is blacklisted (explore_lite default)
   double goal_check_radius_m = 0.5; // the goal stays valid while a frontier cell lies this close
+  int boxed_in_cells = 400;         // a path search settling fewer cells means the robot is wedged
 };
 
 // Marks frontier cells of `map` inside [lo, hi] (global, inclusive) into

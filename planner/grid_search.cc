@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 
 namespace hphs {
@@ -36,8 +37,15 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   const OccupancyGrid& map = cm.map();
   if (!map.contains(start) || !map.contains(goal)) return false;
   int s = map.index(start), t = map.index(goal);
-  if (!cm.traversable_at(s) || !cm.traversable_at(t)) return false;
   const int w = map.width(), h = map.height();
+  const int escape = static_cast<int>(cm.options().escape_radius_m / map.resolution());
+  const int sx = s % w, sy = s / w;
+  auto passable = [&](int j) {
+    if (cm.traversable_at(j)) return true;
+    int x = j % w, y = j / w;
+    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape && cm.clear_at(j);
+  };
+  if (!passable(s) || !cm.traversable_at(t)) return false;
   prepare(static_cast<size_t>(w) * h);
   const uint32_t open = search_id_ - 1, closed = search_id_;
   auto greater = std::greater<Node>();
@@ -58,7 +66,7 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
       int nx = x + kDx[k], ny = y + kDy[k];
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       int j = ny * w + nx;
-      if (stamp_[j] == closed || !cm.traversable_at(j)) continue;
+      if (stamp_[j] == closed || !passable(j)) continue;
       float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
       if (stamp_[j] == open && ng >= g_[j]) continue;
       stamp_[j] = open;
@@ -79,8 +87,15 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
   const OccupancyGrid& map = cm.map();
   if (!map.contains(start)) return;
   int s = map.index(start);
-  if (!cm.traversable_at(s)) return;
   const int w = map.width(), h = map.height();
+  const int escape = static_cast<int>(cm.options().escape_radius_m / map.resolution());
+  const int sx = s % w, sy = s / w;
+  auto passable = [&](int j) {
+    if (cm.traversable_at(j)) return true;
+    int x = j % w, y = j / w;
+    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape && cm.clear_at(j);
+  };
+  if (!passable(s)) return;
   const float res = static_cast<float>(map.resolution());
   const float limit = static_cast<float>(max_distance_m / map.resolution());
   prepare(static_cast<size_t>(w) * h);
@@ -102,7 +117,7 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
       int nx = x + kDx[k], ny = y + kDy[k];
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       int j = ny * w + nx;
-      if (stamp_[j] == closed || !cm.traversable_at(j)) continue;
+      if (stamp_[j] == closed || !passable(j)) continue;
       if (known_free_only && map.state_at(j) != CellState::kFree) continue;
       float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
       if (ng > limit) continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace hphs {
 
@@ -40,9 +41,10 @@ bool Navigation::plan(const Pose2& pose) {
   CellIndex goal = map.cell_of(goal_);
   // The robot may stand inside the inflation (after a graze); plan from the
   // nearest cell it may occupy. A goal there moves to the nearest free cell.
+  start_boxed_ = false;
   if (!map.contains(start)) return false;
-  if (!costmap_.traversable_at(map.index(start)) &&
-      !GridSearch::nearest_traversable(costmap_, start, 1.0, &start)) {
+  start_boxed_ = !costmap_.traversable_at(map.index(start));
+  if (!costmap_.clear_at(map.index(start)) && !GridSearch::nearest_traversable(costmap_, start, 1.0, &start)) {
     return false;
   }
   if (!map.contains(goal) || !costmap_.traversable_at(map.index(goal))) {
@@ -67,6 +69,19 @@ bool Navigation::path_blocked() const {
     if (i > path_index_ + 3 && costmap_.lethal_at(map.index(c))) return true;
   }
   return false;
+}
+
+bool Navigation::segment_clear(Vec2 a, Vec2 b) const {
+  const OccupancyGrid& map = *map_;
+  const CellIndex ca = map.cell_of(a);
+  bool clear = true;
+  walk_line(ca, map.cell_of(b), [&](CellIndex c) {
+    // The robot's own neighbourhood may be inside the inflation; judge the rest.
+    if (std::abs(c.x - ca.x) <= 2 && std::abs(c.y - ca.y) <= 2) return true;
+    clear = map.contains(c) && costmap_.traversable_at(map.index(c));
+    return clear;
+  });
+  return clear;
 }
 
 void Navigation::fail(std::vector<NavEvent>* events) {
@@ -104,6 +119,15 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
   if (replan) {
     last_plan_s_ = t;
     if (!plan(pose)) {
+      // Wedged into a spot the search cannot leave: try a recovery first.
+      if (start_boxed_ && recoveries_ < options_.max_recoveries) {
+        ++recoveries_;
+        mode_ = Mode::kBackOff;
+        mode_until_s_ = t + options_.recovery_backoff_s;
+        turn_sign_ = (recoveries_ % 2 == 1) ? 1.0 : -1.0;
+        history_.clear();
+        return {-0.3, 0.0};
+      }
       fail(events);
       return {};
     }
@@ -139,8 +163,13 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
     }
   }
   path_index_ = best;
+  // The look-ahead point: the farthest path point within lookahead_m that
+  // the robot sees along a segment clear of the inflation, so pure pursuit
+  // does not cut a corner into a wall.
   size_t j = path_index_;
-  while (j + 1 < path_.size() && distance(p, path_[j]) < options_.lookahead_m) ++j;
+  while (j + 1 < path_.size() && distance(p, path_[j + 1]) < options_.lookahead_m && segment_clear(p, path_[j + 1])) {
+    ++j;
+  }
   Vec2 target = path_.empty() ? goal_ : path_[j];
   Vec2 d = target - p;
   double dist = std::max(norm(d), 1e-6);

@@ -79,6 +79,8 @@ class Navigation {
 
   bool plan(const Pose2& pose);
   bool path_blocked() const;
+  bool segment_clear(Vec2 a, Vec2 b) const;
+  bool start_boxed_ = false;  // the last plan started inside the inflation
   void fail(std::vector<NavEvent>* events);
 };
 

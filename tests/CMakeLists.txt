@@ -22,3 +22,8 @@ target_compile_definitions(hphs_tests PRIVATE HPHS_SIM_BINARY="$<TARGET_FILE:hph
 add_dependencies(hphs_tests hphs-sim)
 gtest_discover_tests(hphs_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900)
+
+# The regression against the committed reproduction (about a minute on 2 cores).
+add_test(NAME regression.paper_scenes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression.sh $<TARGET_FILE:hphs-sim> ${CMAKE_BINARY_DIR}/regression)
+set_tests_properties(regression.paper_scenes PROPERTIES LABELS regression TIMEOUT 1500 PROCESSORS 2)

@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Writes results/regression.yaml from a committed reproduction.
+
+    scripts/make_regression.py [results/paper] [results/regression.yaml]
+
+For each scene and planner, from the reproduction's runs with the seeds the
+CI regression uses (configs/regression.yaml: 1 and 2):
+  completion_floor   = lowest completion of those runs - 0.005
+  distance_ceiling_m = 1.15 x their mean distance
+The runs are deterministic, so on an unchanged tree CI sees the same
+figures; the margins leave room for small intended changes and catch a
+planner made worse. Standard library only.
+"""
+import csv
+import sys
+from collections import defaultdict
+
+SEEDS = {"1", "2"}
+FLOOR_MARGIN = 0.005
+CEILING_FACTOR = 1.15
+
+
+def main():
+    src = sys.argv[1] if len(sys.argv) > 1 else "results/paper"
+    dst = sys.argv[2] if len(sys.argv) > 2 else "results/regression.yaml"
+    runs = defaultdict(list)
+    order = []
+    with open(f"{src}/summary.csv", newline="") as f:
+        for r in csv.DictReader(f):
+            if r["seed"] not in SEEDS:
+                continue
+            key = (r["scene"], r["planner"])
+            if key not in runs:
+                order.append(key)
+            runs[key].append(r)
+    lines = [
+        "# CI regression limits, made by scripts/make_regression.py from " + src + "/summary.csv",
+        f"# (seeds 1 and 2): completion_floor = lowest completion - {FLOOR_MARGIN},",
+        f"# distance_ceiling_m = {CEILING_FACTOR} x mean distance. Checked by tests/regression.sh.",
+        f"margin_note: 'floor: min completion - {FLOOR_MARGIN}; ceiling: {CEILING_FACTOR} x mean distance'",
+        f"source: {src}",
+        "limits:",
+    ]
+    scene = None
+    for s, p in order:
+        rs = runs[(s, p)]
+        floor = min(float(r["completion"]) for r in rs) - FLOOR_MARGIN
+        ceiling = CEILING_FACTOR * sum(float(r["distance_m"]) for r in rs) / len(rs)
+        if s != scene:
+            lines.append(f"  {s}:")
+            scene = s
+        lines.append(f"    {p}: {{completion_floor: {floor:.4f}, distance_ceiling_m: {ceiling:.1f}}}")
+    with open(dst, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"{dst}: {len(order)} scene/planner limits")
+
+
+if __name__ == "__main__":
+    main()
