@@ -67,3 +67,7 @@ hphs:
     s_unknown: 5.0              # s_u
     switch_margin: 0.1          # the current goal is kept unless a new best beats its Gain by this;
                                 #   0 = pure argmax every cycle (Algorithm 1) [ours]
+    min_commit_s: 1.0           # a goal that still stands is kept this long before another may replace
+                                #   it, so the target cannot flip between subregions every cycle; 10 seeds:
+                                #   indoor 1 297.5 m mean (0 s: 309.5 m with a 571 m livelock run;
+                                #   3 s: 291 m, but maze and office 8 to 26 % longer) (s) [ours]

@@ -283,8 +283,21 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   }
   for (int k : order) debug_.order.push_back(active[k]);
   if (has_goal_ && in.navigating && distance(target, goal_) < 1e-9) return PlannerDecision::keep();
+  // Commitment: a goal that still stands is kept for min_commit_s, so the
+  // target cannot flip between subregions faster than the robot can act.
+  if (has_goal_ && in.navigating && in.time_s - goal_since_s_ < options_.min_commit_s) {
+    bool alive = false;
+    for (size_t i = 0; i < frontiers_.size(); ++i) {
+      if (distance(frontiers_[i].p, goal_) < 1e-9 && region_of[i] >= 0) alive = true;
+    }
+    if (alive) {
+      debug_.target = goal_;
+      return PlannerDecision::keep();
+    }
+  }
   has_goal_ = true;
   goal_ = target;
+  goal_since_s_ = in.time_s;
   return PlannerDecision::go(target);
 }
 

@@ -60,6 +60,9 @@ struct HphsOptions {
   // than this, so min-max normalisation noise does not flip the target
   // between two near-equal points every cycle. 0 = the paper's pure argmax.
   double switch_margin = 0.1;
+  // Ours: a new target replaces a goal that still stands only after the
+  // goal was held this long (s). 0 = the paper's choice every cycle.
+  double min_commit_s = 1.0;
 };
 
 struct Frontier {
@@ -103,6 +106,7 @@ class HphsPlanner : public Planner {
   int selected_ = -1;
   bool has_goal_ = false;
   Vec2 goal_;
+  double goal_since_s_ = 0.0;
   PlannerDebug debug_;
   PathField field_;
   std::vector<double> path_distances(const PlannerInput& in);
