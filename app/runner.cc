@@ -105,7 +105,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
       pose = physics.pose();
       lidar.scan(physics, pose, &scan);
       mapper.insert(scan);
-      nav.map_updated(mapper.grid(), mapper.last_lo(), mapper.last_hi());
+      nav.map_updated(mapper.grid(), mapper.last_changes());
       result.trajectory.push_back({t, pose.x, pose.y, pose.yaw});
 
       PlannerInput in;
@@ -119,6 +119,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
       events.clear();
       in.dirty_lo = mapper.last_lo();
       in.dirty_hi = mapper.last_hi();
+      in.changes = &mapper.last_changes();
       auto p0 = std::chrono::steady_clock::now();
       PlannerDecision decision = planner->plan(in);
       planner_ms.push_back(

@@ -5,21 +5,46 @@
 
 namespace hphs {
 
-void Costmap::update(const OccupancyGrid& map, CellIndex dirty_lo, CellIndex dirty_hi) {
+// Returns true when the whole costmap had to be (and was) recomputed.
+bool Costmap::prepare(const OccupancyGrid& map) {
   const double res = map.resolution();
   lethal2_ = static_cast<int>(std::floor(std::pow(options_.lethal_radius_m / res, 2)));
   soft_cells_ = static_cast<int>(std::ceil(options_.soft_radius_m / res));
   body2_ = static_cast<int>(std::floor(std::pow(options_.body_radius_m / res, 2)));
-  if (map_ != &map || generation_ != map.generation()) {
-    map_ = &map;
-    generation_ = map.generation();
-    dist2_.assign(static_cast<size_t>(map.width()) * map.height(), 0);
-    extra_.assign(dist2_.size(), 0.0f);
-    recompute({map.origin_x(), map.origin_y()},
-              {map.origin_x() + map.width() - 1, map.origin_y() + map.height() - 1});
-    return;
+  if (map_ == &map && generation_ == map.generation()) return false;
+  map_ = &map;
+  generation_ = map.generation();
+  dist2_.assign(static_cast<size_t>(map.width()) * map.height(), 0);
+  extra_.assign(dist2_.size(), 0.0f);
+  recompute({map.origin_x(), map.origin_y()}, {map.origin_x() + map.width() - 1, map.origin_y() + map.height() - 1});
+  return true;
+}
+
+void Costmap::update(const OccupancyGrid& map, CellIndex dirty_lo, CellIndex dirty_hi) {
+  if (!prepare(map)) recompute(dirty_lo, dirty_hi);
+}
+
+void Costmap::update(const OccupancyGrid& map, const std::vector<CellChange>& changes) {
+  if (prepare(map)) return;
+  const int w = map.width(), h = map.height(), s = soft_cells_;
+  for (const CellChange& c : changes) {
+    const int x = c.cell.x - map.origin_x(), y = c.cell.y - map.origin_y();
+    if (c.before == CellState::kOccupied) {
+      recompute(c.cell, c.cell);  // an obstacle vanished: its disc must be rebuilt
+    } else if (c.after == CellState::kOccupied) {
+      int xa = std::max(0, x - s), xb = std::min(w - 1, x + s), ya = std::max(0, y - s), yb = std::min(h - 1, y + s);
+      for (int yy = ya; yy <= yb; ++yy) {
+        uint16_t* row = &dist2_[yy * w];
+        for (int xx = xa; xx <= xb; ++xx) {
+          int d2 = (yy - y) * (yy - y) + (xx - x) * (xx - x);
+          if (d2 < row[xx]) row[xx] = static_cast<uint16_t>(d2);
+        }
+      }
+      refresh_extra(xa, ya, xb, yb);
+    } else {
+      refresh_extra(x, y, x, y);  // unknown <-> free: its own step cost only
+    }
   }
-  recompute(dirty_lo, dirty_hi);
 }
 
 void Costmap::recompute(CellIndex glo, CellIndex ghi) {
@@ -50,6 +75,12 @@ void Costmap::recompute(CellIndex glo, CellIndex ghi) {
       }
     }
   }
+  refresh_extra(x0, y0, x1, y1);
+}
+
+void Costmap::refresh_extra(int x0, int y0, int x1, int y1) {
+  const OccupancyGrid& map = *map_;
+  const int w = map.width(), s = soft_cells_;
   const double lethal = std::sqrt(static_cast<double>(lethal2_));
   const double span = std::max(1e-6, s - lethal);
   for (int y = y0; y <= y1; ++y) {

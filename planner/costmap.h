@@ -34,6 +34,10 @@ class Costmap {
   // Brings the costmap up to date with `map`, after the map changed inside
   // [dirty_lo, dirty_hi] (global cells); a window change recomputes all.
   void update(const OccupancyGrid& map, CellIndex dirty_lo, CellIndex dirty_hi);
+  // The same from the list of cells whose class changed: a new obstacle
+  // stamps its disc, a vanished one recomputes its neighbourhood, any other
+  // change touches one cell. Much cheaper than a box per scan.
+  void update(const OccupancyGrid& map, const std::vector<CellChange>& changes);
 
   const OccupancyGrid& map() const { return *map_; }
   const CostmapOptions& options() const { return options_; }
@@ -53,6 +57,8 @@ class Costmap {
   std::vector<uint16_t> dist2_;  // squared cell distance to nearest occupied, capped
   std::vector<float> extra_;
   void recompute(CellIndex lo, CellIndex hi);
+  void refresh_extra(int x0, int y0, int x1, int y1);
+  bool prepare(const OccupancyGrid& map);
 };
 
 }  // namespace hphs

@@ -58,6 +58,11 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
     detect_frontier_cells(map, {map.origin_x(), map.origin_y()},
                           {map.origin_x() + map.width() - 1, map.origin_y() + map.height() - 1},
                           options_, &flags_);
+  } else if (in.changes != nullptr) {
+    // A cell's predicate depends on its 3 x 3 block: revisit around each change.
+    for (const CellChange& c : *in.changes) {
+      detect_frontier_cells(map, {c.cell.x - 1, c.cell.y - 1}, {c.cell.x + 1, c.cell.y + 1}, options_, &flags_);
+    }
   } else {
     detect_frontier_cells(map, {in.dirty_lo.x - 1, in.dirty_lo.y - 1},
                           {in.dirty_hi.x + 1, in.dirty_hi.y + 1}, options_, &flags_);

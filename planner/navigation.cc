@@ -30,6 +30,12 @@ void Navigation::map_updated(const OccupancyGrid& map, CellIndex lo, CellIndex h
   blocked_check_ = true;
 }
 
+void Navigation::map_updated(const OccupancyGrid& map, const std::vector<CellChange>& changes) {
+  map_ = &map;
+  costmap_.update(map, changes);
+  blocked_check_ = true;
+}
+
 bool Navigation::plan(const Pose2& pose) {
   need_plan_ = false;
   ++replans_;

@@ -49,6 +49,8 @@ class Navigation {
 
   // Brings the costmap up to date after the map changed inside [lo, hi].
   void map_updated(const OccupancyGrid& map, CellIndex lo, CellIndex hi);
+  // The same from the cells whose class changed (the mapper's last insert).
+  void map_updated(const OccupancyGrid& map, const std::vector<CellChange>& changes);
 
   // One control step at time_s. Appends goal events (reached, unreachable).
   DriveCommand update(const Pose2& pose, double time_s, std::vector<NavEvent>* events);

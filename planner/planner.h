@@ -36,6 +36,9 @@ struct PlannerInput {
   // incremental planners re-evaluate only there. dirty_all after the map's
   // window grew.
   CellIndex dirty_lo, dirty_hi;
+  // The cells whose class changed since the previous cycle; null when
+  // unknown (then the dirty box, or everything after a window change).
+  const std::vector<CellChange>* changes = nullptr;
 };
 
 struct PlannerDecision {

@@ -48,18 +48,25 @@ void Mapper::insert(const Scan& scan) {
   const uint32_t hit_stamp = 2 * scan_id_ + 1;
   float* data = grid_.data();
 
+  changes_.clear();
+  auto update = [&](CellIndex c, int i, float value) {
+    CellState before = grid_.classify(data[i]);
+    data[i] = value;
+    CellState after = grid_.classify(value);
+    if (before != after) changes_.push_back({c, before, after});
+  };
   for (int k = 0; k < nk; ++k) {
     if (!end_hit_[k]) continue;
     int i = grid_.index(ends_[k]);
     if (stamp_[i] == hit_stamp) continue;
     stamp_[i] = hit_stamp;
-    data[i] = std::min(max_, data[i] + hit_);
+    update(ends_[k], i, std::min(max_, data[i] + hit_));
   }
   auto miss = [&](CellIndex c) {
     int i = grid_.index(c);
     if (stamp_[i] < miss_stamp) {
       stamp_[i] = miss_stamp;
-      data[i] = std::max(min_, data[i] + miss_);
+      update(c, i, std::max(min_, data[i] + miss_));
     }
   };
   // Bresenham from the sensor cell to each endpoint; a return's cell keeps

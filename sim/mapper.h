@@ -43,6 +43,9 @@ class Mapper {
   // touched; incremental consumers re-evaluate only there.
   CellIndex last_lo() const { return last_lo_; }
   CellIndex last_hi() const { return last_hi_; }
+  // The cells whose class changed in the last insert, each once: what
+  // incremental consumers (costmap, frontier detection) need to revisit.
+  const std::vector<CellChange>& last_changes() const { return changes_; }
 
  private:
   MapperOptions options_;
@@ -53,6 +56,7 @@ class Mapper {
   int stamp_generation_ = -1;
   CellIndex last_lo_, last_hi_;
   std::vector<CellIndex> ends_;
+  std::vector<CellChange> changes_;
   std::vector<uint8_t> end_hit_;
 };
 

@@ -24,6 +24,13 @@ struct CellIndex {
   bool operator!=(const CellIndex& o) const { return !(*this == o); }
 };
 
+// A cell whose free / occupied / unknown class changed in a map update.
+struct CellChange {
+  CellIndex cell;
+  CellState before = CellState::kUnknown;
+  CellState after = CellState::kUnknown;
+};
+
 class OccupancyGrid {
  public:
   // Thresholds are probabilities: above occupied_prob occupied, below

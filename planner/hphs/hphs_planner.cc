@@ -143,7 +143,7 @@ int HphsPlanner::select(const std::vector<Vec2>& cand, const OccupancyGrid& map,
 }
 
 std::vector<double> HphsPlanner::path_distances(const PlannerInput& in) {
-  field_.compute(*in.costmap, in.pose.position(), options_.path_cell_factor);
+  field_.compute(*in.costmap, in.pose.position(), options_.path_cell_factor, in.changes);
   std::vector<double> out(frontiers_.size());
   for (size_t j = 0; j < frontiers_.size(); ++j) out[j] = field_.distance_to(frontiers_[j].p);
   return out;
@@ -194,8 +194,23 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   }
 
   // Subregions over the known map's bounding box; the grid grows with it.
-  CellIndex lo, hi;
-  map.known_bounds(&lo, &hi);
+  // Known bounds, kept incrementally from the map's changes (a full scan
+  // only when the map's window moved).
+  if (in.changes == nullptr || known_generation_ != map.generation()) {
+    has_known_ = map.known_bounds(&known_lo_, &known_hi_);
+    known_generation_ = map.generation();
+  } else {
+    for (const CellChange& c : *in.changes) {
+      if (c.after == CellState::kUnknown) continue;
+      if (!has_known_) {
+        known_lo_ = known_hi_ = c.cell;
+        has_known_ = true;
+      }
+      known_lo_ = {std::min(known_lo_.x, c.cell.x), std::min(known_lo_.y, c.cell.y)};
+      known_hi_ = {std::max(known_hi_.x, c.cell.x), std::max(known_hi_.y, c.cell.y)};
+    }
+  }
+  const CellIndex lo = known_lo_, hi = known_hi_;
   const double res = map.resolution();
   Box2 bounds{lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res};
   if (n_w_ == 0) n_w_ = n_h_ = options_.arrangement.initial_cells;

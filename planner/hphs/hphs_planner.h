@@ -109,6 +109,9 @@ class HphsPlanner : public Planner {
   double goal_since_s_ = 0.0;
   PlannerDebug debug_;
   PathField field_;
+  CellIndex known_lo_, known_hi_;
+  bool has_known_ = false;
+  int known_generation_ = -1;
   std::vector<double> path_distances(const PlannerInput& in);
 
   void add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map, Vec2 robot,

@@ -11,28 +11,54 @@ namespace {
 int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 }  // namespace
 
-void PathField::compute(const Costmap& cm, Vec2 from, int factor) {
+void PathField::rebuild(const Costmap& cm, int cx0, int cy0, int cx1, int cy1) {
   const OccupancyGrid& map = cm.map();
-  factor_ = factor;
-  cell_m_ = map.resolution() * factor;
-  ox_ = floor_div(map.origin_x(), factor);
-  oy_ = floor_div(map.origin_y(), factor);
-  w_ = floor_div(map.origin_x() + map.width() - 1, factor) - ox_ + 1;
-  h_ = floor_div(map.origin_y() + map.height() - 1, factor) - oy_ + 1;
-  passable_.assign(static_cast<size_t>(w_) * h_, 0);
-  dist_.assign(passable_.size(), -1.0f);
-  for (int y = 0; y < map.height(); ++y) {
-    int cy = floor_div(map.origin_y() + y, factor) - oy_;
-    for (int x = 0; x < map.width(); ++x) {
-      int i = y * map.width() + x;
-      if (map.state_at(i) != CellState::kFree || !cm.traversable_at(i)) continue;
-      int cx = floor_div(map.origin_x() + x, factor) - ox_;
-      passable_[static_cast<size_t>(cy) * w_ + cx] = 1;
+  cx0 = std::max(cx0, 0);
+  cy0 = std::max(cy0, 0);
+  cx1 = std::min(cx1, w_ - 1);
+  cy1 = std::min(cy1, h_ - 1);
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      uint8_t pass = 0;
+      for (int dy = 0; dy < factor_ && !pass; ++dy) {
+        for (int dx = 0; dx < factor_ && !pass; ++dx) {
+          CellIndex c{(ox_ + cx) * factor_ + dx, (oy_ + cy) * factor_ + dy};
+          if (!map.contains(c)) continue;
+          int i = map.index(c);
+          pass = map.state_at(i) == CellState::kFree && cm.traversable_at(i);
+        }
+      }
+      passable_[static_cast<size_t>(cy) * w_ + cx] = pass;
     }
   }
+}
+
+void PathField::compute(const Costmap& cm, Vec2 from, int factor, const std::vector<CellChange>* changes) {
+  const OccupancyGrid& map = cm.map();
+  if (changes == nullptr || &map != map_ || map.generation() != generation_ || factor != factor_) {
+    map_ = &map;
+    generation_ = map.generation();
+    factor_ = factor;
+    cell_m_ = map.resolution() * factor;
+    ox_ = floor_div(map.origin_x(), factor);
+    oy_ = floor_div(map.origin_y(), factor);
+    w_ = floor_div(map.origin_x() + map.width() - 1, factor) - ox_ + 1;
+    h_ = floor_div(map.origin_y() + map.height() - 1, factor) - oy_ + 1;
+    passable_.assign(static_cast<size_t>(w_) * h_, 0);
+    rebuild(cm, 0, 0, w_ - 1, h_ - 1);
+  } else {
+    // A changed cell moves the inflation around it up to the lethal radius.
+    const int reach = static_cast<int>(std::ceil(cm.options().lethal_radius_m / map.resolution())) + 1;
+    for (const CellChange& c : *changes) {
+      rebuild(cm, floor_div(c.cell.x - reach, factor) - ox_, floor_div(c.cell.y - reach, factor) - oy_,
+              floor_div(c.cell.x + reach, factor) - ox_, floor_div(c.cell.y + reach, factor) - oy_);
+    }
+  }
+  dist_.assign(passable_.size(), -1.0f);
   int sx, sy;
   int s = coarse_index(from, &sx, &sy);
   if (s < 0) return;
+  const uint8_t own = passable_[s];
   passable_[s] = 1;  // the robot's own cell, even when inside the inflation
   const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
@@ -42,7 +68,8 @@ void PathField::compute(const Costmap& cm, Vec2 from, int factor) {
   heap_.clear();
   dist_[s] = 0.0f;
   heap_.push_back({0.0f, s});
-  std::vector<uint8_t> done(passable_.size(), 0);
+  done_.assign(passable_.size(), 0);
+  std::vector<uint8_t>& done = done_;
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), greater);
     Node n = heap_.back();
@@ -62,6 +89,7 @@ void PathField::compute(const Costmap& cm, Vec2 from, int factor) {
       std::push_heap(heap_.begin(), heap_.end(), greater);
     }
   }
+  passable_[s] = own;  // the grid itself stays the costmap's
 }
 
 int PathField::coarse_index(Vec2 p, int* cx, int* cy) const {

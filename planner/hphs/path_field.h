@@ -18,8 +18,11 @@ namespace hphs {
 
 class PathField {
  public:
-  // Rebuilds the coarse grid from the costmap and expands from `from`.
-  void compute(const Costmap& costmap, Vec2 from, int factor);
+  // Brings the coarse grid up to date with the costmap and expands from
+  // `from`. With `changes` (the map cells whose class changed since the
+  // last call) only the coarse cells they can affect are rebuilt; without,
+  // or when the map's window or the factor changed, all of them.
+  void compute(const Costmap& costmap, Vec2 from, int factor, const std::vector<CellChange>* changes = nullptr);
 
   // Path distance (m) from `from` to p's coarse cell, or to its nearest
   // reached 8-neighbour (frontiers sit at the edge of the known space);
@@ -38,7 +41,11 @@ class PathField {
     bool operator>(const Node& o) const { return d > o.d || (d == o.d && i > o.i); }
   };
   std::vector<Node> heap_;
+  std::vector<uint8_t> done_;
+  int generation_ = -1;
+  const OccupancyGrid* map_ = nullptr;
   int coarse_index(Vec2 p, int* cx, int* cy) const;
+  void rebuild(const Costmap& cm, int cx0, int cy0, int cx1, int cy1);
 };
 
 }  // namespace hphs
