@@ -109,6 +109,7 @@ void read_hphs(MapReader r, HphsOptions* o) {
   r.get("subregions", &o->subregions);
   r.get("path_distances", &o->path_distances);
   r.get("path_cell_factor", &o->path_cell_factor, Range::closed(1, 10));
+  r.get("path_period_s", &o->path_period_s, Range::non_negative());
   if (r.has("lidar")) {
     MapReader l = r.child_map("lidar");
     l.get("slice_half_height_m", &o->lidar.slice_half_height_m, Range::positive());

@@ -9,6 +9,11 @@ hphs:
   image_sampling: true          # ablation: local image frontier sampling (Sec. III-A-2) on/off;
                                 #   the global search of the termination test stays on
   subregions: true              # ablation: off = one global region (no arrangement)
+  path_distances: true          # Eq. 4's first leg and Eq. 5 by path distance through the known free
+                                #   space (a Dijkstra on a coarse copy of the costmap); false: Euclidean
+                                #   as the paper [ours, as the published code's notes suggest]
+  path_cell_factor: 3           # coarse cell of that field, in map cells (0.3 m) [ours]
+  path_period_s: 0.5            # the field is expanded from the robot this often (s) [ours]
 
   lidar:                        # Sec. III-A-1, Eq. 1-2
     slice_half_height_m: 0.2    # the slice at height z: points within this of the sensor height (m) [code]

@@ -13,13 +13,19 @@ double GaussianNoise::sample(double sigma) {
     has_spare_ = false;
     return sigma * spare_;
   }
-  // Two uniforms in (0, 1] from the top 53 bits.
-  double u1 = (static_cast<double>(rng_() >> 11) + 1.0) * 0x1.0p-53;
-  double u2 = (static_cast<double>(rng_() >> 11) + 1.0) * 0x1.0p-53;
-  double r = std::sqrt(-2.0 * std::log(u1));
-  spare_ = r * std::sin(2.0 * kPi * u2);
+  // Marsaglia's polar method: a point uniform in the unit disc gives two
+  // independent normals with one log and one sqrt, no trigonometry (the
+  // Box-Muller form spent a third of a scan in sin, cos and log).
+  double u, v, s;
+  do {
+    u = static_cast<double>(rng_() >> 11) * 0x1.0p-52 - 1.0;  // uniform in [-1, 1)
+    v = static_cast<double>(rng_() >> 11) * 0x1.0p-52 - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  double m = std::sqrt(-2.0 * std::log(s) / s);
+  spare_ = v * m;
   has_spare_ = true;
-  return sigma * r * std::cos(2.0 * kPi * u2);
+  return sigma * u * m;
 }
 
 double first_surface(double h0, double t, const std::vector<RayHit>& hits) {
@@ -74,7 +80,8 @@ void Lidar::scan(const Physics& physics, const Pose2& pose, Scan* out) {
     world_angles_[k] = pose.yaw + az;
   }
   const double h0 = options_.mount_height_m;
-  physics.cast_fan(pose.position(), world_angles_, options_.max_range_m, &hits_);
+  Physics::BeamFan fan{h0, tan_elev_.front(), tan_elev_.back()};
+  physics.cast_fan(pose.position(), world_angles_, options_.max_range_m, &hits_, &fan);
   for (int k = 0; k < nk; ++k) {
     double band = std::numeric_limits<double>::infinity();
     for (int c = 0; c < nc; ++c) {

@@ -50,8 +50,8 @@ struct Scan {
   float range(int channel, int column) const { return range_m[channel * columns() + column]; }
 };
 
-// Gaussian noise from a seeded 64-bit Mersenne twister through Box-Muller,
-// so the sequence is the same with every standard library.
+// Gaussian noise from a seeded 64-bit Mersenne twister through Marsaglia's
+// polar method, so the sequence is the same with every standard library.
 class GaussianNoise {
  public:
   explicit GaussianNoise(uint64_t seed) : rng_(seed) {}

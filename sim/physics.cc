@@ -187,13 +187,21 @@ namespace {
 class AllHits : public b2RayCastCallback {
  public:
   AllHits(const std::vector<Primitive>& prims, b2Vec2 p1, b2Vec2 p2, double length,
-          std::vector<RayHit>* out)
-      : prims_(prims), p1_(p1), p2_(p2), length_(length), out_(out) {}
+          std::vector<RayHit>* out, const Physics::BeamFan* fan)
+      : prims_(prims), p1_(p1), p2_(p2), length_(length), out_(out), fan_(fan) {}
 
   float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
     if (fixture->GetFilterData().categoryBits == kRobotBits) return -1.0f;
     add(fixture, fraction);
-    return 1.0f;  // keep going: every footprint along the ray matters
+    if (fan_ != nullptr) {
+      // A footprint that stops every beam at its entry clips the ray there
+      // (Box2D then reports only closer fixtures); hits already collected
+      // beyond it are harmless, the nearest surface wins per beam.
+      const RayHit& h = out_->back();
+      double lo = fan_->height_m + h.d_in * fan_->tan_min, hi = fan_->height_m + h.d_in * fan_->tan_max;
+      if (h.z_min <= std::max(lo, 0.0) && h.z_max >= hi) return fraction;
+    }
+    return 1.0f;  // keep going: what lies behind may still be seen
   }
 
   void add(b2Fixture* fixture, float entry_fraction) {
@@ -211,6 +219,7 @@ class AllHits : public b2RayCastCallback {
   b2Vec2 p1_, p2_;
   double length_;
   std::vector<RayHit>* out_;
+  const Physics::BeamFan* fan_;
 };
 
 class ContainsPoint : public b2QueryCallback {
@@ -231,7 +240,7 @@ class ContainsPoint : public b2QueryCallback {
 }  // namespace
 
 void Physics::cast_fan(Vec2 origin, const std::vector<double>& angles, double max_range_m,
-                       std::vector<std::vector<RayHit>>* hits) const {
+                       std::vector<std::vector<RayHit>>* hits, const BeamFan* fan) const {
   hits->resize(angles.size());
   b2Vec2 p1(static_cast<float>(origin.x), static_cast<float>(origin.y));
   // Box2D reports no entry for a footprint that contains the origin (the
@@ -246,7 +255,7 @@ void Physics::cast_fan(Vec2 origin, const std::vector<double>& angles, double ma
     out.clear();
     b2Vec2 p2(static_cast<float>(origin.x + max_range_m * std::cos(angles[i])),
               static_cast<float>(origin.y + max_range_m * std::sin(angles[i])));
-    AllHits cb(impl_->primitives, p1, p2, max_range_m, &out);
+    AllHits cb(impl_->primitives, p1, p2, max_range_m, &out, fan);
     impl_->world.RayCast(&cb, p1, p2);
     for (b2Fixture* f : q.found) cb.add(f, 0.0f);
   }

@@ -52,8 +52,16 @@ class Physics {
   // footprint the ray crosses within max_range_m, in no particular order.
   // A footprint that contains the origin is reported with d_in = 0.
   // (*hits)[i] belongs to angles[i]; its storage is reused between calls.
+  // With `fan` given (the beams' origin height and slope range), a ray is
+  // cut short at the first footprint that stops every beam of the column
+  // (one whose height range covers all of them there): nothing behind it
+  // can be seen, and the broadphase need not look.
+  struct BeamFan {
+    double height_m = 0.0;
+    double tan_min = 0.0, tan_max = 0.0;
+  };
   void cast_fan(Vec2 origin, const std::vector<double>& angles, double max_range_m,
-                std::vector<std::vector<RayHit>>* hits) const;
+                std::vector<std::vector<RayHit>>* hits, const BeamFan* fan = nullptr) const;
 
   struct Impl;
 

@@ -27,3 +27,8 @@ gtest_discover_tests(hphs_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVER
 add_test(NAME regression.paper_scenes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression.sh $<TARGET_FILE:hphs-sim> ${CMAKE_BINARY_DIR}/regression)
 set_tests_properties(regression.paper_scenes PROPERTIES LABELS regression TIMEOUT 1500 PROCESSORS 2)
+
+# Benchmarks: built by default, run by scripts/bench.sh (not by ctest).
+find_package(benchmark REQUIRED)
+add_executable(hphs_bench bench/bench_main.cc)
+target_link_libraries(hphs_bench PRIVATE hphs_app benchmark::benchmark)

@@ -143,7 +143,14 @@ int HphsPlanner::select(const std::vector<Vec2>& cand, const OccupancyGrid& map,
 }
 
 std::vector<double> HphsPlanner::path_distances(const PlannerInput& in) {
-  field_.compute(*in.costmap, in.pose.position(), options_.path_cell_factor, in.changes);
+  field_.update(*in.costmap, options_.path_cell_factor, in.changes);
+  // The expansion is the costly half; between expansions the robot moves
+  // at most max speed x period, so the ranking barely changes.
+  if (in.time_s - field_time_s_ >= options_.path_period_s - 1e-9 || field_generation_ != in.map->generation()) {
+    field_.expand(in.pose.position());
+    field_time_s_ = in.time_s;
+    field_generation_ = in.map->generation();
+  }
   std::vector<double> out(frontiers_.size());
   for (size_t j = 0; j < frontiers_.size(); ++j) out[j] = field_.distance_to(frontiers_[j].p);
   return out;

@@ -48,6 +48,7 @@ struct HphsOptions {
   // cannot reach are passed over for the cycle. Off: Euclidean, as the paper.
   bool path_distances = true;
   int path_cell_factor = 3;            // coarse cells of the path-distance field, in map cells
+  double path_period_s = 0.5;          // the field is expanded from the robot this often
   // Selection, Eq. 5-8.
   double tau1 = 0.8;                   // travelling (published code's weight 0.8)
   double tau2 = 0.1;                   // orientation
@@ -109,6 +110,8 @@ class HphsPlanner : public Planner {
   double goal_since_s_ = 0.0;
   PlannerDebug debug_;
   PathField field_;
+  double field_time_s_ = -1e9;
+  int field_generation_ = -1;
   CellIndex known_lo_, known_hi_;
   bool has_known_ = false;
   int known_generation_ = -1;

@@ -34,6 +34,11 @@ void PathField::rebuild(const Costmap& cm, int cx0, int cy0, int cx1, int cy1) {
 }
 
 void PathField::compute(const Costmap& cm, Vec2 from, int factor, const std::vector<CellChange>* changes) {
+  update(cm, factor, changes);
+  expand(from);
+}
+
+void PathField::update(const Costmap& cm, int factor, const std::vector<CellChange>* changes) {
   const OccupancyGrid& map = cm.map();
   if (changes == nullptr || &map != map_ || map.generation() != generation_ || factor != factor_) {
     map_ = &map;
@@ -54,6 +59,9 @@ void PathField::compute(const Costmap& cm, Vec2 from, int factor, const std::vec
               floor_div(c.cell.x + reach, factor) - ox_, floor_div(c.cell.y + reach, factor) - oy_);
     }
   }
+}
+
+void PathField::expand(Vec2 from) {
   dist_.assign(passable_.size(), -1.0f);
   int sx, sy;
   int s = coarse_index(from, &sx, &sy);

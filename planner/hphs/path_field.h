@@ -23,6 +23,11 @@ class PathField {
   // last call) only the coarse cells they can affect are rebuilt; without,
   // or when the map's window or the factor changed, all of them.
   void compute(const Costmap& costmap, Vec2 from, int factor, const std::vector<CellChange>* changes = nullptr);
+  // The two halves of compute(): keep the coarse grid current (cheap, every
+  // cycle, since changes come per cycle) and expand from `from` (the
+  // Dijkstra, which a caller may run less often).
+  void update(const Costmap& costmap, int factor, const std::vector<CellChange>* changes);
+  void expand(Vec2 from);
 
   // Path distance (m) from `from` to p's coarse cell, or to its nearest
   // reached 8-neighbour (frontiers sit at the edge of the known space);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace hphs {
@@ -69,6 +70,13 @@ std::vector<FrontierPoint> sample_lidar_frontiers(const Scan& scan, const LidarS
 
 std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2 centre, double half_m,
                                                   const ImageSamplingOptions& o) {
+  // One thread per run: OpenCV's worker pool spins (sched_yield) for
+  // images this small and costs more than it saves.
+  static const bool single_threaded = [] {
+    cv::setNumThreads(1);
+    return true;
+  }();
+  (void)single_threaded;
   std::vector<FrontierPoint> out;
   CellIndex c = map.cell_of(centre);
   int h = static_cast<int>(std::ceil(half_m / map.resolution()));

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Builds and runs the benchmarks (tests/bench/), then writes results/bench.md
+# with the figures, the machine and the date.   scripts/bench.sh
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+# shellcheck source=deps.sh
+source "$root/scripts/deps.sh"
+hphs_install_deps
+hphs_build "$root"
+cd "$root"
+json="$root/build/bench.json"
+"$root/build/tests/hphs_bench" --benchmark_out="$json" --benchmark_out_format=json --benchmark_min_time=0.3
+python3 "$root/scripts/bench_report.py" "$json" "$root/results/paper/summary.csv" > "$root/results/bench.md"
+echo "written: results/bench.md"
