@@ -46,6 +46,9 @@ hphs:
                                 #   their rooms for a long trip back at the end (indoor 2: 339 m mean
                                 #   over seeds 1-3 against 284 m with 0) [ours; code 2.0]
     visited_goal_radius_m: 1.5  # the current goal is removed this close: visited [paper, code 1.5 m]
+    min_sample_distance_m: 2.0  # new points closer than this to the robot are not added: taken as goals
+                                #   they were visited at once and sampled again, flipping the target
+                                #   every cycle (m) [ours]
     recheck_half_m: 0.6         # each cycle, removed if this window (m) holds [code]
     recheck_max_occupied: 5     #   at least this many occupied cells [code]
     recheck_min_unknown: 1      #   or at most this many unknown cells [code]

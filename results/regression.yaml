@@ -5,14 +5,14 @@ margin_note: 'floor: min completion - 0.005; ceiling: 1.15 x mean distance'
 source: results/paper
 limits:
   maze:
-    hphs: {completion_floor: 0.9915, distance_ceiling_m: 152.1}
-    frontier: {completion_floor: 0.9917, distance_ceiling_m: 149.1}
+    hphs: {completion_floor: 0.9918, distance_ceiling_m: 150.8}
+    frontier: {completion_floor: 0.9917, distance_ceiling_m: 145.9}
   office:
-    hphs: {completion_floor: 0.9902, distance_ceiling_m: 183.5}
-    frontier: {completion_floor: 0.9907, distance_ceiling_m: 218.2}
+    hphs: {completion_floor: 0.9883, distance_ceiling_m: 183.4}
+    frontier: {completion_floor: 0.9911, distance_ceiling_m: 195.4}
   indoor_1:
-    hphs: {completion_floor: 0.9921, distance_ceiling_m: 289.1}
-    frontier: {completion_floor: 0.9927, distance_ceiling_m: 361.3}
+    hphs: {completion_floor: 0.9917, distance_ceiling_m: 292.9}
+    frontier: {completion_floor: 0.9926, distance_ceiling_m: 386.0}
   indoor_2:
-    hphs: {completion_floor: 0.9898, distance_ceiling_m: 309.2}
-    frontier: {completion_floor: 0.9899, distance_ceiling_m: 363.5}
+    hphs: {completion_floor: 0.9893, distance_ceiling_m: 311.5}
+    frontier: {completion_floor: 0.9899, distance_ceiling_m: 369.9}

@@ -9,6 +9,7 @@ hphs_install_deps
 hphs_build "$root"
 cd "$root"
 json="$root/build/bench.json"
-"$root/build/tests/hphs_bench" --benchmark_out="$json" --benchmark_out_format=json --benchmark_min_time=0.3
+"$root/build/tests/hphs_bench" --benchmark_out="$json" --benchmark_out_format=json --benchmark_min_time=0.3 \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 python3 "$root/scripts/bench_report.py" "$json" "$root/results/paper/summary.csv" > "$root/results/bench.md"
 echo "written: results/bench.md"

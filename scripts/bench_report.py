@@ -32,16 +32,20 @@ def cpu_model():
 
 def main():
     data = json.load(open(sys.argv[1]))
-    runs = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
+    # With repetitions, the medians; otherwise the single runs.
+    runs = [b for b in data["benchmarks"] if b.get("aggregate_name") == "median"]
+    if not runs:
+        runs = [b for b in data["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
     by = {}
     for b in runs:
-        by.setdefault(b["name"].split("/")[0], []).append(b)
+        by.setdefault(b.get("run_name", b["name"]).split("/")[0], []).append(b)
     out = []
     w = out.append
     w("# Benchmarks")
     w("")
     w(f"Machine: {os.cpu_count()} cores ({cpu_model()}), one thread per run. "
-      f"Date: {datetime.date.today().isoformat()}. Made by `scripts/bench.sh`.")
+      f"Date: {datetime.date.today().isoformat()}. Made by `scripts/bench.sh`; each figure is the "
+      f"median of 3 repetitions (this machine is a VM whose timings drift by 20 % or so between runs).")
     w("")
     targets = []
 

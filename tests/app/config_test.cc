@@ -63,6 +63,22 @@ TEST(Config, DefaultFileHoldsTheDefaultsInCode) {
   EXPECT_EQ(from_file.frontier.min_group_cells, code.frontier.min_group_cells);
 }
 
+TEST(Config, HphsFileHoldsTheHphsDefaultsInCode) {
+  RunConfig f;
+  apply_config_file("configs/hphs.yaml", &f);
+  const HphsOptions code;
+  EXPECT_DOUBLE_EQ(f.hphs.lidar.r_gap_m, code.lidar.r_gap_m);
+  EXPECT_EQ(f.hphs.lidar.theta_inf_bins, code.lidar.theta_inf_bins);
+  EXPECT_DOUBLE_EQ(f.hphs.image.window_half_m, code.image.window_half_m);
+  EXPECT_DOUBLE_EQ(f.hphs.visited_radius_m, code.visited_radius_m);
+  EXPECT_DOUBLE_EQ(f.hphs.min_sample_distance_m, code.min_sample_distance_m);
+  EXPECT_DOUBLE_EQ(f.hphs.arrangement.lambda2, code.arrangement.lambda2);
+  EXPECT_DOUBLE_EQ(f.hphs.tau1, code.tau1);
+  EXPECT_DOUBLE_EQ(f.hphs.min_commit_s, code.min_commit_s);
+  EXPECT_DOUBLE_EQ(f.hphs.path_period_s, code.path_period_s);
+  EXPECT_EQ(f.hphs.path_distances, code.path_distances);
+}
+
 TEST(Config, BadValuesAreRejectedWithFileLineAndKey) {
   std::string e = config_error("lidar:\n  channels: 16\n  colums: 360\n");
   EXPECT_NE(e.find(":3: unknown key 'lidar.colums'"), std::string::npos) << e;
