@@ -10,6 +10,11 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HPHS_BUILD_TESTS "Build the unit tests" ON)
+option(HPHS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(HPHS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
