@@ -12,6 +12,25 @@ constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 constexpr float kStep[8] = {1.f, 1.f, 1.f, 1.f, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
 
+// Where a search from cell `start` may go: traversable cells, and near the
+// start also lethal ones the body still fits in (the robot can leave the
+// way it came; see CostmapOptions::escape_radius_m).
+struct Passable {
+  Passable(const Costmap& cm, int start)
+      : cm(cm),
+        w(cm.map().width()),
+        sx(start % w),
+        sy(start / w),
+        escape(static_cast<int>(cm.options().escape_radius_m / cm.map().resolution())) {}
+  bool operator()(int j) const {
+    if (cm.traversable_at(j)) return true;
+    int x = j % w, y = j / w;
+    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape && cm.clear_at(j);
+  }
+  const Costmap& cm;
+  int w, sx, sy, escape;
+};
+
 float octile(int dx, int dy) {
   dx = std::abs(dx);
   dy = std::abs(dy);
@@ -38,13 +57,7 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   if (!map.contains(start) || !map.contains(goal)) return false;
   int s = map.index(start), t = map.index(goal);
   const int w = map.width(), h = map.height();
-  const int escape = static_cast<int>(cm.options().escape_radius_m / map.resolution());
-  const int sx = s % w, sy = s / w;
-  auto passable = [&](int j) {
-    if (cm.traversable_at(j)) return true;
-    int x = j % w, y = j / w;
-    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape && cm.clear_at(j);
-  };
+  const Passable passable(cm, s);
   if (!passable(s) || !cm.traversable_at(t)) return false;
   prepare(static_cast<size_t>(w) * h);
   const uint32_t open = search_id_ - 1, closed = search_id_;
@@ -88,13 +101,7 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
   if (!map.contains(start)) return;
   int s = map.index(start);
   const int w = map.width(), h = map.height();
-  const int escape = static_cast<int>(cm.options().escape_radius_m / map.resolution());
-  const int sx = s % w, sy = s / w;
-  auto passable = [&](int j) {
-    if (cm.traversable_at(j)) return true;
-    int x = j % w, y = j / w;
-    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape && cm.clear_at(j);
-  };
+  const Passable passable(cm, s);
   if (!passable(s)) return;
   const float res = static_cast<float>(map.resolution());
   const float limit = static_cast<float>(max_distance_m / map.resolution());
