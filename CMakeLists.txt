@@ -35,7 +35,8 @@ add_library(hphs_sim STATIC
   sim/lidar.cc
   sim/occupancy_grid.cc
   sim/mapper.cc
-  sim/ground_truth.cc)
+  sim/ground_truth.cc
+  sim/generate.cc)
 target_include_directories(hphs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hphs_sim PUBLIC yaml-cpp PRIVATE box2d::box2d)
 

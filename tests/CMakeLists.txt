@@ -9,6 +9,7 @@ add_executable(hphs_tests
   sim/lidar_test.cc
   sim/mapper_test.cc
   sim/ground_truth_test.cc
+  sim/generate_test.cc
   planner/grid_search_test.cc
   planner/frontier_planner_test.cc
   planner/hphs_test.cc

@@ -17,7 +17,7 @@ constexpr int kTitleHeight = 28;
 constexpr Rgb kFree{255, 255, 255};
 constexpr Rgb kOccupied{0, 0, 0};
 constexpr Rgb kUnknown{190, 190, 190};
-constexpr Rgb kOutline{150, 185, 225};
+constexpr Rgb kOutline{170, 200, 235};
 constexpr Rgb kFrontier{245, 200, 0};
 constexpr Rgb kTarget{150, 40, 200};
 constexpr Rgb kRemaining{60, 180, 75};
@@ -89,11 +89,12 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
   Canvas c(w, h, view, o.supersample);
   c.clear(kUnknown);
   if (f.map != nullptr) draw_map(c, *f.map, view);
+  // Thin enough that a mapped wall stays black between its two outlines.
   for (const Primitive& p : f.world->primitives) {
     if (p.type == PrimitiveType::kCylinder) {
-      c.circle(p.center, p.radius, kOutline, 1.0);
+      c.circle(p.center, p.radius, kOutline, 0.6);
     } else {
-      c.polyline(p.outline(), kOutline, 1.0, true);
+      c.polyline(p.outline(), kOutline, 0.6, true);
     }
   }
   const PlannerDebug* d = f.debug;
@@ -103,7 +104,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
       std::vector<Vec2> q = box_corners(d->regions[r]);
       if (st == 1) c.fill(q, kRemaining, 0.18);
       if (st == 2) c.fill(q, kCurrent, 0.25);
-      c.polyline(q, st == 2 ? kCurrent : (st == 1 ? kRemaining : kOutline), st ? 1.5 : 1.0, true);
+      c.polyline(q, st == 2 ? kCurrent : (st == 1 ? kRemaining : kOutline), st ? 1.5 : 0.6, true);
     }
   }
   if (f.has_robot) {

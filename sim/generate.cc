@@ -1,0 +1,260 @@
+#include "sim/generate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "sim/yaml_reader.h"
+
+namespace hphs {
+
+namespace {
+
+// Draws from mt19937_64 directly (its sequence is fixed by the standard;
+// the standard distributions are not).
+struct Rng {
+  explicit Rng(uint64_t seed) : g(seed) {}
+  int below(int n) { return static_cast<int>(g() % static_cast<uint64_t>(n)); }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(g() >> 11) * 0x1.0p-53; }
+  std::mt19937_64 g;
+};
+
+Primitive wall(Vec2 a, Vec2 b, double thickness, double height, const std::string& name) {
+  Primitive p;
+  p.type = PrimitiveType::kBox;
+  p.name = name;
+  p.center = 0.5 * (a + b);
+  Vec2 d = b - a;
+  p.size = {norm(d) + thickness, thickness};  // overlap at the corners
+  p.yaw = std::atan2(d.y, d.x);
+  p.z_min = 0.0;
+  p.z_max = height;
+  return p;
+}
+
+// Horizontal / vertical wall segments on a grid of `cols` x `rows` cells of
+// side `cell`, with the lower-left corner at `origin`. h[r][c]: wall on the
+// bottom edge of cell (c, r) (r = rows: the top border); v[r][c]: on the
+// left edge (c = cols: the right border). Runs of wall are merged.
+void emit_walls(World* w, Vec2 origin, double cell, const GenerateOptions& o,
+                const std::vector<std::vector<char>>& h, const std::vector<std::vector<char>>& v) {
+  int n = 0;
+  for (size_t r = 0; r < h.size(); ++r) {
+    for (size_t c = 0; c < h[r].size();) {
+      if (!h[r][c]) {
+        ++c;
+        continue;
+      }
+      size_t e = c;
+      while (e < h[r].size() && h[r][e]) ++e;
+      Vec2 a{origin.x + c * cell, origin.y + r * cell}, b{origin.x + e * cell, origin.y + r * cell};
+      w->primitives.push_back(wall(a, b, o.wall_m, o.wall_height_m, "wall_" + std::to_string(n++)));
+      c = e;
+    }
+  }
+  for (size_t c = 0; c < v[0].size(); ++c) {
+    for (size_t r = 0; r < v.size();) {
+      if (!v[r][c]) {
+        ++r;
+        continue;
+      }
+      size_t e = r;
+      while (e < v.size() && v[e][c]) ++e;
+      Vec2 a{origin.x + c * cell, origin.y + r * cell}, b{origin.x + c * cell, origin.y + e * cell};
+      w->primitives.push_back(wall(a, b, o.wall_m, o.wall_height_m, "wall_" + std::to_string(n++)));
+      r = e;
+    }
+  }
+}
+
+World generate_maze(const GenerateOptions& o, int cols, int rows, double cell) {
+  Rng rng(o.seed);
+  // Walls everywhere, then carve a spanning tree by depth-first search.
+  std::vector<std::vector<char>> h(rows + 1, std::vector<char>(cols, 1));
+  std::vector<std::vector<char>> v(rows, std::vector<char>(cols + 1, 1));
+  std::vector<char> seen(static_cast<size_t>(cols) * rows, 0);
+  std::vector<std::pair<int, int>> stack = {{0, 0}};
+  seen[0] = 1;
+  while (!stack.empty()) {
+    auto [c, r] = stack.back();
+    const int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
+    int options[4], n = 0;
+    for (int k = 0; k < 4; ++k) {
+      int nc = c + dc[k], nr = r + dr[k];
+      if (nc >= 0 && nr >= 0 && nc < cols && nr < rows && !seen[nr * cols + nc]) options[n++] = k;
+    }
+    if (n == 0) {
+      stack.pop_back();
+      continue;
+    }
+    int k = options[rng.below(n)];
+    int nc = c + dc[k], nr = r + dr[k];
+    if (k == 0) v[r][c + 1] = 0;
+    if (k == 1) v[r][c] = 0;
+    if (k == 2) h[r + 1][c] = 0;
+    if (k == 3) h[r][c] = 0;
+    seen[nr * cols + nc] = 1;
+    stack.push_back({nc, nr});
+  }
+  World w;
+  w.name = "maze_" + std::to_string(o.seed);
+  w.start = {0.5 * cell, 0.5 * cell, 0.0};
+  emit_walls(&w, {0.0, 0.0}, cell, o, h, v);
+  return w;
+}
+
+World generate_rooms(const GenerateOptions& o, int cols, int rows, double room) {
+  Rng rng(o.seed);
+  std::vector<std::vector<char>> h(rows + 1, std::vector<char>(cols, 1));
+  std::vector<std::vector<char>> v(rows, std::vector<char>(cols + 1, 1));
+  // Doors: a random spanning tree (randomised depth-first), then extra ones.
+  std::vector<std::vector<char>> door_h(rows + 1, std::vector<char>(cols, 0)), door_v(rows, std::vector<char>(cols + 1, 0));
+  std::vector<char> seen(static_cast<size_t>(cols) * rows, 0);
+  std::vector<std::pair<int, int>> stack = {{0, 0}};
+  seen[0] = 1;
+  while (!stack.empty()) {
+    auto [c, r] = stack.back();
+    const int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
+    int options[4], n = 0;
+    for (int k = 0; k < 4; ++k) {
+      int nc = c + dc[k], nr = r + dr[k];
+      if (nc >= 0 && nr >= 0 && nc < cols && nr < rows && !seen[nr * cols + nc]) options[n++] = k;
+    }
+    if (n == 0) {
+      stack.pop_back();
+      continue;
+    }
+    int k = options[rng.below(n)];
+    int nc = c + dc[k], nr = r + dr[k];
+    if (k == 0) door_v[r][c + 1] = 1;
+    if (k == 1) door_v[r][c] = 1;
+    if (k == 2) door_h[r + 1][c] = 1;
+    if (k == 3) door_h[r][c] = 1;
+    seen[nr * cols + nc] = 1;
+    stack.push_back({nc, nr});
+  }
+  for (int r = 1; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) door_h[r][c] |= rng.below(4) == 0;
+  }
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 1; c < cols; ++c) door_v[r][c] |= rng.below(4) == 0;
+  }
+  World w;
+  w.name = "rooms_" + std::to_string(o.seed);
+  w.start = {0.5 * room, 0.5 * room, 0.0};
+  // Walls with door gaps: each wall edge of a room is split around its door.
+  int n = 0;
+  const double t = o.wall_m, hgt = o.wall_height_m, half_door = 0.5 * o.door_m;
+  auto edge = [&](Vec2 a, Vec2 b, bool has_door) {
+    if (!has_door) {
+      w.primitives.push_back(wall(a, b, t, hgt, "wall_" + std::to_string(n++)));
+      return;
+    }
+    double len = distance(a, b);
+    double at = rng.uniform(half_door + 0.5, len - half_door - 0.5);  // the door's centre along the edge
+    Vec2 u = (1.0 / len) * (b - a);
+    w.primitives.push_back(wall(a, a + (at - half_door) * u, t, hgt, "wall_" + std::to_string(n++)));
+    w.primitives.push_back(wall(a + (at + half_door) * u, b, t, hgt, "wall_" + std::to_string(n++)));
+  };
+  for (int r = 0; r <= rows; ++r) {
+    for (int c = 0; c < cols; ++c) edge({c * room, r * room}, {(c + 1) * room, r * room}, door_h[r][c]);
+  }
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c <= cols; ++c) edge({c * room, r * room}, {c * room, (r + 1) * room}, door_v[r][c]);
+  }
+  // Furniture off the room centres and the door lanes: a low box (seen by
+  // the lower beams only, still hit by the body), a table top (0.7-0.78 m),
+  // a pillar; never in the start room.
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      if (r == 0 && c == 0) continue;
+      const Vec2 corner{c * room + 1.0, r * room + 1.0};
+      Primitive p;
+      p.name = "furniture_" + std::to_string(n++);
+      switch (rng.below(4)) {
+        case 0:
+          p.type = PrimitiveType::kBox;
+          p.center = corner + Vec2{0.4, 0.3};
+          p.size = {0.8, 0.6};
+          p.z_max = 0.35;
+          break;
+        case 1:
+          p.type = PrimitiveType::kBox;
+          p.center = corner + Vec2{0.5, 0.4};
+          p.size = {1.0, 0.8};
+          p.z_min = 0.7;
+          p.z_max = 0.78;
+          break;
+        case 2:
+          p.type = PrimitiveType::kCylinder;
+          p.center = corner + Vec2{0.25, 0.25};
+          p.radius = 0.25;
+          p.z_max = 2.5;
+          break;
+        default:
+          continue;  // an empty room
+      }
+      w.primitives.push_back(p);
+    }
+  }
+  return w;
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+}  // namespace
+
+World generate_world(const GenerateOptions& o) {
+  if (o.kind != "maze" && o.kind != "rooms") {
+    throw InputError("--kind: unknown world kind '" + o.kind + "' (maze or rooms)");
+  }
+  const double cell = o.kind == "maze" ? o.cell_m : 2.0 * o.cell_m;
+  const int cols = static_cast<int>(std::floor(o.width_m / cell));
+  const int rows = static_cast<int>(std::floor(o.height_m / cell));
+  if (cols < 1 || rows < 1) {
+    throw InputError("--size: " + num(o.width_m) + "x" + num(o.height_m) + " m is smaller than one " +
+                     (o.kind == "maze" ? "corridor cell" : "room") + " of " + num(cell) + " m");
+  }
+  if (o.kind == "rooms" && cell < o.door_m + 1.2) throw InputError("--size: rooms too small for their doors");
+  World w = o.kind == "maze" ? generate_maze(o, cols, rows, cell) : generate_rooms(o, cols, rows, cell);
+  validate_world(w, "generated world");
+  return w;
+}
+
+void save_world(const World& w, const std::string& path, const std::string& header) {
+  std::string out;
+  if (!header.empty()) out += "# " + header + "\n";
+  out += "name: " + w.name + "\n";
+  out += "start: {x_m: " + num(w.start.x) + ", y_m: " + num(w.start.y) + ", yaw_rad: " + num(w.start.yaw) + "}\n";
+  out += "primitives:\n";
+  for (const Primitive& p : w.primitives) {
+    out += "  - {";
+    if (p.type == PrimitiveType::kBox) {
+      out += "type: box, name: '" + p.name + "', center_m: [" + num(p.center.x) + ", " + num(p.center.y) +
+             "], size_m: [" + num(p.size.x) + ", " + num(p.size.y) + "], yaw_rad: " + num(p.yaw);
+    } else if (p.type == PrimitiveType::kCylinder) {
+      out += "type: cylinder, name: '" + p.name + "', center_m: [" + num(p.center.x) + ", " + num(p.center.y) +
+             "], radius_m: " + num(p.radius);
+    } else {
+      out += "type: polygon, name: '" + p.name + "', vertices_m: [";
+      for (size_t i = 0; i < p.vertices.size(); ++i) {
+        out += (i ? ", [" : "[") + num(p.vertices[i].x) + ", " + num(p.vertices[i].y) + "]";
+      }
+      out += "]";
+    }
+    out += ", z_min_m: " + num(p.z_min) + ", z_max_m: " + num(p.z_max) + "}\n";
+  }
+  std::ofstream f(path);
+  f << out;
+  if (!f) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace hphs

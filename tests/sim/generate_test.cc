@@ -1,0 +1,74 @@
+#include "sim/generate.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/runner.h"
+#include "sim/ground_truth.h"
+#include "sim/yaml_reader.h"
+
+namespace hphs {
+namespace {
+
+TEST(Generate, MazesAreClosedReproducibleAndSeedDependent) {
+  GenerateOptions o;
+  o.width_m = 15;
+  o.height_m = 12;
+  World a = generate_world(o), b = generate_world(o);
+  ASSERT_EQ(a.primitives.size(), b.primitives.size());
+  for (size_t i = 0; i < a.primitives.size(); ++i) {
+    EXPECT_EQ(a.primitives[i].center.x, b.primitives[i].center.x);
+    EXPECT_EQ(a.primitives[i].size.x, b.primitives[i].size.x);
+  }
+  GroundTruth gt(a, 0.1, 0.1, 0.8);
+  EXPECT_FALSE(gt.leaks());
+  // A perfect maze connects every cell: the region is nearly the whole area.
+  EXPECT_GT(gt.region_area_m2(), 0.8 * 15 * 12);
+  o.seed = 2;
+  World c = generate_world(o);
+  bool differs = c.primitives.size() != a.primitives.size();
+  for (size_t i = 0; !differs && i < a.primitives.size(); ++i) differs = c.primitives[i].center.x != a.primitives[i].center.x;
+  EXPECT_TRUE(differs);
+}
+
+TEST(Generate, RoomsAreConnectedAndSavedWorldsLoad) {
+  GenerateOptions o;
+  o.kind = "rooms";
+  o.width_m = 24;
+  o.height_m = 18;
+  World w = generate_world(o);
+  GroundTruth gt(w, 0.1, 0.1, 0.8);
+  EXPECT_FALSE(gt.leaks());
+  EXPECT_GT(gt.region_area_m2(), 0.75 * 24 * 18);  // every room reachable through doors
+  std::string path = (std::filesystem::temp_directory_path() / "hphs_generated_rooms.yaml").string();
+  save_world(w, path, "test");
+  World back = load_world(path);
+  EXPECT_EQ(back.primitives.size(), w.primitives.size());
+  EXPECT_EQ(back.name, w.name);
+}
+
+TEST(Generate, BadOptionsAreInputErrors) {
+  GenerateOptions o;
+  o.kind = "cave";
+  EXPECT_THROW(generate_world(o), InputError);
+  o.kind = "maze";
+  o.width_m = 1.0;
+  EXPECT_THROW(generate_world(o), InputError);
+}
+
+TEST(Generate, HphsExploresAGeneratedRoomsWorld) {
+  GenerateOptions o;
+  o.kind = "rooms";
+  o.seed = 4;
+  o.width_m = 18;
+  o.height_m = 12;
+  RunConfig c;
+  c.sim.max_time_s = 600;
+  RunResult r = run_exploration(generate_world(o), c, "hphs", 1);
+  EXPECT_EQ(r.summary.status, "complete");
+  EXPECT_GE(r.summary.completion, 0.95);
+}
+
+}  // namespace
+}  // namespace hphs
