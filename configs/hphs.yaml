@@ -79,3 +79,8 @@ hphs:
                                 #   it, so the target cannot flip between subregions every cycle; 10 seeds:
                                 #   indoor 1 297.5 m mean (0 s: 309.5 m with a 571 m livelock run;
                                 #   3 s: 291 m, but maze and office 8 to 26 % longer) (s) [ours]
+    dense_check_min_cells: 10   # before declaring completion, a dense frontier detection over the map:
+                                #   a group of at least this many cells reachable through the known free
+                                #   space keeps the exploration going (the published filter drops
+                                #   corridor-turn and doorway frontiers; without this 18 % of 200
+                                #   generated worlds ended below 95 %); 0 = Algorithm 1 as published [ours]

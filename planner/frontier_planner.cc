@@ -30,6 +30,39 @@ void detect_frontier_cells(const OccupancyGrid& map, CellIndex lo, CellIndex hi,
   }
 }
 
+int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int radius, std::vector<int>* group_of,
+                         std::vector<int>* sizes) {
+  group_of->assign(flags.size(), -1);
+  sizes->clear();
+  std::vector<int> stack;
+  for (int i = 0; i < w * h; ++i) {
+    if (!flags[i] || (*group_of)[i] >= 0) continue;
+    const int g = static_cast<int>(sizes->size());
+    int n = 0;
+    stack.assign(1, i);
+    (*group_of)[i] = g;
+    while (!stack.empty()) {
+      int j = stack.back();
+      stack.pop_back();
+      ++n;
+      int x = j % w, y = j / w;
+      for (int dy = -radius; dy <= radius; ++dy) {
+        for (int dx = -radius; dx <= radius; ++dx) {
+          int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+          int k = yy * w + xx;
+          if (flags[k] && (*group_of)[k] < 0) {
+            (*group_of)[k] = g;
+            stack.push_back(k);
+          }
+        }
+      }
+    }
+    sizes->push_back(n);
+  }
+  return static_cast<int>(sizes->size());
+}
+
 bool FrontierPlanner::blacklisted(Vec2 p) const {
   for (const Vec2& b : blacklist_) {
     if (distance(p, b) < options_.blacklist_radius_m) return true;
@@ -85,36 +118,11 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
 
   // Group the frontier cells.
   const int w = map.width(), h = map.height();
-  group_of_.assign(flags_.size(), -1);
   std::vector<int> sizes;
-  std::vector<int> stack;
+  group_frontier_cells(flags_, w, h, options_.group_radius_cells, &group_of_, &sizes);
   debug_.frontiers.clear();
   for (int i = 0; i < w * h; ++i) {
-    if (!flags_[i] || group_of_[i] >= 0) continue;
-    int g = static_cast<int>(sizes.size());
-    int n = 0;
-    stack.assign(1, i);
-    group_of_[i] = g;
-    while (!stack.empty()) {
-      int j = stack.back();
-      stack.pop_back();
-      ++n;
-      debug_.frontiers.push_back(map.center_of(map.cell_at(j)));
-      int x = j % w, y = j / w;
-      const int gr = options_.group_radius_cells;
-      for (int dy = -gr; dy <= gr; ++dy) {
-        for (int dx = -gr; dx <= gr; ++dx) {
-          int xx = x + dx, yy = y + dy;
-          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
-          int k = yy * w + xx;
-          if (flags_[k] && group_of_[k] < 0) {
-            group_of_[k] = g;
-            stack.push_back(k);
-          }
-        }
-      }
-    }
-    sizes.push_back(n);
+    if (flags_[i]) debug_.frontiers.push_back(map.center_of(map.cell_at(i)));
   }
 
   // The nearest admissible frontier cell by path distance.

@@ -36,6 +36,12 @@ struct FrontierOptions {
 void detect_frontier_cells(const OccupancyGrid& map, CellIndex lo, CellIndex hi,
                            const FrontierOptions& options, std::vector<uint8_t>* flags);
 
+// Groups flagged cells of a w x h raster: cells within `radius` cells
+// (Chebyshev) join one group. Writes each cell's group (-1: none) and each
+// group's size; returns the number of groups.
+int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int radius, std::vector<int>* group_of,
+                         std::vector<int>* sizes);
+
 class FrontierPlanner : public Planner {
  public:
   explicit FrontierPlanner(const FrontierOptions& options) : options_(options) {}

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/frontier_planner.h"
+
 namespace hphs {
 
 namespace {
@@ -92,6 +94,7 @@ void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
     bool is_goal = has_goal_ && distance(f.p, goal_) < 1e-9;
     double visited = is_goal ? options_.visited_goal_radius_m : options_.visited_radius_m;
     if (!f.global && distance(f.p, robot) < visited) return true;
+    if (f.dense) return count_window(map, f.p, options_.recheck_half_m).unknown <= options_.recheck_min_unknown;
     return settled(map, f.p);
   };
   frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(), gone), frontiers_.end());
@@ -156,6 +159,38 @@ std::vector<double> HphsPlanner::path_distances(const PlannerInput& in) {
   return out;
 }
 
+void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
+  const int w = map.width(), h = map.height();
+  std::vector<uint8_t> flags(static_cast<size_t>(w) * h, 0);
+  FrontierOptions dense;
+  detect_frontier_cells(map, {map.origin_x(), map.origin_y()}, {map.origin_x() + w - 1, map.origin_y() + h - 1},
+                        dense, &flags);
+  std::vector<int> group_of, sizes;
+  group_frontier_cells(flags, w, h, dense.group_radius_cells, &group_of, &sizes);
+  if (in.costmap != nullptr) {
+    field_.update(*in.costmap, options_.path_cell_factor, nullptr);
+    field_.expand(in.pose.position());
+    field_time_s_ = in.time_s;
+    field_generation_ = map.generation();
+  }
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 pick;
+  for (int i = 0; i < w * h; ++i) {
+    if (!flags[i] || sizes[group_of[i]] < options_.dense_check_min_cells) continue;
+    Vec2 p = map.center_of(map.cell_at(i));
+    bool dead = false;
+    for (const Vec2& u : unreachable_) dead = dead || distance(u, p) < options_.unreachable_radius_m;
+    if (dead) continue;
+    double d = in.costmap != nullptr ? field_.distance_to(p) : distance(p, in.pose.position());
+    if (d >= 0.0 && d < best) {
+      best = d;
+      pick = p;
+    }
+  }
+  if (std::isfinite(best)) frontiers_.push_back({pick, FrontierKind::kImage, /*global=*/true, /*dense=*/true});
+}
+
 PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   const Pose2& pose = in.pose;
@@ -189,6 +224,7 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
     add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
                 map, pose.position(), /*global=*/true);
     prune(map, pose);
+    if (frontiers_.empty() && options_.dense_check_min_cells > 0) add_dense_frontier(in);
     if (frontiers_.empty()) {
       // Keep the last subregion grid for the result map, all filtered out.
       debug_.frontiers.clear();

@@ -64,6 +64,13 @@ struct HphsOptions {
   // Ours: a new target replaces a goal that still stands only after the
   // goal was held this long (s). 0 = the paper's choice every cycle.
   double min_commit_s = 1.0;
+  // Ours: before declaring the exploration complete, a dense frontier
+  // detection (the baseline's) over the map; a reachable group of at least
+  // this many cells keeps it going, its nearest cell the next target. The
+  // published filter drops doorway and corridor-turn frontiers (their
+  // windows hold walls), which ended 18 % of 200 generated worlds below 95 %.
+  // 0 = off (Algorithm 1 as published).
+  int dense_check_min_cells = 10;
 };
 
 struct Frontier {
@@ -73,6 +80,9 @@ struct Frontier {
   // visited-radius rule (the robot was near but did not see it), dropped
   // instead when reached without clearing it.
   bool global = false;
+  // Added by the dense check at termination: kept until reached or until
+  // no unknown is left around it (the obstacle count does not drop it).
+  bool dense = false;
 };
 
 class HphsPlanner : public Planner {
@@ -116,6 +126,7 @@ class HphsPlanner : public Planner {
   bool has_known_ = false;
   int known_generation_ = -1;
   std::vector<double> path_distances(const PlannerInput& in);
+  void add_dense_frontier(const PlannerInput& in);
 
   void add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map, Vec2 robot,
                    bool global = false);
