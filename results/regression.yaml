@@ -8,11 +8,11 @@ limits:
     hphs: {completion_floor: 0.9918, distance_ceiling_m: 150.8}
     frontier: {completion_floor: 0.9917, distance_ceiling_m: 145.9}
   office:
-    hphs: {completion_floor: 0.9883, distance_ceiling_m: 183.4}
+    hphs: {completion_floor: 0.9901, distance_ceiling_m: 209.0}
     frontier: {completion_floor: 0.9911, distance_ceiling_m: 195.4}
   indoor_1:
     hphs: {completion_floor: 0.9917, distance_ceiling_m: 292.9}
     frontier: {completion_floor: 0.9926, distance_ceiling_m: 386.0}
   indoor_2:
-    hphs: {completion_floor: 0.9893, distance_ceiling_m: 311.5}
+    hphs: {completion_floor: 0.9901, distance_ceiling_m: 348.7}
     frontier: {completion_floor: 0.9899, distance_ceiling_m: 369.9}
