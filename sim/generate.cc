@@ -71,11 +71,11 @@ void emit_walls(World* w, Vec2 origin, double cell, const GenerateOptions& o,
   }
 }
 
-World generate_maze(const GenerateOptions& o, int cols, int rows, double cell) {
-  Rng rng(o.seed);
-  // Walls everywhere, then carve a spanning tree by depth-first search.
-  std::vector<std::vector<char>> h(rows + 1, std::vector<char>(cols, 1));
-  std::vector<std::vector<char>> v(rows, std::vector<char>(cols + 1, 1));
+// A random spanning tree of the cols x rows cell grid (randomised
+// depth-first search from cell (0, 0)); each tree edge sets its entry in
+// h (between rows) or v (between columns) to `mark`.
+void spanning_tree(int cols, int rows, Rng* rng, std::vector<std::vector<char>>* h,
+                   std::vector<std::vector<char>>* v, char mark) {
   std::vector<char> seen(static_cast<size_t>(cols) * rows, 0);
   std::vector<std::pair<int, int>> stack = {{0, 0}};
   seen[0] = 1;
@@ -91,15 +91,23 @@ World generate_maze(const GenerateOptions& o, int cols, int rows, double cell) {
       stack.pop_back();
       continue;
     }
-    int k = options[rng.below(n)];
+    int k = options[rng->below(n)];
     int nc = c + dc[k], nr = r + dr[k];
-    if (k == 0) v[r][c + 1] = 0;
-    if (k == 1) v[r][c] = 0;
-    if (k == 2) h[r + 1][c] = 0;
-    if (k == 3) h[r][c] = 0;
+    if (k == 0) (*v)[r][c + 1] = mark;
+    if (k == 1) (*v)[r][c] = mark;
+    if (k == 2) (*h)[r + 1][c] = mark;
+    if (k == 3) (*h)[r][c] = mark;
     seen[nr * cols + nc] = 1;
     stack.push_back({nc, nr});
   }
+}
+
+World generate_maze(const GenerateOptions& o, int cols, int rows, double cell) {
+  Rng rng(o.seed);
+  // Walls everywhere, then carve a spanning tree by depth-first search.
+  std::vector<std::vector<char>> h(rows + 1, std::vector<char>(cols, 1));
+  std::vector<std::vector<char>> v(rows, std::vector<char>(cols + 1, 1));
+  spanning_tree(cols, rows, &rng, &h, &v, 0);
   World w;
   w.name = "maze_" + std::to_string(o.seed);
   w.start = {0.5 * cell, 0.5 * cell, 0.0};
@@ -113,30 +121,7 @@ World generate_rooms(const GenerateOptions& o, int cols, int rows, double room) 
   std::vector<std::vector<char>> v(rows, std::vector<char>(cols + 1, 1));
   // Doors: a random spanning tree (randomised depth-first), then extra ones.
   std::vector<std::vector<char>> door_h(rows + 1, std::vector<char>(cols, 0)), door_v(rows, std::vector<char>(cols + 1, 0));
-  std::vector<char> seen(static_cast<size_t>(cols) * rows, 0);
-  std::vector<std::pair<int, int>> stack = {{0, 0}};
-  seen[0] = 1;
-  while (!stack.empty()) {
-    auto [c, r] = stack.back();
-    const int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
-    int options[4], n = 0;
-    for (int k = 0; k < 4; ++k) {
-      int nc = c + dc[k], nr = r + dr[k];
-      if (nc >= 0 && nr >= 0 && nc < cols && nr < rows && !seen[nr * cols + nc]) options[n++] = k;
-    }
-    if (n == 0) {
-      stack.pop_back();
-      continue;
-    }
-    int k = options[rng.below(n)];
-    int nc = c + dc[k], nr = r + dr[k];
-    if (k == 0) door_v[r][c + 1] = 1;
-    if (k == 1) door_v[r][c] = 1;
-    if (k == 2) door_h[r + 1][c] = 1;
-    if (k == 3) door_h[r][c] = 1;
-    seen[nr * cols + nc] = 1;
-    stack.push_back({nc, nr});
-  }
+  spanning_tree(cols, rows, &rng, &door_h, &door_v, 1);
   for (int r = 1; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) door_h[r][c] |= rng.below(4) == 0;
   }
