@@ -76,8 +76,6 @@ int cmd_run(const RunArgs& a) {
                  100.0 * p.completion, p.distance_m);
     std::fflush(stderr);
   };
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   std::unique_ptr<hphs::VideoRecorder> video;
   std::function<void(const hphs::CycleView&)> on_cycle;
   if (!a.video.empty()) {
@@ -90,6 +88,7 @@ int cmd_run(const RunArgs& a) {
   video.reset();  // closes the file
   if (tty) std::fprintf(stderr, "\n");
   if (g_signal) {
+    if (!a.video.empty()) std::remove(a.video.c_str());  // a cut video is half-written
     std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
     return g_signal == SIGINT ? 130 : 143;
   }
@@ -153,6 +152,9 @@ int cmd_batch(const BatchArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // From the start, so a signal during loading still ends the run cleanly.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   CLI::App app{"hphs-sim: headless 2.5-D exploration simulator for the HPHS paper's scenes"};
   app.require_subcommand(1);
   RunArgs run;

@@ -142,6 +142,27 @@ TEST(Batch, InterruptedThenResumedEqualsUninterruptedAndJobsDoNotMatter) {
   EXPECT_TRUE(fs::exists(cut / "summary.csv"));
 }
 
+TEST(Run, SigintAndSigtermStopARunCleanly) {
+  for (int sig : {SIGINT, SIGTERM}) {
+    fs::path out = fs::temp_directory_path() / ("hphs_run_signal_" + std::to_string(sig));
+    fs::path video = out.string() + ".mp4";
+    fs::remove_all(out);
+    fs::remove(video);
+    pid_t pid;
+    // With a video the run takes tens of seconds: the signal surely lands mid-run.
+    ASSERT_EQ(spawn_cli({"run", "--world", "worlds/indoor_2.yaml", "--planner", "hphs", "--out", out.string(),
+                         "--video", video.string()},
+                        &pid),
+              0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    kill(pid, sig);
+    EXPECT_EQ(wait_exit(pid), sig == SIGINT ? 130 : 143);
+    EXPECT_FALSE(fs::exists(out));  // nothing half-written
+    EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+    EXPECT_FALSE(fs::exists(video));
+  }
+}
+
 TEST(Regression, LimitsAreCheckedPerSceneAndPlanner) {
   std::vector<RunRecord> runs(2);
   runs[0].scene = runs[1].scene = "maze";
