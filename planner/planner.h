@@ -33,8 +33,8 @@ struct PlannerInput {
   bool navigating = false;           // navigation is pursuing the current goal
   std::vector<NavEvent> events;      // since the previous cycle
   // Global cells the map changed in since the previous cycle (inclusive);
-  // incremental planners re-evaluate only there. dirty_all after the map's
-  // window grew.
+  // incremental planners re-evaluate only there (everything when the map's
+  // window grew, which its generation() tells).
   CellIndex dirty_lo, dirty_hi;
   // The cells whose class changed since the previous cycle; null when
   // unknown (then the dirty box, or everything after a window change).

@@ -95,12 +95,6 @@ Physics::Physics(const World& world, const RobotOptions& robot, double dt_s)
       continue;
     }
     std::vector<Vec2> outline = p.outline();
-    std::vector<std::array<Vec2, 3>> parts;
-    if (p.type == PrimitiveType::kBox) {
-      parts.clear();
-    } else {
-      parts = triangulate(outline);
-    }
     auto add_convex = [&](const Vec2* v, int n) {
       b2Vec2 pts[b2_maxPolygonVertices];
       for (int k = 0; k < n; ++k) pts[k].Set(static_cast<float>(v[k].x), static_cast<float>(v[k].y));
@@ -123,7 +117,7 @@ Physics::Physics(const World& world, const RobotOptions& robot, double dt_s)
       }
       add_convex(outline.data(), 4);
     } else {
-      for (const auto& t : parts) {
+      for (const auto& t : triangulate(outline)) {
         if (std::fabs(cross(t[1] - t[0], t[2] - t[0])) < 1e-6) continue;
         add_convex(t.data(), 3);
       }

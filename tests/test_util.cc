@@ -28,6 +28,16 @@ Primitive box(double x0, double y0, double x1, double y1, double z0, double z1) 
   return p;
 }
 
+Costmap bare_costmap(const OccupancyGrid& g) {
+  CostmapOptions o;
+  o.lethal_radius_m = 0.01;
+  o.soft_radius_m = 0.01;
+  o.unknown_cost = 0.0;
+  Costmap cm(o);
+  cm.update(g, {0, 0}, {0, 0});
+  return cm;
+}
+
 World square_room(double half) {
   World w;
   w.name = "room";

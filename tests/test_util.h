@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/costmap.h"
 #include "sim/occupancy_grid.h"
 #include "sim/world.h"
 
@@ -16,6 +17,10 @@ OccupancyGrid grid_from_ascii(const std::vector<std::string>& rows, double resol
 
 // An axis-aligned box primitive spanning [x0, x1] x [y0, y1] over [z0, z1].
 Primitive box(double x0, double y0, double x1, double y1, double z0 = 0.0, double z1 = 2.5);
+
+// A costmap of g whose lethal and soft radii are negligible, so searches
+// see exactly the ASCII picture's obstacles.
+Costmap bare_costmap(const OccupancyGrid& g);
 
 // A closed square room [-half, half]^2 of 0.2 m walls, start at the origin.
 World square_room(double half);

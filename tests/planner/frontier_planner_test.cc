@@ -71,11 +71,7 @@ TEST(FrontierPlanner, GoesToTheGroupNearestByPathNotByStraightLine) {
       "..........??????????.......#........",
   };
   OccupancyGrid g = test::grid_from_ascii(rows);
-  CostmapOptions co;
-  co.lethal_radius_m = 0.05;
-  co.soft_radius_m = 0.05;
-  Costmap cm(co);
-  cm.update(g, {0, 0}, {0, 0});
+  Costmap cm = test::bare_costmap(g);
   FrontierPlanner p{FrontierOptions{}};
   PlannerDecision d = p.plan(input_for(g, cm, {2.2, 0.9, 0.0}));
   ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
@@ -90,11 +86,7 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
       "#........#",
       "##########",
   });
-  CostmapOptions co;
-  co.lethal_radius_m = 0.05;
-  co.soft_radius_m = 0.05;
-  Costmap cm(co);
-  cm.update(closed, {0, 0}, {0, 0});
+  Costmap cm = test::bare_costmap(closed);
   FrontierPlanner p{FrontierOptions{}};
   EXPECT_EQ(p.plan(input_for(closed, cm, {0.45, 0.15, 0})).kind, PlannerDecision::Kind::kDone);
 
@@ -104,8 +96,7 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
       "..........",
       "..........",
   });
-  Costmap cm2(co);
-  cm2.update(open, {0, 0}, {0, 0});
+  Costmap cm2 = test::bare_costmap(open);
   FrontierPlanner q{FrontierOptions{}};
   PlannerInput in = input_for(open, cm2, {0.45, 0.05, 0});
   PlannerDecision d = q.plan(in);

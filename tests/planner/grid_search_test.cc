@@ -10,17 +10,7 @@
 namespace hphs {
 namespace {
 
-// With a tiny lethal radius the costmap equals the map's obstacles, so the
-// ASCII pictures below are what A* sees.
-Costmap bare_costmap(const OccupancyGrid& g) {
-  CostmapOptions o;
-  o.lethal_radius_m = 0.01;
-  o.soft_radius_m = 0.01;
-  o.unknown_cost = 0.0;
-  Costmap cm(o);
-  cm.update(g, {0, 0}, {0, 0});
-  return cm;
-}
+using test::bare_costmap;
 
 double path_length(const std::vector<CellIndex>& p) {
   double len = 0;
