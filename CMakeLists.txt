@@ -22,6 +22,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tinyxml2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
@@ -39,6 +40,15 @@ add_library(hphs_sim STATIC
   sim/generate.cc)
 target_include_directories(hphs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hphs_sim PUBLIC yaml-cpp PRIVATE box2d::box2d)
+
+# sim/import/: other scene formats (map_server, SDF) turned into worlds.
+add_library(hphs_import STATIC
+  sim/import/map_server.cc
+  sim/import/sdf.cc
+  sim/import/scene.cc)
+target_link_libraries(hphs_import PUBLIC hphs_sim PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen opencv_core opencv_imgproc
+  opencv_imgcodecs)
+target_include_directories(hphs_import SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # planner/: consumes a map, a pose and a scan; never includes Box2D.
 add_library(hphs_planner STATIC
@@ -63,7 +73,7 @@ add_library(hphs_app STATIC
   app/video.cc
   app/batch.cc
   app/aggregate.cc)
-target_link_libraries(hphs_app PUBLIC hphs_planner PRIVATE nlohmann_json::nlohmann_json
+target_link_libraries(hphs_app PUBLIC hphs_planner hphs_import PRIVATE nlohmann_json::nlohmann_json
   opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PkgConfig::OSMESA)
 target_include_directories(hphs_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 

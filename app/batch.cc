@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "sim/import/scene.h"
 #include "sim/world.h"
 #include "sim/yaml_reader.h"
 
@@ -59,7 +60,7 @@ BatchConfig load_batch(const std::string& path) {
     std::string world = resolve(base, s.Scalar());
     if (!fs::exists(world)) r.fail_at(s, "scenes", "no such world file: " + world);
     c.worlds.push_back(world);
-    c.scenes.push_back(load_world(world).name);
+    c.scenes.push_back(load_scene(world).name);
   }
   YAML::Node planners = r.child("planners");
   if (!planners || !planners.IsSequence() || planners.size() == 0) {

@@ -214,22 +214,34 @@ World generate_world(const GenerateOptions& o) {
   return w;
 }
 
+namespace {
+
+// A single-quoted YAML scalar.
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
 void save_world(const World& w, const std::string& path, const std::string& header) {
   std::string out;
   if (!header.empty()) out += "# " + header + "\n";
-  out += "name: " + w.name + "\n";
+  out += "name: " + quoted(w.name) + "\n";
   out += "start: {x_m: " + num(w.start.x) + ", y_m: " + num(w.start.y) + ", yaw_rad: " + num(w.start.yaw) + "}\n";
   out += "primitives:\n";
   for (const Primitive& p : w.primitives) {
     out += "  - {";
     if (p.type == PrimitiveType::kBox) {
-      out += "type: box, name: '" + p.name + "', center_m: [" + num(p.center.x) + ", " + num(p.center.y) +
+      out += "type: box, name: " + quoted(p.name) + ", center_m: [" + num(p.center.x) + ", " + num(p.center.y) +
              "], size_m: [" + num(p.size.x) + ", " + num(p.size.y) + "], yaw_rad: " + num(p.yaw);
     } else if (p.type == PrimitiveType::kCylinder) {
-      out += "type: cylinder, name: '" + p.name + "', center_m: [" + num(p.center.x) + ", " + num(p.center.y) +
+      out += "type: cylinder, name: " + quoted(p.name) + ", center_m: [" + num(p.center.x) + ", " + num(p.center.y) +
              "], radius_m: " + num(p.radius);
     } else {
-      out += "type: polygon, name: '" + p.name + "', vertices_m: [";
+      out += std::string("type: ") + (p.type == PrimitiveType::kChain ? "chain" : "polygon") +
+             ", name: " + quoted(p.name) + ", vertices_m: [";
       for (size_t i = 0; i < p.vertices.size(); ++i) {
         out += (i ? ", [" : "[") + num(p.vertices[i].x) + ", " + num(p.vertices[i].y) + "]";
       }

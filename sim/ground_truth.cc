@@ -19,22 +19,32 @@ GroundTruth::GroundTruth(const World& world, double res, double band_lo, double 
   region_mask_.assign(occ_.size(), 0);
 
   const double half = 0.5 * res;
-  for (const Primitive& p : world.primitives) {
-    if (!p.overlaps_height(band_lo, band_hi)) continue;
+  // Marks the cells whose centre lies within half a cell of the footprint.
+  auto mark = [&](const Primitive& p) {
     Box2 pb = p.bounds();
-    int x0 = static_cast<int>(std::floor((pb.min_x - half) / res)) - lo_.x;
-    int y0 = static_cast<int>(std::floor((pb.min_y - half) / res)) - lo_.y;
-    int x1 = static_cast<int>(std::floor((pb.max_x + half) / res)) - lo_.x;
-    int y1 = static_cast<int>(std::floor((pb.max_y + half) / res)) - lo_.y;
-    x0 = std::max(x0, 0);
-    y0 = std::max(y0, 0);
-    x1 = std::min(x1, width_ - 1);
-    y1 = std::min(y1, height_ - 1);
+    int x0 = std::max(static_cast<int>(std::floor((pb.min_x - half) / res)) - lo_.x, 0);
+    int y0 = std::max(static_cast<int>(std::floor((pb.min_y - half) / res)) - lo_.y, 0);
+    int x1 = std::min(static_cast<int>(std::floor((pb.max_x + half) / res)) - lo_.x, width_ - 1);
+    int y1 = std::min(static_cast<int>(std::floor((pb.max_y + half) / res)) - lo_.y, height_ - 1);
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         Vec2 c{(lo_.x + x + 0.5) * res, (lo_.y + y + 0.5) * res};
         if (p.distance_to(c) <= half) occ_[static_cast<size_t>(y) * width_ + x] = 1;
       }
+    }
+  };
+  for (const Primitive& p : world.primitives) {
+    if (!p.overlaps_height(band_lo, band_hi)) continue;
+    if (p.type != PrimitiveType::kChain) {
+      mark(p);
+      continue;
+    }
+    // Segment by segment: a chain's bounding box may span the whole map.
+    Primitive seg;
+    seg.type = PrimitiveType::kChain;
+    for (size_t i = 0; i < p.vertices.size(); ++i) {
+      seg.vertices = {p.vertices[i], p.vertices[(i + 1) % p.vertices.size()]};
+      mark(seg);
     }
   }
 

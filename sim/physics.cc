@@ -94,6 +94,32 @@ Physics::Physics(const World& world, const RobotOptions& robot, double dt_s)
       ground->CreateFixture(&fd);
       continue;
     }
+    if (p.type == PrimitiveType::kChain) {
+      // Two-sided segments, one fixture each: Box2D 2.4's chain shapes
+      // collide on one side only, and a loop's robot may be on either.
+      // Corners Box2D would weld are dropped first.
+      std::vector<b2Vec2> pts;
+      for (Vec2 v : p.vertices) {
+        b2Vec2 q(static_cast<float>(v.x), static_cast<float>(v.y));
+        if (pts.empty() || b2DistanceSquared(pts.back(), q) > 4.0f * b2_linearSlop * b2_linearSlop) {
+          pts.push_back(q);
+        }
+      }
+      while (pts.size() > 1 &&
+             b2DistanceSquared(pts.back(), pts.front()) <= 4.0f * b2_linearSlop * b2_linearSlop) {
+        pts.pop_back();
+      }
+      if (pts.size() < 2) {
+        throw InputError("primitive '" + p.name + "': chain with fewer than 2 distinct corners");
+      }
+      for (size_t k = 0; k < pts.size(); ++k) {
+        b2EdgeShape edge;
+        edge.SetTwoSided(pts[k], pts[(k + 1) % pts.size()]);
+        fd.shape = &edge;
+        ground->CreateFixture(&fd);
+      }
+      continue;
+    }
     std::vector<Vec2> outline = p.outline();
     auto add_convex = [&](const Vec2* v, int n) {
       b2Vec2 pts[b2_maxPolygonVertices];
@@ -200,11 +226,14 @@ class AllHits : public b2RayCastCallback {
 
   void add(b2Fixture* fixture, float entry_fraction) {
     // The exit point is where the reversed ray enters the same fixture.
-    b2RayCastInput back{p2_, p1_, 1.0f};
-    b2RayCastOutput out;
-    double d_out = length_;
-    if (fixture->RayCast(&out, back, 0)) d_out = length_ * (1.0 - out.fraction);
     const Primitive& p = prims_[fixture->GetUserData().pointer];
+    double d_out = length_ * entry_fraction;  // a chain segment has no thickness
+    if (p.type != PrimitiveType::kChain) {
+      b2RayCastInput back{p2_, p1_, 1.0f};
+      b2RayCastOutput out;
+      d_out = length_;
+      if (fixture->RayCast(&out, back, 0)) d_out = length_ * (1.0 - out.fraction);
+    }
     out_->push_back({length_ * entry_fraction, d_out, p.z_min, p.z_max});
   }
 

@@ -57,6 +57,7 @@ std::vector<Vec2> Primitive::outline() const {
       return out;
     }
     case PrimitiveType::kPolygon:
+    case PrimitiveType::kChain:
       return vertices;
     case PrimitiveType::kCylinder:
       return {};
@@ -82,7 +83,7 @@ Box2 Primitive::bounds() const {
 double Primitive::distance_to(Vec2 p) const {
   if (type == PrimitiveType::kCylinder) return std::max(0.0, distance(p, center) - radius);
   std::vector<Vec2> poly = outline();
-  if (point_in_polygon(poly, p)) return 0.0;
+  if (type != PrimitiveType::kChain && point_in_polygon(poly, p)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < poly.size(); ++i) {
     best = std::min(best, segment_distance(p, poly[i], poly[(i + 1) % poly.size()]));
@@ -140,11 +141,11 @@ Primitive parse_primitive(const YAML::Node& node, const std::string& file, const
     std::vector<double> c = r.require_numbers("center_m", 2);
     p.center = {c[0], c[1]};
     p.radius = r.require_number("radius_m", Range::positive());
-  } else if (type == "polygon") {
-    p.type = PrimitiveType::kPolygon;
+  } else if (type == "polygon" || type == "chain") {
+    p.type = type == "polygon" ? PrimitiveType::kPolygon : PrimitiveType::kChain;
     YAML::Node verts = r.child("vertices_m");
     if (!verts || !verts.IsSequence() || verts.size() < 3) {
-      r.fail("vertices_m", "a polygon needs a list of at least 3 [x, y] vertices");
+      r.fail("vertices_m", "a " + type + " needs a list of at least 3 [x, y] vertices");
     }
     for (const auto& v : verts) {
       if (!v.IsSequence() || v.size() != 2) r.fail_at(v, "vertices_m", "each vertex is [x, y]");
@@ -158,6 +159,18 @@ Primitive parse_primitive(const YAML::Node& node, const std::string& file, const
       if (!std::isfinite(x) || !std::isfinite(y)) r.fail_at(v, "vertices_m", "vertex not finite");
       p.vertices.push_back({x, y});
     }
+    if (p.type == PrimitiveType::kChain) {
+      // Box2D welds corners closer than its linear slop (5 mm).
+      for (size_t i = 0; i < p.vertices.size(); ++i) {
+        if (distance(p.vertices[i], p.vertices[(i + 1) % p.vertices.size()]) < 0.01) {
+          r.fail_at(verts[i], "vertices_m", "chain corners closer than 0.01 m");
+        }
+      }
+    }
+  } else {
+    r.fail("type", "unknown primitive type '" + type + "' (box, cylinder, polygon or chain)");
+  }
+  if (p.type == PrimitiveType::kPolygon) {
     double area = polygon_area(p.vertices);
     if (std::fabs(area) < 1e-6) r.fail("vertices_m", "polygon has zero area");
     if (area < 0) std::reverse(p.vertices.begin(), p.vertices.end());
@@ -170,8 +183,6 @@ Primitive parse_primitive(const YAML::Node& node, const std::string& file, const
         }
       }
     }
-  } else {
-    r.fail("type", "unknown primitive type '" + type + "' (box, cylinder or polygon)");
   }
   // A primitive may reach below the floor (Gazebo models often do); only
   // its part above z = 0 is ever seen or hit.

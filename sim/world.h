@@ -11,7 +11,10 @@
 
 namespace hphs {
 
-enum class PrimitiveType { kBox, kPolygon, kCylinder };
+// kChain is a closed loop of two-sided wall segments with no inside: the
+// contour of an imported occupancy map, where one loop may enclose free
+// space (a room) as well as obstacle pixels.
+enum class PrimitiveType { kBox, kPolygon, kCylinder, kChain };
 
 struct Primitive {
   PrimitiveType type = PrimitiveType::kBox;
@@ -20,15 +23,17 @@ struct Primitive {
   Vec2 size;                   // box: full extents along its own x and y (m)
   double yaw = 0.0;            // box: heading of its x side (rad)
   double radius = 0.0;         // cylinder (m)
-  std::vector<Vec2> vertices;  // polygon: simple, counter-clockwise after loading (m)
+  std::vector<Vec2> vertices;  // polygon: simple, counter-clockwise after loading;
+                               // chain: the loop's corners, any winding (m)
   double z_min = 0.0;          // vertical extent above the floor (m)
   double z_max = 0.0;
 
-  // The outline as a counter-clockwise polygon (box corners, polygon
-  // vertices); empty for a cylinder.
+  // The outline as a closed loop (box corners and polygon vertices
+  // counter-clockwise, chain corners as given); empty for a cylinder.
   std::vector<Vec2> outline() const;
   Box2 bounds() const;
-  // Distance from p to the primitive's footprint (0 inside).
+  // Distance from p to the primitive's footprint (0 inside; a chain has
+  // no inside, only its segments).
   double distance_to(Vec2 p) const;
   bool overlaps_height(double lo, double hi) const { return z_max > lo && z_min < hi; }
 };

@@ -10,6 +10,7 @@ add_executable(hphs_tests
   sim/mapper_test.cc
   sim/ground_truth_test.cc
   sim/generate_test.cc
+  sim/import_test.cc
   planner/grid_search_test.cc
   planner/frontier_planner_test.cc
   planner/hphs_test.cc
@@ -18,7 +19,7 @@ add_executable(hphs_tests
   app/render_test.cc
   app/batch_test.cc)
 target_include_directories(hphs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hphs_tests PRIVATE hphs_app GTest::gtest_main opencv_core opencv_videoio)
+target_link_libraries(hphs_tests PRIVATE hphs_app GTest::gtest_main opencv_core opencv_imgcodecs opencv_videoio)
 target_compile_definitions(hphs_tests PRIVATE HPHS_SIM_BINARY="$<TARGET_FILE:hphs-sim>")
 add_dependencies(hphs_tests hphs-sim)
 gtest_discover_tests(hphs_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60

@@ -9,6 +9,7 @@
 
 #include "app/config.h"
 #include "app/outputs.h"
+#include "sim/import/scene.h"
 #include "sim/world.h"
 
 namespace hphs {
@@ -55,6 +56,36 @@ TEST(Run, FrontierExploresTheMazeDeterministically) {
   EXPECT_NE(r3.summary.distance_m, r1.summary.distance_m);
 }
 
+// Scenes that other tools wrote: a hand-drawn map_server map, a
+// hand-written Gazebo world, and the map a run itself saved. HPHS
+// explores each to the end.
+TEST(Run, HphsExploresImportedScenes) {
+  RunConfig config;
+  for (const std::string path : {"tests/data/two_rooms.yaml", "tests/data/hall.world"}) {
+    World world = load_scene(path);
+    RunResult r = run_exploration(world, config, "hphs", 1);
+    EXPECT_EQ(r.summary.status, "complete") << path;
+    EXPECT_GE(r.summary.completion, 0.97) << path;
+  }
+}
+
+TEST(Run, SavedMapLoadsAsAWorldAndIsExplored) {
+  RunConfig config;
+  World hall = load_scene("tests/data/hall.world");
+  RunResult first = run_exploration(hall, config, "frontier", 1);
+  fs::path out = fs::temp_directory_path() / "hphs_run_test_saved_map";
+  fs::remove_all(out);
+  write_run(first, hall, out.string());
+  World again = load_scene((out / "map.yaml").string());
+  EXPECT_EQ(again.name, "map");
+  RunResult second = run_exploration(again, config, "hphs", 1);
+  EXPECT_EQ(second.summary.status, "complete");
+  EXPECT_GE(second.summary.completion, 0.97);
+  // The saved map's free space is the hall's: 10 x 8 m less its furniture.
+  EXPECT_GT(second.summary.gt_area_m2, 0.85 * first.summary.gt_area_m2);
+  EXPECT_LT(second.summary.gt_area_m2, 1.15 * first.summary.gt_area_m2);
+}
+
 TEST(Run, TimeLimitEndsWithTimeoutAndPartialFigures) {
   World world = load_world("worlds/office.yaml");
   RunConfig config;
@@ -83,6 +114,22 @@ TEST(Cli, BadInputExitsNonZeroAndWritesNothing) {
   // A timeout is its own exit code, and its files are written.
   EXPECT_EQ(run_cli("run --world worlds/maze.yaml --max-time 5 --quiet --out " + out.string()), 3);
   EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+TEST(Cli, ConvertWritesAWorldThatLoadsAndRefusesBadInput) {
+  fs::path out = fs::temp_directory_path() / "hphs_cli_convert.yaml";
+  fs::remove(out);
+  ASSERT_EQ(run_cli("convert tests/data/hall.world " + out.string() + " --start=-3.5,2.5,0.5"), 0);
+  World w = load_world(out.string());
+  EXPECT_EQ(w.primitives.size(), load_scene("tests/data/hall.world").primitives.size());
+  EXPECT_DOUBLE_EQ(w.start.x, -3.5);
+  EXPECT_DOUBLE_EQ(w.start.yaw, 0.5);
+  fs::remove(out);
+  // A start inside the crate, and a map without its image: exit 2, no file.
+  EXPECT_EQ(run_cli("convert tests/data/hall.world " + out.string() + " --start=-3,-2"), 2);
+  EXPECT_EQ(run_cli("convert tests/data/missing.yaml " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
 }
 
 }  // namespace

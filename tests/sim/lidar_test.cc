@@ -116,6 +116,28 @@ TEST(Lidar, RobotPassesUnderOverheadBarButNotThroughLowBox) {
   EXPECT_GE(physics.collisions(), 1);
 }
 
+TEST(Lidar, ChainLoopIsAThinWallSeenFromBothSidesAndHit) {
+  // A square loop of wall segments around the origin (an imported map's
+  // contour): seen from inside, and the robot stops at it.
+  Primitive loop;
+  loop.type = PrimitiveType::kChain;
+  loop.name = "loop";
+  loop.vertices = {{-4, -4}, {4, -4}, {4, 4}, {-4, 4}};
+  loop.z_max = 2.0;
+  World w;
+  w.name = "loop";
+  w.primitives = {loop};
+  Fixture f(w);
+  Scan s = f.scan_from({0, 0, 0});
+  EXPECT_NEAR(s.band_range_m[ahead(s)], 4.0, 1e-3);
+  EXPECT_NEAR(s.range(channel_of(1), ahead(s)), 4.0 / std::cos(deg_to_rad(1)), 1e-3);
+  Scan out = f.scan_from({6, 0, M_PI});  // from outside, looking back at it
+  EXPECT_NEAR(out.band_range_m[ahead(out)], 2.0, 1e-3);
+  Physics physics(w, RobotOptions{}, 0.02);
+  for (int i = 0; i < 400; ++i) physics.step(1.0, 0.0);
+  EXPECT_NEAR(physics.pose().x, 4.0 - 0.3, 0.02);
+}
+
 TEST(Lidar, NoiseIsSeededAndReproducible) {
   World w;
   w.name = "wall";

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/generate.h"
 #include "sim/ground_truth.h"
 #include "sim/yaml_reader.h"
 
@@ -92,6 +93,38 @@ TEST(World, ErrorsNameFileLineAndKey) {
                  "name: t\nstart: {x_m: 0, y_m: 0}\nprimitives:\n"
                  "  - {type: box, center_m: [3, 0], size_m: [1, 1], z_min_m: 1, z_max_m: 0.5}\n");
   EXPECT_NE(e.find("z_max_m"), std::string::npos) << e;
+}
+
+TEST(World, ChainLoopsLoadAndRoundTripThroughSaveWorld) {
+  const char* text =
+      "name: c\n"
+      "start: {x_m: 0, y_m: 0}\n"
+      "primitives:\n"
+      "  - {type: chain, vertices_m: [[-2, -2], [2, -2], [2, 2], [-2, 2]], z_min_m: 0, z_max_m: 2}\n";
+  World w = load_world(write_temp("chain", text));
+  ASSERT_EQ(w.primitives.size(), 1u);
+  EXPECT_EQ(w.primitives[0].type, PrimitiveType::kChain);
+  // A loop has no inside: the start within it is 2 m from its segments.
+  EXPECT_NEAR(w.primitives[0].distance_to({0, 0}), 2.0, 1e-12);
+  GroundTruth gt(w, 0.1, 0.1, 0.8);
+  EXPECT_FALSE(gt.leaks());
+  EXPECT_GT(gt.region_area_m2(), 15.0);  // 4 x 4 m and the bordering wall cells
+  EXPECT_LT(gt.region_area_m2(), 4.2 * 4.2);
+  fs::path out = fs::temp_directory_path() / "hphs_world_test_chain_saved.yaml";
+  save_world(w, out.string(), "test");
+  World back = load_world(out.string());
+  ASSERT_EQ(back.primitives.size(), 1u);
+  EXPECT_EQ(back.primitives[0].type, PrimitiveType::kChain);
+  EXPECT_EQ(back.primitives[0].vertices.size(), 4u);
+  EXPECT_NE(load_error("chain_short", "name: c\nstart: {x_m: 0, y_m: 0}\nprimitives:\n"
+                                      "  - {type: chain, vertices_m: [[0, 0], [1, 0]], z_min_m: 0, z_max_m: 2}\n")
+                .find(":4: key 'primitives[0].vertices_m'"),
+            std::string::npos);
+  EXPECT_NE(load_error("chain_close", "name: c\nstart: {x_m: 5, y_m: 5}\nprimitives:\n"
+                                      "  - {type: chain, vertices_m: [[0, 0], [0.001, 0], [1, 1]], z_min_m: 0,"
+                                      " z_max_m: 2}\n")
+                .find("closer than 0.01 m"),
+            std::string::npos);
 }
 
 // Rows of a scene CSV (worlds/source/NAME.csv) that lie above the floor.
