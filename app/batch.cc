@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/runner.h"
 #include "sim/import/scene.h"
 #include "sim/world.h"
 #include "sim/yaml_reader.h"
@@ -59,8 +60,14 @@ BatchConfig load_batch(const std::string& path) {
     if (!s.IsScalar()) r.fail_at(s, "scenes", "each scene is a world file path");
     std::string world = resolve(base, s.Scalar());
     if (!fs::exists(world)) r.fail_at(s, "scenes", "no such world file: " + world);
+    std::string name = load_scene(world).name;
+    // Runs are filed under runs/<scene>/<planner>/seed-<k>: two scenes of
+    // one name would write into each other's folders.
+    if (std::find(c.scenes.begin(), c.scenes.end(), name) != c.scenes.end()) {
+      r.fail_at(s, "scenes", "a second scene named '" + name + "' (" + world + ")");
+    }
     c.worlds.push_back(world);
-    c.scenes.push_back(load_scene(world).name);
+    c.scenes.push_back(name);
   }
   YAML::Node planners = r.child("planners");
   if (!planners || !planners.IsSequence() || planners.size() == 0) {
@@ -70,10 +77,18 @@ BatchConfig load_batch(const std::string& path) {
     MapReader p(planners[i], path, "planners[" + std::to_string(i) + "]");
     BatchPlanner bp;
     bp.name = p.require_string("name");
+    const std::vector<std::string>& known = planner_names();
+    if (std::find(known.begin(), known.end(), bp.name) == known.end()) {
+      p.fail("name", "unknown planner '" + bp.name + "'");
+    }
+    for (const BatchPlanner& other : c.planners) {
+      if (other.name == bp.name) p.fail("name", "planner '" + bp.name + "' is listed twice");
+    }
     YAML::Node cfgs = p.child("configs");
     if (cfgs) {
       if (!cfgs.IsSequence()) p.fail("configs", "expected a list of config files");
       for (const auto& f : cfgs) {
+        if (!f.IsScalar()) p.fail_at(f, "configs", "each config is a file path");
         std::string file = resolve(base, f.Scalar());
         if (!fs::exists(file)) p.fail_at(f, "configs", "no such config file: " + file);
         bp.configs.push_back(file);
@@ -93,6 +108,9 @@ BatchConfig load_batch(const std::string& path) {
         r.fail_at(s, "seeds", "seeds are whole numbers");
       }
       if (v < 0) r.fail_at(s, "seeds", "seeds are >= 0");
+      if (std::find(c.seeds.begin(), c.seeds.end(), static_cast<uint64_t>(v)) != c.seeds.end()) {
+        r.fail_at(s, "seeds", "seed " + std::to_string(v) + " is listed twice");
+      }
       c.seeds.push_back(static_cast<uint64_t>(v));
     }
   } else {

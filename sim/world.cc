@@ -108,6 +108,12 @@ void validate_world(const World& world, const std::string& source, double band_l
                     double band_hi) {
   if (world.primitives.empty()) throw InputError(source + ": the world has no primitives");
   Box2 b = world.bounds();
+  // The maps and the ground truth are dense grids over the scene.
+  if (b.max_x - b.min_x > kMaxSceneExtentM || b.max_y - b.min_y > kMaxSceneExtentM) {
+    throw InputError(source + ": the scene spans " + std::to_string(b.max_x - b.min_x) + " x " +
+                     std::to_string(b.max_y - b.min_y) + " m, more than " + std::to_string(kMaxSceneExtentM) +
+                     " m on a side");
+  }
   const Pose2& s = world.start;
   if (s.x < b.min_x || s.x > b.max_x || s.y < b.min_y || s.y > b.max_y) {
     throw InputError(source + ": key 'start': start (" + std::to_string(s.x) + ", " +

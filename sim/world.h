@@ -48,8 +48,12 @@ struct World {
 // Loads and validates a world file; throws InputError naming file, line, key.
 World load_world(const std::string& path);
 
+// The largest scene side accepted (m): the map and the ground truth are
+// dense grids, 0.05 m cells over 1 km take 400 M cells.
+constexpr double kMaxSceneExtentM = 1000.0;
+
 // Validates an in-memory world (used by the loader and by generators):
-// non-degenerate primitives, start inside the scene and outside every
+// non-degenerate primitives, a scene at most kMaxSceneExtentM wide, start inside the scene and outside every
 // primitive that crosses [band_lo, band_hi]. Throws InputError.
 void validate_world(const World& world, const std::string& source, double band_lo = 0.1,
                     double band_hi = 0.8);

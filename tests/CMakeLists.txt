@@ -17,7 +17,10 @@ add_executable(hphs_tests
   app/config_test.cc
   app/run_test.cc
   app/render_test.cc
-  app/batch_test.cc)
+  app/batch_test.cc
+  app/bad_input_test.cc
+  fuzz/entries.cc
+  fuzz/corpus_test.cc)
 target_include_directories(hphs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hphs_tests PRIVATE hphs_app GTest::gtest_main opencv_core opencv_imgcodecs opencv_videoio)
 target_compile_definitions(hphs_tests PRIVATE HPHS_SIM_BINARY="$<TARGET_FILE:hphs-sim>")
@@ -34,3 +37,15 @@ set_tests_properties(regression.paper_scenes PROPERTIES LABELS regression TIMEOU
 find_package(benchmark REQUIRED)
 add_executable(hphs_bench bench/bench_main.cc)
 target_link_libraries(hphs_bench PRIVATE hphs_app benchmark::benchmark)
+
+# libFuzzer targets, one per loader (clang only): scripts/fuzz.sh builds
+# them with -DHPHS_FUZZ=ON in build-fuzz/ and runs each for a bounded time.
+if(HPHS_FUZZ)
+  foreach(target world config batch regression map_yaml map_image sdf)
+    add_executable(fuzz_${target} fuzz/fuzz_main.cc fuzz/entries.cc)
+    target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(fuzz_${target} PRIVATE HPHS_FUZZ_TARGET="${target}")
+    target_link_libraries(fuzz_${target} PRIVATE hphs_app)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

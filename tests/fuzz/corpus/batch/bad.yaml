@@ -1,0 +1,4 @@
+name: x
+scenes: [nothere.yaml]
+planners: []
+seeds: [a]

@@ -1,0 +1,6 @@
+name: small
+scenes: [scene.yaml]
+planners:
+  - {name: hphs, configs: [planner.yaml]}
+  - {name: frontier}
+seeds: [1, 2, 3]

@@ -1,0 +1,73 @@
+# hphs-sim defaults: every option of a run, with its unit. These are the
+# values compiled into the program; a file given with --config overrides only
+# the keys it names. Values follow the paper's simulation where it gives one
+# (robot limits, 16-beam LiDAR, 0.1 m map) and the authors' published code
+# where the paper is silent (mapping band, 10 m ray cap, robot radius).
+
+sim:
+  step_hz: 50               # fixed physics step (Hz); simulated time counts ticks of 1/step_hz
+  max_time_s: 1800          # simulated-time limit (s): the run ends "timeout"
+  stuck_timeout_s: 240      # no new explorable area known for this long (s): the run ends "stuck"
+  coverage_period_s: 0.5    # completion sampling period for coverage.csv and t90/t95/t99 (s)
+
+robot:
+  radius_m: 0.3             # body circle (m); the costmap's robot radius in the published code
+  ground_clearance_m: 0.1   # the body spans [ground_clearance_m, height_m] above the floor (m);
+  height_m: 0.75            #   obstacles outside that range do not collide but are still seen
+  max_speed_mps: 2.0        # the paper's local-planner speed limit (m/s)
+  max_yaw_rate_dps: 90.0    # yaw-rate limit (deg/s)
+  max_accel_mps2: 2.5       # linear acceleration limit (m/s^2)
+  max_yaw_accel_dps2: 360.0 # yaw acceleration limit (deg/s^2)
+
+lidar:
+  channels: 16              # beams, evenly spread over the elevation range (VLP-16 / RS-Helios-16P)
+  min_elevation_deg: -15.0  # lowest beam (deg)
+  max_elevation_deg: 15.0   # highest beam (deg)
+  mount_height_m: 0.75      # sensor above the floor (m)
+  columns: 360              # azimuth samples per revolution
+  rate_hz: 10.0             # revolutions per second (Hz); must divide sim.step_hz
+  min_range_m: 0.1          # closer returns are dropped (m)
+  max_range_m: 30.0         # farther surfaces give no return (m)
+  noise_sigma_m: 0.008      # Gaussian range noise, seeded by --seed (m)
+  band_min_m: 0.1           # the mapping band: per column the nearest return whose height lies
+  band_max_m: 0.8           #   in [band_min_m, band_max_m] (m) feeds the mapper and the planners
+
+mapper:
+  resolution_m: 0.1         # cell size (m)
+  hit_prob: 0.75            # inverse sensor model at a return (probability)
+  miss_prob: 0.4            # ... along the ray before it (probability)
+  min_prob: 0.12            # clamping bounds (probability), so the map can change its mind
+  max_prob: 0.97
+  free_prob: 0.35           # below: free (probability)
+  occupied_prob: 0.65       # above: occupied (probability)
+  mapping_range_m: 10.0     # rays are traced up to this range; a column without a return within
+                            #   it is free up to it (published code: 10 m cap) (m)
+
+navigation:
+  costmap:
+    lethal_radius_m: 0.35   # robot radius plus margin: the robot's centre never plans closer (m)
+    soft_radius_m: 0.8      # beyond lethal, an extra cost decays to zero at this distance (m)
+    soft_cost: 4.0          # extra cost at the lethal edge (multiples of a cell step)
+    unknown_cost: 0.5       # extra cost of a step through unknown space (multiples of a cell step)
+    escape_radius_m: 1.0    # within this of the robot, searches may cross lethal cells the body still fits
+                            #   in, so a robot that grazed into a narrow spot can leave it (m)
+  lookahead_m: 1.5          # pure-pursuit waypoint along the path (published code: 15 poses at 0.1 m) (m)
+  goal_tolerance_m: 0.5     # a goal this close counts as reached (m)
+  goal_snap_radius_m: 1.0   # a goal inside the inflation moves to the nearest free cell within this (m)
+  replan_period_s: 1.0      # A* runs again at least this often (s), and whenever the path is blocked
+  rotate_in_place_deg: 60.0 # heading error above which the robot turns on the spot (deg)
+  stuck_window_s: 4.0       # moving less than stuck_distance_m within this window (s) ...
+  stuck_distance_m: 0.25    # ... (m) triggers a recovery: back off, then turn
+  recovery_backoff_s: 0.8   # recovery: reverse for this long (s) at 0.3 m/s
+  recovery_turn_s: 1.0      # recovery: then turn on the spot for this long (s)
+  max_recoveries: 2         # recoveries per goal before navigation reports it unreachable
+
+frontier:                   # --planner frontier (Orsulic et al. detection, Yamauchi goal choice)
+  min_unknown_neighbours: 3 # a frontier cell is unknown with at least this many unknown ...
+  min_free_neighbours: 3    # ... and this many free 8-neighbours
+  min_group_cells: 5        # groups smaller than this are ignored (cells)
+  group_radius_cells: 2     # cells this close (Chebyshev, cells) join one group; 1 = 8-connected
+  blacklist_radius_m: 1.0   # frontier cells this close to a dropped goal are ignored (m)
+  progress_timeout_s: 30.0  # a goal not reached in this long is dropped (s; explore_lite's default)
+  goal_check_radius_m: 0.5  # the current goal stays while a frontier cell lies this close (m)
+  boxed_in_cells: 400       # a path search that reaches fewer cells means the robot is wedged, not done

@@ -1,0 +1,86 @@
+# --planner hphs: every parameter of the HPHS planner, with its unit, the
+# paper's symbol and equation, and where the value comes from: [paper] the
+# paper's text, [code] the authors' published implementation (see
+# ../shared/paper/reference-implementation.md), [ours] this project's choice
+# where neither gives one. Use with:  hphs-sim run --planner hphs --config configs/hphs.yaml
+
+hphs:
+  lidar_sampling: true          # ablation: LiDAR frontier sampling (Sec. III-A-1) on/off
+  image_sampling: true          # ablation: local image frontier sampling (Sec. III-A-2) on/off;
+                                #   the global search of the termination test stays on
+  subregions: true              # ablation: off = one global region (no arrangement)
+  path_distances: true          # Eq. 4's first leg and Eq. 5 by path distance through the known free
+                                #   space (a Dijkstra on a coarse copy of the costmap); false: Euclidean
+                                #   as the paper [ours, as the published code's notes suggest]
+  path_cell_factor: 3           # coarse cell of that field, in map cells (0.3 m) [ours]
+  path_period_s: 0.5            # the field is expanded from the robot this often (s) [ours]
+
+  lidar:                        # Sec. III-A-1, Eq. 1-2
+    slice_half_height_m: 0.2    # the slice at height z: points within this of the sensor height (m) [code]
+    min_range_m: 0.2            # planar range kept (m) [code]
+    max_range_m: 10.0           # empty bins count as this range; open-sector points lie here (m) [code]
+    bins: 361                   # polar-angle bins over -180..180 deg, 1 deg each [code]
+    r_gap_m: 1.2                # r_gap, Eq. 1: range jump between neighbouring bins (m) [code]
+    theta_inf_bins: 15          # theta_inf, Eq. 2: empty run length (bins = deg) [code]
+    open_sector_half_fov_deg: 90.0  # open sectors only within +-this of the heading (deg) [code]
+
+  image:                        # Sec. III-A-2
+    window_half_m: 4.0          # d_s: local map window +-d_s around the robot (m) [code]
+    global_window_half_m: 50.0  # termination: one global search in +-this when no frontier is left (m) [code]
+    obstacle_grow_px: 5         # obstacle contours drawn this thick before removing their edges (px) [code]
+
+  filter:                       # Sec. III-B
+    window_half_m: 0.3          # validity window around a new point (m) [code]
+    min_unknown_fraction: 0.2   # its unknown fraction must lie in (min, max) [code]
+    max_unknown_fraction: 0.9   #   ("rejects points that belong to the known region") [code]
+    max_occupied_fraction: 0.3  # occupied fraction below this [code]
+    obstacle_clearance_m: 0.1   # no occupied cell within +-this ("near obstacles") (m) [code]
+    dedup_gap_m: 0.3            # duplicates of its own kind within (m): gap frontiers [code]
+    dedup_open_sector_m: 2.0    #   open-sector frontiers [code]
+    dedup_image_m: 0.5          #   image frontiers; these per-kind memories are never pruned [code]
+    dedup_any_m: 1.5            # duplicate of any current frontier within this (m) [code]
+    fov_radius_m: 2.5           # field-of-view test: dropped if a current frontier is in line of sight
+                                #   within this (m) [paper; radius ours]
+    visited_radius_m: 0.0       # visited: any frontier is removed when the robot comes this close (m);
+                                #   the code's 2.0 drops frontiers the robot only passed by and leaves
+                                #   their rooms for a long trip back at the end (indoor 2: 339 m mean
+                                #   over seeds 1-3 against 284 m with 0) [ours; code 2.0]
+    visited_goal_radius_m: 1.5  # the current goal is removed this close: visited [paper, code 1.5 m]
+    min_sample_distance_m: 2.0  # new points closer than this to the robot are not added: taken as goals
+                                #   they were visited at once and sampled again, flipping the target
+                                #   every cycle (m) [ours]
+    recheck_half_m: 0.6         # each cycle, removed if this window (m) holds [code]
+    recheck_max_occupied: 5     #   at least this many occupied cells [code]
+    recheck_min_unknown: 1      #   or at most this many unknown cells [code]
+    unreachable_radius_m: 0.5   # unreachable (reported by navigation): removed, and nothing is sampled
+                                #   again this close (m) [paper; radius ours]
+
+  subregion:                    # Sec. III-C, Eq. 3-4
+    initial_cells: 3            # n_w = n_h at the start [code]
+    max_cell_size_m: 10.0       # a side longer than this adds a row or column, one per cycle (m) [code]
+    lambda1: 0.1                # lambda_1, Eq. 3: distance decay (1/m) [code]
+    lambda2: 0.3                # lambda_2, Eq. 3: DTW weight; 0 = DTW off (1/m) [code]
+    lambda3: 3.0                # lambda_3, Eq. 4: weight of the robot-to-first-centre leg [code]
+    exact_count: 5              # K: the K nearest subregions are ordered over all K! orders; the rest
+                                #   follow by nearest neighbour [code for K; heuristic ours]
+    distance: euclidean         # E in Eq. 4: centre-to-centre Euclidean distance [paper]
+
+  selection:                    # Sec. III-D, Eq. 5-8; min-max normalisation over the candidates [paper]
+    tau1: 0.8                   # tau_1: travelling gain weight, Euclidean distance, Eq. 5 [code weight]
+    tau2: 0.1                   # tau_2: orientation gain weight, Eq. 6 [code weight]
+    tau3: 0.1                   # tau_3: information gain weight, Eq. 7 [code weight]
+    kernel_m: 4.0               # k: side of the k x k information kernel (m) [code]
+    s_occupied: 1.0             # s_o, Eq. 7: cell scores with 0 <= s_o <= s_f <= s_u [paper; values
+    s_free: 3.0                 # s_f      mirror the code's 5 / 3 / 1 costs]
+    s_unknown: 5.0              # s_u
+    switch_margin: 0.1          # the current goal is kept unless a new best beats its Gain by this;
+                                #   0 = pure argmax every cycle (Algorithm 1) [ours]
+    min_commit_s: 1.0           # a goal that still stands is kept this long before another may replace
+                                #   it, so the target cannot flip between subregions every cycle; 10 seeds:
+                                #   indoor 1 297.5 m mean (0 s: 309.5 m with a 571 m livelock run;
+                                #   3 s: 291 m, but maze and office 8 to 26 % longer) (s) [ours]
+    dense_check_min_cells: 10   # before declaring completion, a dense frontier detection over the map:
+                                #   a group of at least this many cells reachable through the known free
+                                #   space keeps the exploration going (the published filter drops
+                                #   corridor-turn and doorway frontiers; without this 18 % of 200
+                                #   generated worlds ended below 95 %); 0 = Algorithm 1 as published [ours]

@@ -1,0 +1,2 @@
+maze:
+  hphs: {min_completion: 2}

@@ -1,0 +1,3 @@
+name: bad
+start: {x_m: 0}
+primitives: [{type: box}]

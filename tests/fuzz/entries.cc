@@ -1,0 +1,123 @@
+#include "entries.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/aggregate.h"
+#include "app/batch.h"
+#include "app/config.h"
+#include "sim/ground_truth.h"
+#include "sim/import/map_server.h"
+#include "sim/import/scene.h"
+#include "sim/import/sdf.h"
+#include "sim/physics.h"
+#include "sim/yaml_reader.h"
+
+namespace hphs::fuzz {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A scratch folder of this process (libFuzzer may run several).
+const fs::path& scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("hphs_fuzz_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string put(const std::string& name, const uint8_t* data, size_t size) {
+  fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  return p.string();
+}
+
+std::string put(const std::string& name, const std::string& text) {
+  return put(name, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+}
+
+// What a run does with a scene before its first tick.
+void build(const World& w) {
+  Physics physics(w, RobotOptions{}, 0.02);
+  Box2 b = w.bounds();
+  if (b.max_x - b.min_x < 200 && b.max_y - b.min_y < 200) GroundTruth gt(w, 0.1, 0.1, 0.8);
+}
+
+void world_yaml(const uint8_t* d, size_t n) { build(load_scene(put("w.yaml", d, n))); }
+
+void config_yaml(const uint8_t* d, size_t n) {
+  RunConfig c;
+  apply_config_file(put("c.yaml", d, n), &c);
+  validate_config(c, "fuzz");
+}
+
+void batch_yaml(const uint8_t* d, size_t n) {
+  // Scenes and configs named by the batch resolve against its folder.
+  put("scene.yaml", "name: s\nstart: {x_m: 0, y_m: 0}\nprimitives:\n"
+                    "  - {type: box, center_m: [3, 0], size_m: [0.2, 6], z_min_m: 0, z_max_m: 2}\n"
+                    "  - {type: box, center_m: [-3, 0], size_m: [0.2, 6], z_min_m: 0, z_max_m: 2}\n");
+  put("planner.yaml", "sim: {max_time_s: 10}\n");
+  BatchConfig c = load_batch(put("b.yaml", d, n));
+  batch_jobs(c, "hphs-sim", (scratch() / "out").string());
+}
+
+void regression_yaml(const uint8_t* d, size_t n) {
+  std::vector<RunRecord> runs(1);
+  runs[0].scene = "maze";
+  runs[0].planner = "hphs";
+  runs[0].status = "complete";
+  runs[0].completion = 0.99;
+  runs[0].distance_m = 130;
+  check_regression(runs, put("r.yaml", d, n));
+}
+
+void map_yaml(const uint8_t* d, size_t n) {
+  // A fixed 6 x 5 image: a room of free pixels inside a wall.
+  std::string pgm = "P5\n6 5\n255\n";
+  for (int r = 0; r < 5; ++r) {
+    for (int c = 0; c < 6; ++c) pgm += static_cast<char>(r == 0 || r == 4 || c == 0 || c == 5 ? 0 : 254);
+  }
+  put("m.pgm", pgm);
+  World w = load_scene(put("map.yaml", d, n));
+  build(w);
+}
+
+void map_image(const uint8_t* d, size_t n) {
+  put("map.yaml", "image: i.png\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  put("i.png", d, n);
+  MapImportOptions o;
+  o.min_start_clearance_m = 0.0;  // let tiny images reach the contour code
+  build(world_from_map(read_map_server((scratch() / "map.yaml").string()), o));
+}
+
+void sdf(const uint8_t* d, size_t n) {
+  put("mesh_footprints.csv", "uri,kind,size_x,size_y,radius,zmin,zmax\nmodel://m/a.dae,box,1,1,,0,1\n");
+  World w = load_sdf(put("w.world", d, n));
+  validate_world(w, "fuzz");
+  build(w);
+}
+
+}  // namespace
+
+const std::vector<Target>& targets() {
+  static const std::vector<Target> t = {
+      {"world", world_yaml}, {"config", config_yaml}, {"batch", batch_yaml}, {"regression", regression_yaml},
+      {"map_yaml", map_yaml}, {"map_image", map_image}, {"sdf", sdf}};
+  return t;
+}
+
+bool run(const Target& t, const std::string& input) {
+  try {
+    t.entry(reinterpret_cast<const uint8_t*>(input.data()), input.size());
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace hphs::fuzz
