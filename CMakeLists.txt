@@ -61,6 +61,9 @@ add_library(hphs_planner STATIC
   planner/grid_search.cc
   planner/navigation.cc
   planner/frontier_planner.cc
+  planner/oracle_planner.cc
+  planner/common/tour.cc
+  planner/common/coverage.cc
   planner/hphs/sampling.cc
   planner/hphs/arrangement.cc
   planner/hphs/path_field.cc

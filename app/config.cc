@@ -102,6 +102,19 @@ void read_frontier(MapReader r, FrontierOptions* o) {
   r.finish();
 }
 
+void read_oracle(MapReader r, OracleOptions* o) {
+  r.get("viewpoint_spacing_m", &o->viewpoint_spacing_m, Range::positive());
+  r.get("clearance_m", &o->clearance_m, Range::non_negative());
+  r.get("sensor_range_m", &o->sensor_range_m, Range::positive());
+  r.get("free_range_m", &o->free_range_m, Range::positive());
+  r.get("rays", &o->rays, Range::closed(8, 100000));
+  r.get("target_stride_cells", &o->target_stride_cells, Range::closed(1, 100));
+  r.get("cover_fraction", &o->cover_fraction, {0.0, 1.0, true});
+  r.get("path_cell_m", &o->path_cell_m, Range::positive());
+  r.get("skip_unknown_fraction", &o->skip_unknown_fraction, Range::closed(0.0, 1.0));
+  r.finish();
+}
+
 void read_hphs(MapReader r, HphsOptions* o) {
   const Range frac = Range::closed(0.0, 1.0);
   r.get("lidar_sampling", &o->lidar_sampling);
@@ -197,6 +210,7 @@ void apply_config_file(const std::string& path, RunConfig* c) {
   if (r.has("navigation")) read_navigation(r.child_map("navigation"), &c->navigation);
   if (r.has("frontier")) read_frontier(r.child_map("frontier"), &c->frontier);
   if (r.has("hphs")) read_hphs(r.child_map("hphs"), &c->hphs);
+  if (r.has("oracle")) read_oracle(r.child_map("oracle"), &c->oracle);
   r.finish();
   validate_config(*c, path);
 }

@@ -8,6 +8,7 @@
 #include "planner/frontier_planner.h"
 #include "planner/hphs/hphs_planner.h"
 #include "planner/navigation.h"
+#include "planner/oracle_planner.h"
 #include "sim/lidar.h"
 #include "sim/mapper.h"
 #include "sim/physics.h"
@@ -31,6 +32,7 @@ struct RunConfig {
   NavigationOptions navigation;
   FrontierOptions frontier;
   HphsOptions hphs;
+  OracleOptions oracle;
 };
 
 // Applies the keys of a YAML config file on top of *config (absent keys keep

@@ -74,7 +74,7 @@ int cmd_run(const RunArgs& a) {
   for (const std::string& c : a.configs) hphs::apply_config_file(c, &config);
   if (a.max_time_s > 0) config.sim.max_time_s = a.max_time_s;
   hphs::validate_config(config, "command line");
-  hphs::make_planner(a.planner, config);  // rejects an unknown name before the run
+  hphs::check_planner_name(a.planner);  // before the run
 
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   auto progress = [&](const hphs::Progress& p) {
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "explore one world with one planner and seed");
   run_cmd->add_option("--world", run.world, "scene: world YAML, map_server map.yaml or SDF .world")->required();
   run_cmd->add_option("--start", run.start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
-  run_cmd->add_option("--planner", run.planner, "planner: frontier or hphs");
+  run_cmd->add_option("--planner", run.planner, "planner: hphs, frontier or oracle");
   run_cmd->add_option("--config", run.configs, "config file(s) applied in order over the defaults");
   run_cmd->add_option("--seed", run.seed, "seed of the sensor noise");
   run_cmd->add_option("--max-time", run.max_time_s, "simulated-time limit in seconds")

@@ -1,5 +1,7 @@
 #include "app/runner.h"
 
+#include "planner/oracle_planner.h"
+
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -19,14 +21,21 @@
 
 namespace hphs {
 
-std::vector<std::string> planner_names() { return {"frontier", "hphs"}; }
+std::vector<std::string> planner_names() { return {"hphs", "frontier", "oracle"}; }
 
-std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config) {
+void check_planner_name(const std::string& name) {
+  const std::vector<std::string> names = planner_names();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("--planner: unknown planner '" + name + "' (known: " + known + ")");
+}
+
+std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config, const GroundTruth& truth) {
+  check_planner_name(name);
   if (name == "frontier") return std::make_unique<FrontierPlanner>(config.frontier);
   if (name == "hphs") return std::make_unique<HphsPlanner>(config.hphs);
-  std::string known;
-  for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("--planner: unknown planner '" + name + "' (known: " + known + ")");
+  return std::make_unique<OraclePlanner>(config.oracle, truth);
 }
 
 namespace {
@@ -44,7 +53,6 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
                           const std::function<bool()>& should_stop,
                           const std::function<void(const CycleView&)>& on_cycle) {
   const auto wall_start = std::chrono::steady_clock::now();
-  std::unique_ptr<Planner> planner = make_planner(planner_name, config);
 
   const double dt = 1.0 / config.sim.step_hz;
   const int64_t scan_ticks = std::llround(config.sim.step_hz / config.lidar.rate_hz);
@@ -63,6 +71,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   nav_options.costmap.body_radius_m = config.robot.radius_m;
   Navigation nav(nav_options);
   GroundTruth truth(world, config.mapper.resolution_m, config.lidar.band_min_m, config.lidar.band_max_m);
+  std::unique_ptr<Planner> planner = make_planner(planner_name, config, truth);
 
   RunResult result;
   RunSummary& s = result.summary;

@@ -11,6 +11,7 @@
 
 #include "app/config.h"
 #include "planner/planner.h"
+#include "sim/ground_truth.h"
 #include "sim/occupancy_grid.h"
 #include "sim/world.h"
 
@@ -19,7 +20,10 @@ namespace hphs {
 // Names accepted by --planner.
 std::vector<std::string> planner_names();
 // Throws InputError for an unknown name.
-std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config);
+void check_planner_name(const std::string& name);
+// The oracle alone reads `truth`; every other planner sees only what the
+// robot senses.
+std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config, const GroundTruth& truth);
 
 struct TrajectoryRow {
   double t, x, y, yaw;

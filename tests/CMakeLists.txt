@@ -14,6 +14,7 @@ add_executable(hphs_tests
   planner/grid_search_test.cc
   planner/frontier_planner_test.cc
   planner/hphs_test.cc
+  planner/baselines_test.cc
   app/config_test.cc
   app/run_test.cc
   app/render_test.cc

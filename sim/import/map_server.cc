@@ -105,7 +105,14 @@ MapServerImage read_map_server(const std::string& yaml_path) {
   if (!fs::is_regular_file(image_path)) {
     r.fail("image", "no image file '" + image_path.string() + "'");
   }
-  cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+  cv::Mat img;
+  try {
+    img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    // OpenCV throws, rather than failing, on some corrupt headers (an
+    // image wider than it accepts, found by fuzzing).
+    img.release();
+  }
   if (img.empty()) {
     r.fail("image", "cannot decode '" + image_path.string() + "' (corrupt or not an image)");
   }

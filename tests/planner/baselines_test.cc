@@ -1,0 +1,137 @@
+// The baselines' shared pieces (tours, line of sight, set cover) and the
+// oracle, TDLE and TARE planners on small scenes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "app/runner.h"
+#include "planner/common/coverage.h"
+#include "planner/common/tour.h"
+#include "test_util.h"
+
+namespace hphs {
+namespace {
+
+DistanceMatrix euclidean(const std::vector<Vec2>& p) {
+  DistanceMatrix d(p.size(), std::vector<double>(p.size()));
+  for (size_t a = 0; a < p.size(); ++a) {
+    for (size_t b = 0; b < p.size(); ++b) d[a][b] = distance(p[a], p[b]);
+  }
+  return d;
+}
+
+std::vector<Vec2> random_points(int n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 20.0);
+  std::vector<Vec2> p(n);
+  for (Vec2& q : p) q = {u(rng), u(rng)};
+  return p;
+}
+
+TEST(Tour, ImprovementNeverLengthensATourAndKeepsItsEnds) {
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
+    std::vector<Vec2> p = random_points(12, seed);
+    DistanceMatrix d = euclidean(p);
+    std::vector<int> order(12);
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin() + 1, order.end(), std::mt19937_64(seed));
+    for (bool fixed : {false, true}) {
+      std::vector<int> o = order;
+      const int last = o.back();
+      double before = tour_length(o, d);
+      improve_two_opt(&o, d, fixed);
+      double mid = tour_length(o, d);
+      improve_or_opt(&o, d, fixed);
+      double after = tour_length(o, d);
+      EXPECT_LE(mid, before + 1e-9);
+      EXPECT_LE(after, mid + 1e-9);
+      EXPECT_EQ(o[0], 0);
+      if (fixed) EXPECT_EQ(o.back(), last);
+      std::vector<int> sorted = o;
+      std::sort(sorted.begin(), sorted.end());
+      for (int k = 0; k < 12; ++k) EXPECT_EQ(sorted[k], k);  // still a permutation
+    }
+  }
+}
+
+TEST(Tour, PlannedTourMatchesBruteForceOnSmallInstances) {
+  // Open tours from node 0 over 7 points: compare with all 6! orders; and
+  // a pinned end stays last.
+  int optimal = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    std::vector<Vec2> p = random_points(7, 100 + seed);
+    DistanceMatrix d = euclidean(p);
+    std::vector<int> rest{1, 2, 3, 4, 5, 6};
+    double best = 1e18;
+    do {
+      std::vector<int> o{0};
+      o.insert(o.end(), rest.begin(), rest.end());
+      best = std::min(best, tour_length(o, d));
+    } while (std::next_permutation(rest.begin(), rest.end()));
+    std::vector<int> t = plan_tour(d);
+    ASSERT_EQ(t.size(), 7u);
+    EXPECT_LE(tour_length(t, d), 1.15 * best) << seed;
+    optimal += tour_length(t, d) <= best + 1e-9;
+    std::vector<int> pinned = plan_tour(d, 3);
+    EXPECT_EQ(pinned.back(), 3);
+    EXPECT_EQ(pinned.front(), 0);
+  }
+  EXPECT_GE(optimal, 16);  // 2-opt + Or-opt find the optimum on most
+}
+
+TEST(Coverage, WallsBlockTheLineOfSight) {
+  // 20 x 20 raster, a wall at x = 10 except a gap at y = 10.
+  SightRaster r;
+  r.width = r.height = 20;
+  r.blocked.assign(400, 0);
+  for (int y = 0; y < 20; ++y) r.blocked[y * 20 + 10] = y != 10;
+  std::vector<int> seen;
+  std::vector<uint32_t> stamp;
+  uint32_t id = 0;
+  visible_cells(r, 5, 10, 30, 720, &seen, &stamp, &id);
+  auto has = [&](int x, int y) { return std::find(seen.begin(), seen.end(), y * 20 + x) != seen.end(); };
+  EXPECT_TRUE(has(5, 10));
+  EXPECT_TRUE(has(10, 3));    // the wall itself is seen
+  EXPECT_TRUE(has(15, 10));   // through the gap
+  EXPECT_FALSE(has(15, 2));   // behind the wall
+  visible_cells(r, 5, 10, 3, 720, &seen, &stamp, &id);
+  EXPECT_FALSE(has(9, 10));   // beyond the range
+}
+
+TEST(Coverage, GreedyCoverTakesTheBiggestGainFirstAndStopsWhenCovered) {
+  std::vector<std::vector<int>> sets = {{0, 1}, {0, 1, 2, 3}, {4}, {3, 4}, {2}};
+  std::vector<int> c = greedy_cover(sets, 5, 1, 1.0);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0], 1);
+  EXPECT_EQ(c[1], 2);  // {4} and {3, 4} both add one; the lower index wins
+  EXPECT_EQ(greedy_cover(sets, 5, 3, 1.0).size(), 1u);  // later gains below min_gain
+}
+
+// Explores a small two-room scene to the end with the named planner.
+void expect_explores(const std::string& planner) {
+  World w = load_world("tests/fuzz/corpus/world/furniture.yaml");
+  RunConfig config;
+  config.sim.max_time_s = 600;
+  RunResult r = run_exploration(w, config, planner, 1);
+  EXPECT_EQ(r.summary.status, "complete") << planner;
+  EXPECT_GE(r.summary.completion, 0.97) << planner;
+}
+
+TEST(Oracle, ExploresASmallSceneAndTravelsLessThanFrontierOnTheMaze) {
+  expect_explores("oracle");
+  // Its tour of the paper's maze is a reference: shorter than the frontier
+  // baseline's path on the same scene and seed.
+  World maze = load_world("worlds/maze.yaml");
+  RunConfig config;
+  RunResult o = run_exploration(maze, config, "oracle", 1);
+  RunResult f = run_exploration(maze, config, "frontier", 1);
+  EXPECT_EQ(o.summary.status, "complete");
+  EXPECT_GE(o.summary.completion, 0.99);
+  EXPECT_LT(o.summary.distance_m, f.summary.distance_m);
+}
+
+}  // namespace
+}  // namespace hphs
