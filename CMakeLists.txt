@@ -62,8 +62,10 @@ add_library(hphs_planner STATIC
   planner/navigation.cc
   planner/frontier_planner.cc
   planner/oracle_planner.cc
+  planner/tdle_planner.cc
   planner/common/tour.cc
   planner/common/coverage.cc
+  planner/common/dtw.cc
   planner/hphs/sampling.cc
   planner/hphs/arrangement.cc
   planner/hphs/path_field.cc

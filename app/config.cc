@@ -115,6 +115,33 @@ void read_oracle(MapReader r, OracleOptions* o) {
   r.finish();
 }
 
+void read_tdle(MapReader r, TdleOptions* o) {
+  r.get("stride_m", &o->stride_m, Range::positive());
+  r.get("iterations_per_s", &o->iterations_per_s, Range::closed(1, 100000));
+  r.get("min_spacing_m", &o->min_spacing_m, Range::non_negative());
+  r.get("max_points", &o->max_points, Range::closed(1, 100000));
+  r.get("max_extra_cost", &o->max_extra_cost, Range::non_negative());
+  r.get("info_samples", &o->info_samples, Range::closed(1, 99));
+  r.get("info_spacing_cells", &o->info_spacing_cells, Range::closed(1, 100));
+  r.get("min_unknown_samples", &o->min_unknown_samples, Range::closed(0, 10000));
+  r.get("region_cells", &o->region_cells, Range::closed(1, 10));
+  r.get("region_min_points", &o->region_min_points, Range::closed(1, 10000));
+  r.get("region_unknown_share", &o->region_unknown_share, Range::closed(0.0, 1.0));
+  r.get("exact_below", &o->exact_below, Range::closed(1, 9));
+  r.get("ig_radius_m", &o->ig_radius_m, Range::positive());
+  r.get("resend_period_s", &o->resend_period_s, Range::non_negative());
+  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::non_negative());
+  r.get("idle_done_s", &o->idle_done_s, Range::positive());
+  r.get("switch_margin", &o->switch_margin, Range::non_negative());
+  int seed = static_cast<int>(o->seed);
+  r.get("seed", &seed, Range::closed(0, 1e9));
+  o->seed = static_cast<uint64_t>(seed);
+  r.finish();
+  if (o->min_unknown_samples > o->info_samples * o->info_samples) {
+    r.fail("min_unknown_samples", "more than the info_samples^2 samples there are");
+  }
+}
+
 void read_hphs(MapReader r, HphsOptions* o) {
   const Range frac = Range::closed(0.0, 1.0);
   r.get("lidar_sampling", &o->lidar_sampling);
@@ -211,6 +238,7 @@ void apply_config_file(const std::string& path, RunConfig* c) {
   if (r.has("frontier")) read_frontier(r.child_map("frontier"), &c->frontier);
   if (r.has("hphs")) read_hphs(r.child_map("hphs"), &c->hphs);
   if (r.has("oracle")) read_oracle(r.child_map("oracle"), &c->oracle);
+  if (r.has("tdle")) read_tdle(r.child_map("tdle"), &c->tdle);
   r.finish();
   validate_config(*c, path);
 }

@@ -9,6 +9,7 @@
 #include "planner/hphs/hphs_planner.h"
 #include "planner/navigation.h"
 #include "planner/oracle_planner.h"
+#include "planner/tdle_planner.h"
 #include "sim/lidar.h"
 #include "sim/mapper.h"
 #include "sim/physics.h"
@@ -33,6 +34,7 @@ struct RunConfig {
   FrontierOptions frontier;
   HphsOptions hphs;
   OracleOptions oracle;
+  TdleOptions tdle;
 };
 
 // Applies the keys of a YAML config file on top of *config (absent keys keep

@@ -21,23 +21,6 @@ std::vector<Subregion> segment(const Box2& b, int n_w, int n_h) {
   return out;
 }
 
-double dtw(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  if (a.empty() || b.empty()) return 0.0;
-  const size_t n = a.size(), m = b.size();
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> prev(m + 1, inf), cur(m + 1, inf);
-  prev[0] = 0.0;
-  for (size_t i = 1; i <= n; ++i) {
-    cur[0] = inf;
-    for (size_t j = 1; j <= m; ++j) {
-      double cost = distance(a[i - 1], b[j - 1]);
-      cur[j] = cost + std::min({prev[j], cur[j - 1], prev[j - 1]});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[m];
-}
-
 double revenue(const std::vector<Vec2>& order, Vec2 robot, const std::vector<Vec2>& previous,
                const ArrangementOptions& o, double first_leg) {
   double sum = 0.0;

@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "planner/common/dtw.h"
 #include "sim/geometry.h"
 
 namespace hphs {
@@ -31,11 +32,6 @@ struct Subregion {
 
 // The grid over `bounds`, with n_w x n_h cells.
 std::vector<Subregion> segment(const Box2& bounds, int n_w, int n_h);
-
-// Classic unnormalised dynamic time warping between two sequences of
-// points, Euclidean cost. DTW of a sequence with itself is 0; either
-// sequence empty gives 0 (nothing to compare with).
-double dtw(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
 // Eq. 3 for one order of centres. first_leg (optional): the robot's
 // distance to order[0] to use instead of the Euclidean one (a path distance).

@@ -10,6 +10,7 @@
 #include "app/runner.h"
 #include "planner/common/coverage.h"
 #include "planner/common/tour.h"
+#include "planner/tdle_planner.h"
 #include "test_util.h"
 
 namespace hphs {
@@ -49,7 +50,9 @@ TEST(Tour, ImprovementNeverLengthensATourAndKeepsItsEnds) {
       EXPECT_LE(mid, before + 1e-9);
       EXPECT_LE(after, mid + 1e-9);
       EXPECT_EQ(o[0], 0);
-      if (fixed) EXPECT_EQ(o.back(), last);
+      if (fixed) {
+        EXPECT_EQ(o.back(), last);
+      }
       std::vector<int> sorted = o;
       std::sort(sorted.begin(), sorted.end());
       for (int k = 0; k < 12; ++k) EXPECT_EQ(sorted[k], k);  // still a permutation
@@ -132,6 +135,49 @@ TEST(Oracle, ExploresASmallSceneAndTravelsLessThanFrontierOnTheMaze) {
   EXPECT_GE(o.summary.completion, 0.99);
   EXPECT_LT(o.summary.distance_m, f.summary.distance_m);
 }
+
+TEST(Tdle, RrtEdgeIsRejectedByObstaclesAndEndsAtUnknown) {
+  // Row 0 at the top; cells of 0.1 m, so x = col * 0.1 + 0.05.
+  OccupancyGrid g = test::grid_from_ascii({"..........",
+                                           "....#.....",
+                                           "......????",
+                                           "......??#."});
+  auto at = [](int col, int row_from_bottom) { return Vec2{col * 0.1 + 0.05, row_from_bottom * 0.1 + 0.05}; };
+  EXPECT_EQ(tdle_edge(g, at(0, 3), at(9, 3)), 2);  // free all along the top row
+  EXPECT_EQ(tdle_edge(g, at(0, 2), at(9, 2)), 0);  // through the wall cell
+  EXPECT_EQ(tdle_edge(g, at(0, 1), at(9, 1)), 1);  // into the unknown: a frontier point
+  EXPECT_EQ(tdle_edge(g, at(0, 0), at(9, 0)), 0);  // unknown, then an obstacle behind it
+}
+
+TEST(Tdle, RegionOrderStartsNearTheRobotAndKeepsThePreviousOrder) {
+  TdleRegionOrderInput in;
+  // Three regions in a row, 10 m apart; the robot at the left one.
+  in.centres = {{5, 5}, {15, 5}, {25, 5}};
+  in.indices = {{0, 0}, {1, 0}, {2, 0}};
+  in.robot = {4, 5};
+  std::vector<int> o = tdle_order(in, 7);
+  EXPECT_EQ(o, (std::vector<int>{0, 1, 2}));
+  // From the middle both ends are equally near; the previous order decides.
+  in.robot = {15, 5};
+  in.previous = {{1, 0}, {2, 0}, {0, 0}};
+  o = tdle_order(in, 7);
+  EXPECT_EQ(o, (std::vector<int>{1, 2, 0}));
+  EXPECT_GT(tdle_order_score({1, 2, 0}, in), tdle_order_score({1, 0, 2}, in));
+  // The exhaustive order is the best one by the score.
+  double best = -1e18;
+  std::vector<int> p{0, 1, 2};
+  do {
+    best = std::max(best, tdle_order_score(p, in));
+  } while (std::next_permutation(p.begin(), p.end()));
+  EXPECT_DOUBLE_EQ(tdle_order_score(o, in), best);
+  // Seven or more: nearest neighbour by L1 from the robot.
+  in.centres = {{0, 0}, {30, 0}, {10, 0}, {20, 0}, {40, 0}, {50, 0}, {60, 0}};
+  in.indices.assign(7, {0, 0});
+  in.robot = {1, 0};
+  EXPECT_EQ(tdle_order(in, 7), (std::vector<int>{0, 2, 3, 1, 4, 5, 6}));
+}
+
+TEST(Tdle, ExploresASmallScene) { expect_explores("tdle"); }
 
 }  // namespace
 }  // namespace hphs
