@@ -63,6 +63,7 @@ add_library(hphs_planner STATIC
   planner/frontier_planner.cc
   planner/oracle_planner.cc
   planner/tdle_planner.cc
+  planner/tare_planner.cc
   planner/common/tour.cc
   planner/common/coverage.cc
   planner/common/dtw.cc

@@ -167,18 +167,20 @@ std::string table_markdown(const std::vector<RunRecord>& runs) {
   std::ostringstream md;
   md << "# Exploration results\n\n"
      << "Mean over the runs of each scene and method (n runs; std is the sample standard deviation). "
-        "Paper: Table 1 and 2 of the HPHS paper. Ratio: distance / HPHS distance on the same scene.\n\n"
+        "Paper: Table 1 and 2 of the HPHS paper. Ratios: distance / HPHS distance and distance / oracle "
+        "distance on the same scene (the oracle knows the map: a short viewpoint tour of the ground truth).\n\n"
      << "## Table 1\n\n"
      << "| scene | method | n | distance avg (m) | std | exploration rate (m²/m) | time avg (s) | std | "
-        "paper distance | paper rate | paper time | distance / HPHS |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "paper distance | paper rate | paper time | distance / HPHS | distance / oracle |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& sc : scenes) {
-    double hphs_dist = 0;
-    if (g[sc].count("hphs")) {
+    auto mean_distance = [&](const std::string& pl) {
+      if (!g[sc].count(pl)) return 0.0;
       std::vector<double> d;
-      for (const RunRecord* r : g[sc]["hphs"]) d.push_back(r->distance_m);
-      hphs_dist = stats(d).mean;
-    }
+      for (const RunRecord* r : g[sc][pl]) d.push_back(r->distance_m);
+      return stats(d).mean;
+    };
+    const double hphs_dist = mean_distance("hphs"), oracle_dist = mean_distance("oracle");
     for (const std::string& pl : planners) {
       if (!g[sc].count(pl)) continue;
       std::vector<double> d, t, rate;
@@ -199,7 +201,8 @@ std::string table_markdown(const std::vector<RunRecord>& runs) {
       } else {
         md << "- | - | - | ";
       }
-      md << (hphs_dist > 0 ? fmt("%.2f", sd.mean / hphs_dist) : std::string("-")) << " |\n";
+      md << (hphs_dist > 0 ? fmt("%.2f", sd.mean / hphs_dist) : std::string("-")) << " | "
+         << (oracle_dist > 0 ? fmt("%.2f", sd.mean / oracle_dist) : std::string("-")) << " |\n";
     }
   }
   md << "\n## Table 2: average completion\n\n| method |";

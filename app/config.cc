@@ -142,6 +142,23 @@ void read_tdle(MapReader r, TdleOptions* o) {
   }
 }
 
+void read_tare(MapReader r, TareOptions* o) {
+  r.get("cell_m", &o->cell_m, Range::positive());
+  r.get("covered_max_targets", &o->covered_max_targets, Range::closed(0, 100000));
+  r.get("horizon_m", &o->horizon_m, Range::positive());
+  r.get("viewpoint_spacing_m", &o->viewpoint_spacing_m, {0.05, 100.0, false});
+  r.get("coverage_range_m", &o->coverage_range_m, Range::positive());
+  r.get("min_view_gain", &o->min_view_gain, Range::closed(1, 100000));
+  r.get("top_k", &o->top_k, Range::closed(1, 100));
+  r.get("cover_rounds", &o->cover_rounds, Range::closed(1, 1000));
+  r.get("replan_period_s", &o->replan_period_s, Range::non_negative());
+  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::non_negative());
+  int seed = static_cast<int>(o->seed);
+  r.get("seed", &seed, Range::closed(0, 1e9));
+  o->seed = static_cast<uint64_t>(seed);
+  r.finish();
+}
+
 void read_hphs(MapReader r, HphsOptions* o) {
   const Range frac = Range::closed(0.0, 1.0);
   r.get("lidar_sampling", &o->lidar_sampling);
@@ -239,6 +256,7 @@ void apply_config_file(const std::string& path, RunConfig* c) {
   if (r.has("hphs")) read_hphs(r.child_map("hphs"), &c->hphs);
   if (r.has("oracle")) read_oracle(r.child_map("oracle"), &c->oracle);
   if (r.has("tdle")) read_tdle(r.child_map("tdle"), &c->tdle);
+  if (r.has("tare")) read_tare(r.child_map("tare"), &c->tare);
   r.finish();
   validate_config(*c, path);
 }

@@ -9,6 +9,7 @@
 #include "planner/hphs/hphs_planner.h"
 #include "planner/navigation.h"
 #include "planner/oracle_planner.h"
+#include "planner/tare_planner.h"
 #include "planner/tdle_planner.h"
 #include "sim/lidar.h"
 #include "sim/mapper.h"
@@ -35,6 +36,7 @@ struct RunConfig {
   HphsOptions hphs;
   OracleOptions oracle;
   TdleOptions tdle;
+  TareOptions tare;
 };
 
 // Applies the keys of a YAML config file on top of *config (absent keys keep

@@ -1,6 +1,7 @@
 #include "app/runner.h"
 
 #include "planner/oracle_planner.h"
+#include "planner/tare_planner.h"
 #include "planner/tdle_planner.h"
 
 #include <sys/resource.h>
@@ -22,7 +23,7 @@
 
 namespace hphs {
 
-std::vector<std::string> planner_names() { return {"hphs", "frontier", "tdle", "oracle"}; }
+std::vector<std::string> planner_names() { return {"hphs", "frontier", "tdle", "tare", "oracle"}; }
 
 void check_planner_name(const std::string& name) {
   const std::vector<std::string> names = planner_names();
@@ -37,6 +38,7 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& 
   if (name == "frontier") return std::make_unique<FrontierPlanner>(config.frontier);
   if (name == "hphs") return std::make_unique<HphsPlanner>(config.hphs);
   if (name == "tdle") return std::make_unique<TdlePlanner>(config.tdle);
+  if (name == "tare") return std::make_unique<TarePlanner>(config.tare);
   return std::make_unique<OraclePlanner>(config.oracle, truth);
 }
 

@@ -1,8 +1,10 @@
-# The CI regression batch: HPHS and the frontier baseline, the four
-# scenes, 2 seeds; results/regression.yaml holds the accepted limits.
+# The CI regression batch: every planner, the four scenes, 2 seeds; results/regression.yaml holds the accepted limits.
 name: regression
 scenes: [../worlds/maze.yaml, ../worlds/office.yaml, ../worlds/indoor_1.yaml, ../worlds/indoor_2.yaml]
 planners:
   - {name: hphs, configs: [hphs.yaml]}
   - {name: frontier}
+  - {name: tdle, configs: [tdle.yaml]}
+  - {name: tare, configs: [tare.yaml]}
+  - {name: oracle, configs: [oracle.yaml]}
 seeds: [1, 2]

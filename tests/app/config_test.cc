@@ -79,6 +79,29 @@ TEST(Config, HphsFileHoldsTheHphsDefaultsInCode) {
   EXPECT_EQ(f.hphs.path_distances, code.path_distances);
 }
 
+TEST(Config, BaselineFilesHoldTheirDefaultsInCode) {
+  RunConfig f;
+  for (const char* file : {"configs/tdle.yaml", "configs/tare.yaml", "configs/oracle.yaml"}) {
+    apply_config_file(file, &f);
+  }
+  const RunConfig code;
+  EXPECT_DOUBLE_EQ(f.tdle.stride_m, code.tdle.stride_m);
+  EXPECT_EQ(f.tdle.iterations_per_s, code.tdle.iterations_per_s);
+  EXPECT_EQ(f.tdle.max_points, code.tdle.max_points);
+  EXPECT_DOUBLE_EQ(f.tdle.resend_period_s, code.tdle.resend_period_s);
+  EXPECT_DOUBLE_EQ(f.tdle.switch_margin, code.tdle.switch_margin);
+  EXPECT_EQ(f.tdle.exact_below, code.tdle.exact_below);
+  EXPECT_DOUBLE_EQ(f.tare.cell_m, code.tare.cell_m);
+  EXPECT_DOUBLE_EQ(f.tare.horizon_m, code.tare.horizon_m);
+  EXPECT_DOUBLE_EQ(f.tare.viewpoint_spacing_m, code.tare.viewpoint_spacing_m);
+  EXPECT_EQ(f.tare.top_k, code.tare.top_k);
+  EXPECT_EQ(f.tare.cover_rounds, code.tare.cover_rounds);
+  EXPECT_EQ(f.tare.min_view_gain, code.tare.min_view_gain);
+  EXPECT_DOUBLE_EQ(f.oracle.cover_fraction, code.oracle.cover_fraction);
+  EXPECT_DOUBLE_EQ(f.oracle.free_range_m, code.oracle.free_range_m);
+  EXPECT_DOUBLE_EQ(f.oracle.skip_unknown_fraction, code.oracle.skip_unknown_fraction);
+}
+
 TEST(Config, BadValuesAreRejectedWithFileLineAndKey) {
   std::string e = config_error("lidar:\n  channels: 16\n  colums: 360\n");
   EXPECT_NE(e.find(":3: unknown key 'lidar.colums'"), std::string::npos) << e;

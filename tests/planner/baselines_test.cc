@@ -179,5 +179,18 @@ TEST(Tdle, RegionOrderStartsNearTheRobotAndKeepsThePreviousOrder) {
 
 TEST(Tdle, ExploresASmallScene) { expect_explores("tdle"); }
 
+TEST(Coverage, RandomisedCoverPicksAmongTheTopKAndIsSeeded) {
+  // Five sets of equal gain: top_k = 3 picks among the first three only.
+  std::vector<std::vector<int>> sets = {{0}, {1}, {2}, {3}, {4}};
+  std::mt19937_64 a(7), b(7);
+  std::vector<int> ca = greedy_cover(sets, 5, 1, 0.2, 3, &a);
+  std::vector<int> cb = greedy_cover(sets, 5, 1, 0.2, 3, &b);
+  ASSERT_EQ(ca.size(), 1u);
+  EXPECT_LT(ca[0], 3);
+  EXPECT_EQ(ca, cb);  // the same seed, the same cover
+}
+
+TEST(Tare, ExploresASmallScene) { expect_explores("tare"); }
+
 }  // namespace
 }  // namespace hphs

@@ -1,0 +1,25 @@
+# --planner tare: TARE (Cao et al., RSS 2021) reduced to 2-D, every
+# parameter with its unit and its source: [pub] the published
+# implementation's facts in ../shared/paper/baselines.md, [ours] this
+# project's choice. Use with:  hphs-sim run --planner tare --config configs/tare.yaml
+# Targets are surface cells (occupied, bordering known free, not yet seen from
+# within coverage_range_m) and dense frontier cells, one per 2 x 2 block.
+
+tare:
+  cell_m: 6.0                   # global subspace cell (m) [pub: about 6 m indoors]
+  covered_max_targets: 3        # a subspace with at most this many targets is COVERED [ours]
+  horizon_m: 20.0               # side of the square local horizon around the robot (m)
+                                #   [ours: the facts say about 5 x 5 cells; 20 m keeps a replan near 10 ms]
+  viewpoint_spacing_m: 0.6      # lattice of local viewpoints (m) [pub]
+  coverage_range_m: 10.0        # a viewpoint covers targets in line of sight this close (m)
+                                #   [ours: the mapper's free-space trace range]
+  min_view_gain: 3              # a viewpoint must cover at least this many targets [ours: "enough new surface"]
+  top_k: 3                      # randomised greedy cover picks among the top_k by gain [pub]
+  cover_rounds: 10              # covers + local tours tried; the shortest tour is kept [pub]
+  replan_period_s: 1.0          # the local and global plans are redone this often while the viewpoint's
+                                #   targets are still open (s) [ours]
+  blacklist_radius_m: 0.5       # targets this close to a goal found unreachable are dropped (m) [ours]
+  seed: 1                       # the randomised cover [ours]
+# Distances: the robot's legs by path distance over the known free space
+# (Dijkstra on the costmap), the other legs Euclidean; the facts' roadmap of
+# visited poses is not built [ours].

@@ -1,0 +1,29 @@
+# --planner tdle: TDLE (Zhao et al., CASE 2023) in 2-D, every parameter with
+# its unit and its source: [pub] the published implementation's facts in
+# ../shared/paper/baselines.md, [ours] this project's choice where they give
+# none. Use with:  hphs-sim run --planner tdle --config configs/tdle.yaml
+# The robot, LiDAR, mapper and navigation are the same as every planner's
+# (the published setup's 1.0 m/s speed limit is not used: one robot for all).
+
+tdle:
+  stride_m: 0.5                 # RRT step length (m) [pub]
+  iterations_per_s: 150         # RRT iterations per tree per simulated second [pub]
+  min_spacing_m: 0.5            # a frontier point is added only if none lies this close (m) [pub]
+  max_points: 200               # at most this many points; the oldest is dropped [pub]
+  max_extra_cost: 2.0           # a point on a cell whose soft costmap cost exceeds this is dropped;
+                                #   lethal cells always are ("inflated cost is high") [ours: threshold]
+  info_samples: 5               # the information check samples info_samples x info_samples cells ... [pub]
+  info_spacing_cells: 2         # ... spaced this many cells apart [pub]
+  min_unknown_samples: 5        # ... and needs at least this many unknown among them [pub]
+  region_cells: 3               # regions: a fixed region_cells x region_cells grid over the known map [pub]
+  region_min_points: 2          # a region takes part with at least this many points ... [pub]
+  region_unknown_share: 0.5     # ... or with more than this share of its area unknown [pub: "most"]
+  exact_below: 7                # every order is scored below this many regions; from it on,
+                                #   nearest neighbour (the published annealing branch never runs) [pub; ours]
+  ig_radius_m: 1.0              # IG counts the points within +-this of a candidate (m) [pub]
+  resend_period_s: 0.7          # the target is re-chosen this often (s) [pub]
+  switch_margin: 0.1            # a new target must score this much more than the pursued one [ours, as HPHS]
+  blacklist_radius_m: 0.5       # points this close to a goal found unreachable, or reached while
+                                #   still a frontier, are dropped (m) [ours]
+  idle_done_s: 10.0             # done once no point has been left for this long (s) [ours]
+  seed: 1                       # the trees' random sampling [ours]
