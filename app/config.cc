@@ -87,6 +87,8 @@ void read_navigation(MapReader r, NavigationOptions* o) {
   r.get("recovery_backoff_s", &o->recovery_backoff_s, Range::non_negative());
   r.get("recovery_turn_s", &o->recovery_turn_s, Range::non_negative());
   r.get("max_recoveries", &o->max_recoveries, Range::closed(0, 100));
+  r.get("progress_timeout_s", &o->progress_timeout_s, Range::positive());
+  r.get("progress_distance_m", &o->progress_distance_m, Range::non_negative());
   r.finish();
 }
 
@@ -132,7 +134,6 @@ void read_tdle(MapReader r, TdleOptions* o) {
   r.get("resend_period_s", &o->resend_period_s, Range::non_negative());
   r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::non_negative());
   r.get("idle_done_s", &o->idle_done_s, Range::positive());
-  r.get("switch_margin", &o->switch_margin, Range::non_negative());
   int seed = static_cast<int>(o->seed);
   r.get("seed", &seed, Range::closed(0, 1e9));
   o->seed = static_cast<uint64_t>(seed);

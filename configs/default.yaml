@@ -61,6 +61,8 @@ navigation:
   recovery_backoff_s: 0.8   # recovery: reverse for this long (s) at 0.3 m/s
   recovery_turn_s: 1.0      # recovery: then turn on the spot for this long (s)
   max_recoveries: 2         # recoveries per goal before navigation reports it unreachable
+  progress_timeout_s: 30.0  # a goal whose planned path has not got progress_distance_m shorter
+  progress_distance_m: 0.5  #   in this long is reported unreachable (s, m; move_base's patience)
 
 frontier:                   # --planner frontier (Orsulic et al. detection, Yamauchi goal choice)
   min_unknown_neighbours: 3 # a frontier cell is unknown with at least this many unknown ...

@@ -21,9 +21,9 @@ tdle:
   exact_below: 7                # every order is scored below this many regions; from it on,
                                 #   nearest neighbour (the published annealing branch never runs) [pub; ours]
   ig_radius_m: 1.0              # IG counts the points within +-this of a candidate (m) [pub]
-  resend_period_s: 0.7          # the target is re-chosen this often (s) [pub]
-  switch_margin: 0.1            # a new target must score this much more than the pursued one [ours, as HPHS]
-  blacklist_radius_m: 0.5       # points this close to a goal found unreachable, or reached while
+  resend_period_s: 0.7          # the goal is re-sent this often (s) [pub]; it is kept while still a
+                                #   frontier point and re-chosen once reached, unreachable or dropped [ours]
+  blacklist_radius_m: 0.5       # points this close to a goal found unreachable, or reached twice while
                                 #   still a frontier, are dropped (m) [ours]
-  idle_done_s: 10.0             # done once no point has been left for this long (s) [ours]
+  idle_done_s: 20.0             # done once no point has been left for this long (s) [ours]
   seed: 1                       # the trees' random sampling [ours]

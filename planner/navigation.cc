@@ -16,6 +16,7 @@ void Navigation::set_goal(Vec2 goal) {
   recoveries_ = 0;
   mode_ = Mode::kFollow;
   history_.clear();
+  progress_started_ = false;
 }
 
 void Navigation::clear_goal() {
@@ -124,7 +125,20 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
   blocked_check_ = false;
   if (replan) {
     last_plan_s_ = t;
-    if (!plan(pose)) {
+    bool planned = plan(pose);
+    if (planned) {
+      double remaining = 0.0;
+      for (size_t i = 1; i < path_.size(); ++i) remaining += distance(path_[i - 1], path_[i]);
+      if (!progress_started_ || remaining < best_remaining_m_ - options_.progress_distance_m) {
+        progress_started_ = true;
+        best_remaining_m_ = remaining;
+        best_since_s_ = t;
+      } else if (t - best_since_s_ > options_.progress_timeout_s) {
+        fail(events);
+        return {};
+      }
+    }
+    if (!planned) {
       // Wedged into a spot the search cannot leave: try a recovery first.
       if (start_boxed_ && recoveries_ < options_.max_recoveries) {
         ++recoveries_;

@@ -1,6 +1,7 @@
 // Goal-to-wheels navigation shared by every planner: A* on the costmap, a
 // look-ahead waypoint along the path, pure pursuit within the robot's
-// limits, re-planning when the map blocks the path, and stuck recovery.
+// limits, re-planning when the map blocks the path, stuck recovery and a
+// progress watchdog.
 // A goal it cannot reach is reported back as a NavEvent so the planner can
 // drop it.
 #pragma once
@@ -31,6 +32,12 @@ struct NavigationOptions {
   double recovery_backoff_s = 0.8;
   double recovery_turn_s = 1.0;
   int max_recoveries = 2;          // per goal; then the goal is reported unreachable
+  // Progress watchdog (move_base's planner patience, for every planner):
+  // a goal whose planned path has not become progress_distance_m shorter
+  // than its best within progress_timeout_s is reported unreachable. It
+  // catches a robot that moves but gets nowhere (oscillating at a gap).
+  double progress_timeout_s = 30.0;
+  double progress_distance_m = 0.5;
 };
 
 struct DriveCommand {
@@ -78,6 +85,9 @@ class Navigation {
   double mode_until_s_ = 0.0;
   double turn_sign_ = 1.0;
   std::deque<std::pair<double, Vec2>> history_;
+  double best_remaining_m_ = 0.0;  // shortest planned path to the goal so far
+  double best_since_s_ = 0.0;      // when it last became progress_distance_m shorter
+  bool progress_started_ = false;
 
   bool plan(const Pose2& pose);
   bool path_blocked() const;

@@ -201,9 +201,20 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
 
   for (const NavEvent& e : in.events) {
     if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
-    // Unreachable, or reached while it still looks like a frontier (an
-    // unknown pocket no view reaches): never again.
-    if (e.kind == NavEvent::Kind::kUnreachable || keep_point(map, *in.costmap, goal_)) blacklist_.push_back(goal_);
+    // Unreachable: never again. Reached while it still looks like a
+    // frontier: dropped, and never again the second time (an unknown
+    // pocket no view reaches), so a doorway seen badly once stays open.
+    if (e.kind == NavEvent::Kind::kUnreachable) {
+      blacklist_.push_back(goal_);
+    } else if (keep_point(map, *in.costmap, goal_)) {
+      bool again = std::any_of(reached_.begin(), reached_.end(),
+                               [&](Vec2 q) { return distance(q, goal_) < options_.blacklist_radius_m; });
+      if (again) blacklist_.push_back(goal_);
+      reached_.push_back(goal_);
+      points_.erase(std::remove_if(points_.begin(), points_.end(),
+                                   [&](Vec2 p) { return distance(p, goal_) < 1e-9; }),
+                    points_.end());
+    }
     has_goal_ = false;
   }
   const Costmap& cm = *in.costmap;
@@ -226,8 +237,12 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
     return PlannerDecision::keep();
   }
   last_found_s_ = in.time_s;
-  if (has_goal_ && in.navigating && in.time_s - last_goal_s_ < options_.resend_period_s) {
-    return PlannerDecision::keep();
+  // The pursued goal is re-sent, not re-chosen, while it is still a
+  // frontier point; a new target is chosen when it is reached, found
+  // unreachable or dropped by the filter (checked every resend period).
+  if (has_goal_ && in.navigating) {
+    bool alive = std::any_of(points_.begin(), points_.end(), [&](Vec2 p) { return distance(p, goal_) < 1e-9; });
+    if (alive || in.time_s - last_goal_s_ < options_.resend_period_s) return PlannerDecision::keep();
   }
 
   // Regions: 3 x 3 over the known box.
@@ -307,23 +322,13 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
   };
   std::vector<double> zg = z(G), zi = z(IG);
   size_t best = 0;
-  double best_score = -1e18, current_score = -1e18;
+  double best_score = -1e18;
   for (size_t k = 0; k < cand.size(); ++k) {
     double s = 0.5 * zg[k] + 0.5 * zi[k] - M[k];
     if (s > best_score) {
       best_score = s;
       best = k;
     }
-    if (has_goal_ && distance(cand[k], goal_) < 1e-9) current_score = s;
-  }
-  // Hysteresis (ours, as for HPHS): the goal being pursued is replaced only
-  // by a clearly better one, or the re-evaluation every 0.7 s flips between
-  // two near-equal targets as the robot turns.
-  if (has_goal_ && in.navigating && current_score > -1e18 && best_score < current_score + options_.switch_margin) {
-    debug_.has_target = true;
-    debug_.target = goal_;
-    last_goal_s_ = in.time_s;
-    return PlannerDecision::keep();
   }
   last_goal_s_ = in.time_s;
   debug_.has_target = true;

@@ -22,8 +22,11 @@
 // Target: among the points of the first region that has points, the
 // maximum of 0.5 z(G) + 0.5 z(IG) - M, z a standard score, G minus the
 // distance to the next region's centre, IG the points within +-1 m,
-// M = exp(2 (2 |bearing| / pi - 1)). The goal is re-chosen every 0.7 s and
-// replaced only by a target scoring switch_margin more (our hysteresis).
+// M = exp(2 (2 |bearing| / pi - 1)). The goal is re-sent every 0.7 s: it is
+// kept while it is still a frontier point, and a new target is chosen when
+// it is reached, found unreachable or dropped by the filter (our reading;
+// re-choosing it every 0.7 s makes the robot cycle between regions as the
+// L1 term of the order score follows it).
 // Done when no point has been left for idle_done_s.
 #pragma once
 
@@ -52,8 +55,7 @@ struct TdleOptions {
   double ig_radius_m = 1.0;
   double resend_period_s = 0.7;
   double blacklist_radius_m = 0.5;  // points this close to an unreachable goal are dropped
-  double idle_done_s = 10.0;
-  double switch_margin = 0.1;     // a new target must beat the pursued one by this (ours, as HPHS's)
+  double idle_done_s = 20.0;
   uint64_t seed = 1;              // the trees' sampling
 };
 
@@ -93,6 +95,7 @@ class TdlePlanner : public Planner {
   Tree global_tree_, local_tree_;
   std::vector<Vec2> points_;  // frontier points, oldest first
   std::vector<Vec2> blacklist_;
+  std::vector<Vec2> reached_;  // goals reached while still frontier points
   std::vector<Vec2> previous_order_;
   bool started_ = false;
   double last_time_ = 0.0, last_found_s_ = 0.0, last_goal_s_ = -1e9;

@@ -89,7 +89,6 @@ TEST(Config, BaselineFilesHoldTheirDefaultsInCode) {
   EXPECT_EQ(f.tdle.iterations_per_s, code.tdle.iterations_per_s);
   EXPECT_EQ(f.tdle.max_points, code.tdle.max_points);
   EXPECT_DOUBLE_EQ(f.tdle.resend_period_s, code.tdle.resend_period_s);
-  EXPECT_DOUBLE_EQ(f.tdle.switch_margin, code.tdle.switch_margin);
   EXPECT_EQ(f.tdle.exact_below, code.tdle.exact_below);
   EXPECT_DOUBLE_EQ(f.tare.cell_m, code.tare.cell_m);
   EXPECT_DOUBLE_EQ(f.tare.horizon_m, code.tare.horizon_m);
