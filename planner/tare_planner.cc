@@ -13,7 +13,7 @@ namespace hphs {
 
 namespace {
 
-int64_t key(CellIndex c) { return (static_cast<int64_t>(c.x) << 32) ^ static_cast<uint32_t>(c.y); }
+uint64_t key(CellIndex c) { return cell_key(c); }
 
 // Line of sight from a (free) to b through free cells; b itself may be
 // anything (a wall cell, a frontier cell).
@@ -66,7 +66,7 @@ void TarePlanner::observe(const PlannerInput& in) {
 std::vector<CellIndex> TarePlanner::targets(const OccupancyGrid& map) const {
   std::vector<CellIndex> out;
   const int w = map.width(), h = map.height();
-  std::unordered_set<int64_t> blocks;
+  std::unordered_set<uint64_t> blocks;
   for (int y = 1; y < h - 1; ++y) {
     for (int x = 1; x < w - 1; ++x) {
       int i = y * w + x;

@@ -59,8 +59,8 @@ class TarePlanner : public Planner {
   std::mt19937_64 rng_;
   int generation_ = -1;
   std::vector<uint8_t> frontier_;           // per map cell: the dense frontier predicate
-  std::unordered_set<int64_t> covered_;      // global cells of surface observed from close by
-  std::unordered_set<int64_t> abandoned_;    // targets no reachable viewpoint covers
+  std::unordered_set<uint64_t> covered_;      // global cells of surface observed from close by
+  std::unordered_set<uint64_t> abandoned_;    // targets no reachable viewpoint covers
   std::vector<CellIndex> goal_targets_;      // what the pursued viewpoint should cover
   std::vector<Vec2> blacklist_;
   bool has_goal_ = false;

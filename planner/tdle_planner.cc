@@ -88,7 +88,7 @@ void TdlePlanner::add_point(Vec2 p) {
 }
 
 namespace {
-int64_t bucket_key(int bx, int by) { return (static_cast<int64_t>(bx) << 32) ^ static_cast<uint32_t>(by); }
+uint64_t bucket_key(int bx, int by) { return cell_key({bx, by}); }
 int bucket(double v) { return static_cast<int>(std::floor(v)); }  // 1 m buckets
 }  // namespace
 

@@ -87,7 +87,7 @@ class TdlePlanner : public Planner {
   // An RRT's nodes with a 1 m bucket grid for nearest-node queries.
   struct Tree {
     std::vector<Vec2> nodes;
-    std::unordered_map<int64_t, std::vector<int>> buckets;
+    std::unordered_map<uint64_t, std::vector<int>> buckets;
     void reset(Vec2 root);
     void add(Vec2 p);
     size_t nearest(Vec2 p) const;

@@ -24,6 +24,11 @@ struct CellIndex {
   bool operator!=(const CellIndex& o) const { return !(*this == o); }
 };
 
+// A 64-bit key of a cell for hash sets and maps (no signed shifts).
+inline uint64_t cell_key(CellIndex c) {
+  return (static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32) | static_cast<uint32_t>(c.y);
+}
+
 // A cell whose free / occupied / unknown class changed in a map update.
 struct CellChange {
   CellIndex cell;
