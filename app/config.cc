@@ -101,6 +101,7 @@ void read_frontier(MapReader r, FrontierOptions* o) {
   r.get("progress_timeout_s", &o->progress_timeout_s, Range::positive());
   r.get("goal_check_radius_m", &o->goal_check_radius_m, Range::non_negative());
   r.get("boxed_in_cells", &o->boxed_in_cells, Range::closed(0, 1e9));
+  r.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 100000));
   r.finish();
 }
 

@@ -73,3 +73,4 @@ frontier:                   # --planner frontier (Orsulic et al. detection, Yama
   progress_timeout_s: 30.0  # a goal not reached in this long is dropped (s; explore_lite's default)
   goal_check_radius_m: 0.5  # the current goal stays while a frontier cell lies this close (m)
   boxed_in_cells: 400       # a path search that reaches fewer cells means the robot is wedged, not done
+  done_confirm_cycles: 10   # done only after this many planner cycles in a row without a goal (1 s)

@@ -165,9 +165,15 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
     }
   }
   if (!found) {
+    // Confirmed over a few cycles: the edge of the mapped area is speckled
+    // while its cells collect their second miss, and one scan can leave it
+    // without a group big enough.
     debug_.has_target = false;
-    return PlannerDecision::done();
+    has_goal_ = false;
+    if (++idle_cycles_ >= options_.done_confirm_cycles) return PlannerDecision::done();
+    return PlannerDecision::keep();
   }
+  idle_cycles_ = 0;
   has_goal_ = true;
   goal_ = goal;
   goal_since_s_ = in.time_s;

@@ -6,7 +6,8 @@
 // changed box (dilated by one cell) is re-evaluated. Goal: the frontier
 // group (8-connected up to one-cell gaps, at least min_group_cells) nearest by path distance;
 // groups reached without clearing, found unreachable or without progress
-// are blacklisted. Done when no reachable frontier group is left.
+// are blacklisted. Done when no reachable frontier group is left for
+// done_confirm_cycles cycles in a row.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +30,7 @@ struct FrontierOptions {
   double progress_timeout_s = 30.0; // a goal held this long is blacklisted (explore_lite default)
   double goal_check_radius_m = 0.5; // the goal stays valid while a frontier cell lies this close
   int boxed_in_cells = 400;         // a path search settling fewer cells means the robot is wedged
+  int done_confirm_cycles = 10;     // done only after this many cycles in a row without a goal
 };
 
 // Marks frontier cells of `map` inside [lo, hi] (global, inclusive) into
@@ -62,6 +64,7 @@ class FrontierPlanner : public Planner {
   GridSearch search_;
   PlannerDebug debug_;
   std::vector<int> group_of_;
+  int idle_cycles_ = 0;
 
   bool blacklisted(Vec2 p) const;
   bool goal_still_frontier(const OccupancyGrid& map) const;

@@ -6,25 +6,25 @@ source: results/paper
 limits:
   maze:
     hphs: {completion_floor: 0.9918, distance_ceiling_m: 150.8}
-    frontier: {completion_floor: 0.9917, distance_ceiling_m: 145.9}
+    frontier: {completion_floor: 0.9924, distance_ceiling_m: 147.8}
     tdle: {completion_floor: 0.9918, distance_ceiling_m: 262.7}
     tare: {completion_floor: 0.9919, distance_ceiling_m: 245.3}
     oracle: {completion_floor: 0.9920, distance_ceiling_m: 128.3}
   office:
     hphs: {completion_floor: 0.9901, distance_ceiling_m: 209.0}
-    frontier: {completion_floor: 0.9911, distance_ceiling_m: 195.4}
+    frontier: {completion_floor: 0.9911, distance_ceiling_m: 197.1}
     tdle: {completion_floor: 0.9903, distance_ceiling_m: 314.2}
     tare: {completion_floor: 0.9918, distance_ceiling_m: 231.8}
     oracle: {completion_floor: 0.9896, distance_ceiling_m: 161.3}
   indoor_1:
     hphs: {completion_floor: 0.9917, distance_ceiling_m: 292.9}
-    frontier: {completion_floor: 0.9926, distance_ceiling_m: 386.0}
+    frontier: {completion_floor: 0.9923, distance_ceiling_m: 386.2}
     tdle: {completion_floor: 0.9910, distance_ceiling_m: 720.5}
     tare: {completion_floor: 0.9925, distance_ceiling_m: 500.5}
     oracle: {completion_floor: 0.9900, distance_ceiling_m: 192.3}
   indoor_2:
     hphs: {completion_floor: 0.9901, distance_ceiling_m: 348.7}
-    frontier: {completion_floor: 0.9899, distance_ceiling_m: 369.9}
+    frontier: {completion_floor: 0.9900, distance_ceiling_m: 370.8}
     tdle: {completion_floor: 0.9891, distance_ceiling_m: 604.8}
     tare: {completion_floor: 0.9904, distance_ceiling_m: 406.4}
     oracle: {completion_floor: 0.9867, distance_ceiling_m: 182.3}

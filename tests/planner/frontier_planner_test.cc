@@ -87,7 +87,12 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
       "##########",
   });
   Costmap cm = test::bare_costmap(closed);
-  FrontierPlanner p{FrontierOptions{}};
+  FrontierOptions o;
+  FrontierPlanner p{o};
+  // Done once the empty frontier has been confirmed for done_confirm_cycles.
+  for (int k = 1; k < o.done_confirm_cycles; ++k) {
+    EXPECT_EQ(p.plan(input_for(closed, cm, {0.45, 0.15, 0})).kind, PlannerDecision::Kind::kKeep);
+  }
   EXPECT_EQ(p.plan(input_for(closed, cm, {0.45, 0.15, 0})).kind, PlannerDecision::Kind::kDone);
 
   OccupancyGrid open = test::grid_from_ascii({
@@ -105,6 +110,8 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
   // with the whole 1 m frontier within the blacklist radius, nothing is left.
   in.events = {{NavEvent::Kind::kUnreachable, d.goal}};
   PlannerDecision e = q.plan(in);
+  in.events.clear();
+  for (int k = 1; k < o.done_confirm_cycles && e.kind == PlannerDecision::Kind::kKeep; ++k) e = q.plan(in);
   if (e.kind == PlannerDecision::Kind::kGoal) {
     EXPECT_GT(distance(e.goal, d.goal), 0.99);
   } else {
