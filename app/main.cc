@@ -23,11 +23,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "app/aggregate.h"
 #include "app/batch.h"
 #include "app/config.h"
 #include "app/outputs.h"
+#include "app/render/map_render.h"
 #include "app/runner.h"
 #include "app/video.h"
 #include "sim/generate.h"
@@ -91,6 +93,9 @@ int cmd_run(const RunArgs& a) {
                                                   world.name + " | " + a.planner + " | seed " + std::to_string(a.seed));
     on_cycle = [&](const hphs::CycleView& v) { video->on_cycle(v); };
   }
+  // The renderer gets ready on the other core while the run simulates.
+  std::optional<hphs::RenderWarmUp> warm_up;
+  if (!a.out.empty()) warm_up.emplace();
   hphs::RunResult r = hphs::run_exploration(world, config, a.planner, a.seed, progress,
                                             [] { return g_signal.load() != 0; }, on_cycle);
   video.reset();  // closes the file
@@ -100,6 +105,7 @@ int cmd_run(const RunArgs& a) {
     std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
     return g_signal == SIGINT ? 130 : 143;
   }
+  if (warm_up) warm_up->wait();
   if (!a.out.empty()) hphs::write_run(r, world, a.out);
   const hphs::RunSummary& s = r.summary;
   if (!a.quiet) {

@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 
 #include <cmath>
+#include <mutex>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -11,23 +12,43 @@ namespace hphs {
 
 namespace {
 
-// One OSMesa context per thread, made on first use and kept: creating one
-// (llvmpipe's set-up and shader compilation) costs tens of milliseconds,
-// which a video would pay on every frame. Each Canvas binds its own buffer.
-OSMesaContext thread_context() {
-  thread_local struct Holder {
-    OSMesaContext ctx = nullptr;
-    ~Holder() {
-      if (ctx) OSMesaDestroyContext(ctx);
-    }
-  } holder;
-  if (holder.ctx == nullptr) {
-    // A map is small work for llvmpipe; its worker threads cost more to
-    // start than they save (measured: 150 -> 120 ms for the maze's map.png).
-    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-    holder.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+// Contexts are kept in a process-wide pool and reused: creating one
+// (llvmpipe's set-up) and its first draws (shader compilation) cost tens
+// of milliseconds, which a video would pay on every frame. A context is
+// current in one thread at a time; a Canvas takes one and gives it back.
+struct ContextPool {
+  std::mutex mutex;
+  std::vector<OSMesaContext> idle;
+  ~ContextPool() {
+    for (OSMesaContext c : idle) OSMesaDestroyContext(c);
   }
-  return holder.ctx;
+};
+
+ContextPool& pool() {
+  static ContextPool p;
+  return p;
+}
+
+OSMesaContext acquire_context() {
+  {
+    std::lock_guard<std::mutex> lock(pool().mutex);
+    if (!pool().idle.empty()) {
+      OSMesaContext c = pool().idle.back();
+      pool().idle.pop_back();
+      return c;
+    }
+  }
+  // A map is small work for llvmpipe; its worker threads cost more to
+  // start than they save (measured: 150 -> 120 ms for the maze's map.png).
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+  return OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+}
+
+void release_context(OSMesaContext c) {
+  if (c == nullptr) return;
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  std::lock_guard<std::mutex> lock(pool().mutex);
+  pool().idle.push_back(c);
 }
 
 }  // namespace
@@ -42,9 +63,10 @@ Canvas::Canvas(int width, int height, Box2 view, int supersample)
     : impl_(std::make_unique<Impl>()), width_(width), height_(height), ss_(supersample), view_(view) {
   const int w = width_ * ss_, h = height_ * ss_;
   impl_->buffer.assign(static_cast<size_t>(w) * h * 4, 0);
-  impl_->ctx = thread_context();
+  impl_->ctx = acquire_context();
   if (impl_->ctx == nullptr) throw std::runtime_error("OSMesa: cannot create a rendering context");
   if (!OSMesaMakeCurrent(impl_->ctx, impl_->buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+    release_context(impl_->ctx);
     throw std::runtime_error("OSMesa: cannot bind the pixel buffer");
   }
   scale_ = std::min(width_ / (view.max_x - view.min_x), height_ / (view.max_y - view.min_y));
@@ -63,6 +85,8 @@ Canvas::Canvas(int width, int height, Box2 view, int supersample)
 
 Canvas::~Canvas() {
   if (impl_->texture) glDeleteTextures(1, &impl_->texture);
+  glFinish();
+  release_context(impl_->ctx);
 }
 
 void Canvas::clear(Rgb c) {

@@ -139,7 +139,12 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
 
   // Text (title, legend, scale label) with OpenCV on top of the pixels.
   cv::Mat rgb(map_img.height, map_img.width, CV_8UC3, map_img.rgb.data());
-  cv::Mat out(map_img.height + kTitleHeight, map_img.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  // A narrow map gets its legend in a strip on its right, where it hides
+  // nothing; a wide one carries it in its top-right corner.
+  const int lw = 130;
+  const bool side_legend = map_img.width < 5 * lw;
+  cv::Mat out(map_img.height + kTitleHeight, map_img.width + (side_legend ? lw + 12 : 0), CV_8UC3,
+              cv::Scalar(255, 255, 255));
   cv::cvtColor(rgb, out(cv::Rect(0, kTitleHeight, map_img.width, map_img.height)), cv::COLOR_RGB2BGR);
   // The title shrinks to fit narrow scenes.
   double font = 0.5;
@@ -162,7 +167,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
     legend.push_back({"subregion left", kRemaining});
     legend.push_back({"subregion now", kCurrent});
   }
-  const int lw = 130, lh = 16 * static_cast<int>(legend.size()) + 6;
+  const int lh = 16 * static_cast<int>(legend.size()) + 6;
   cv::Rect box(out.cols - lw - 6, kTitleHeight + 6, lw, lh);
   const bool legend_fits = box.x >= 0 && box.y + box.height <= out.rows;
   if (!legend_fits) legend.clear();  // a scene too small for one
@@ -198,6 +203,51 @@ void render_map_png(const RunResult& r, const World& world, const std::string& p
   cv::Mat bgr_img;
   cv::cvtColor(rgb, bgr_img, cv::COLOR_RGB2BGR);
   if (!cv::imwrite(path, bgr_img)) throw std::runtime_error(path + ": cannot write PNG");
+}
+
+RenderWarmUp::RenderWarmUp()
+    : thread_([] {
+        try {
+          World w;
+          w.name = "warm-up";
+          Primitive box;
+          box.vertices = {};
+          box.center = {1, 1};
+          box.size = {0.5, 0.5};
+          box.z_max = 1;
+          Primitive pillar;
+          pillar.type = PrimitiveType::kCylinder;
+          pillar.center = {-1, -1};
+          pillar.radius = 0.3;
+          pillar.z_max = 1;
+          w.primitives = {box, pillar};
+          OccupancyGrid map(0.1);
+          map.ensure_contains({-20, -20}, {20, 20}, 0);
+          std::vector<TrajectoryRow> tr = {{0, -1, 0, 0}, {1, 0, 0.5, 0}, {2, 1, 0, 0}};
+          PlannerDebug d;
+          d.frontiers = {{0, 1}};
+          d.has_target = true;
+          d.target = {0.5, 0.5};
+          d.regions = {{-2, -2, 0, 0}, {0, 0, 2, 2}};
+          d.region_states = {1, 2};
+          FrameContent f;
+          f.world = &w;
+          f.map = &map;
+          f.trajectory = &tr;
+          f.debug = &d;
+          f.title = "warm-up";
+          f.has_robot = true;
+          f.lidar_points = {{1, 0}};
+          render_frame(f);
+          f.has_robot = false;
+          render_frame(f);
+        } catch (const std::exception&) {
+          // The real render reports any failure itself.
+        }
+      }) {}
+
+void RenderWarmUp::wait() {
+  if (thread_.joinable()) thread_.join();
 }
 
 }  // namespace hphs
