@@ -30,6 +30,25 @@ void detect_frontier_cells(const OccupancyGrid& map, CellIndex lo, CellIndex hi,
   }
 }
 
+void update_frontier_cells(const PlannerInput& in, const FrontierOptions& o, int* generation,
+                           std::vector<uint8_t>* flags) {
+  const OccupancyGrid& map = *in.map;
+  if (*generation != map.generation() || flags->size() != static_cast<size_t>(map.width()) * map.height()) {
+    *generation = map.generation();
+    flags->assign(static_cast<size_t>(map.width()) * map.height(), 0);
+    detect_frontier_cells(map, {map.origin_x(), map.origin_y()},
+                          {map.origin_x() + map.width() - 1, map.origin_y() + map.height() - 1}, o, flags);
+  } else if (in.changes != nullptr) {
+    // A cell's predicate depends on its 3 x 3 block: revisit around each change.
+    for (const CellChange& c : *in.changes) {
+      detect_frontier_cells(map, {c.cell.x - 1, c.cell.y - 1}, {c.cell.x + 1, c.cell.y + 1}, o, flags);
+    }
+  } else {
+    detect_frontier_cells(map, {in.dirty_lo.x - 1, in.dirty_lo.y - 1}, {in.dirty_hi.x + 1, in.dirty_hi.y + 1}, o,
+                          flags);
+  }
+}
+
 int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int radius, std::vector<int>* group_of,
                          std::vector<int>* sizes) {
   group_of->assign(flags.size(), -1);
@@ -84,22 +103,8 @@ bool FrontierPlanner::goal_still_frontier(const OccupancyGrid& map) const {
 
 PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
-  // Incremental detection: only the changed box, dilated by one cell.
-  if (generation_ != map.generation() || flags_.size() != static_cast<size_t>(map.width()) * map.height()) {
-    generation_ = map.generation();
-    flags_.assign(static_cast<size_t>(map.width()) * map.height(), 0);
-    detect_frontier_cells(map, {map.origin_x(), map.origin_y()},
-                          {map.origin_x() + map.width() - 1, map.origin_y() + map.height() - 1},
-                          options_, &flags_);
-  } else if (in.changes != nullptr) {
-    // A cell's predicate depends on its 3 x 3 block: revisit around each change.
-    for (const CellChange& c : *in.changes) {
-      detect_frontier_cells(map, {c.cell.x - 1, c.cell.y - 1}, {c.cell.x + 1, c.cell.y + 1}, options_, &flags_);
-    }
-  } else {
-    detect_frontier_cells(map, {in.dirty_lo.x - 1, in.dirty_lo.y - 1},
-                          {in.dirty_hi.x + 1, in.dirty_hi.y + 1}, options_, &flags_);
-  }
+  // Incremental detection: only around what changed.
+  update_frontier_cells(in, options_, &generation_, &flags_);
 
   for (const NavEvent& e : in.events) {
     if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;

@@ -38,6 +38,13 @@ struct FrontierOptions {
 void detect_frontier_cells(const OccupancyGrid& map, CellIndex lo, CellIndex hi,
                            const FrontierOptions& options, std::vector<uint8_t>* flags);
 
+// Keeps *flags (one per map cell) up to date for the planner's input: all
+// of the map after its window grew (*generation tells), otherwise only
+// around the cells that changed, or the dirty box. Shared by the planners
+// that track dense frontier cells.
+void update_frontier_cells(const PlannerInput& in, const FrontierOptions& options, int* generation,
+                           std::vector<uint8_t>* flags);
+
 // Groups flagged cells of a w x h raster: cells within `radius` cells
 // (Chebyshev) join one group. Writes each cell's group (-1: none) and each
 // group's size; returns the number of groups.
@@ -56,7 +63,7 @@ class FrontierPlanner : public Planner {
  private:
   FrontierOptions options_;
   std::vector<uint8_t> flags_;
-  int generation_ = -1;
+  int generation_ = -1;  // the map window's, when flags_ was last sized
   std::vector<Vec2> blacklist_;
   bool has_goal_ = false;
   Vec2 goal_;

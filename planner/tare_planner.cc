@@ -34,20 +34,7 @@ bool line_of_sight(const OccupancyGrid& map, CellIndex a, CellIndex b) {
 
 void TarePlanner::observe(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
-  FrontierOptions fo;
-  if (generation_ != map.generation() || frontier_.size() != static_cast<size_t>(map.width()) * map.height()) {
-    generation_ = map.generation();
-    frontier_.assign(static_cast<size_t>(map.width()) * map.height(), 0);
-    detect_frontier_cells(map, {map.origin_x(), map.origin_y()},
-                          {map.origin_x() + map.width() - 1, map.origin_y() + map.height() - 1}, fo, &frontier_);
-  } else if (in.changes != nullptr) {
-    for (const CellChange& c : *in.changes) {
-      detect_frontier_cells(map, {c.cell.x - 1, c.cell.y - 1}, {c.cell.x + 1, c.cell.y + 1}, fo, &frontier_);
-    }
-  } else {
-    detect_frontier_cells(map, {in.dirty_lo.x - 1, in.dirty_lo.y - 1}, {in.dirty_hi.x + 1, in.dirty_hi.y + 1}, fo,
-                          &frontier_);
-  }
+  update_frontier_cells(in, FrontierOptions{}, &generation_, &frontier_);
   // Surface seen from within the coverage range: the scan's band returns
   // (with their neighbours: the mapper marks a hit half a cell deeper).
   if (in.scan == nullptr) return;

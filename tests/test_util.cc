@@ -1,5 +1,8 @@
 #include "test_util.h"
 
+#include <fstream>
+#include <sstream>
+
 namespace hphs::test {
 
 OccupancyGrid grid_from_ascii(const std::vector<std::string>& rows, double res) {
@@ -36,6 +39,22 @@ Costmap bare_costmap(const OccupancyGrid& g) {
   Costmap cm(o);
   cm.update(g, {0, 0}, {0, 0});
   return cm;
+}
+
+std::vector<std::vector<std::string>> read_csv_rows(const std::string& path, size_t columns) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    f.resize(columns);
+    rows.push_back(std::move(f));
+  }
+  return rows;
 }
 
 World square_room(double half) {

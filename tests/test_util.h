@@ -22,6 +22,10 @@ Primitive box(double x0, double y0, double x1, double y1, double z0 = 0.0, doubl
 // see exactly the ASCII picture's obstacles.
 Costmap bare_costmap(const OccupancyGrid& g);
 
+// The rows of a CSV file after its header, each split at commas and
+// padded to `columns` fields (the paper scenes' worlds/source/*.csv).
+std::vector<std::vector<std::string>> read_csv_rows(const std::string& path, size_t columns);
+
 // A closed square room [-half, half]^2 of 0.2 m walls, start at the origin.
 World square_room(double half);
 

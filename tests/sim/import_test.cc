@@ -12,6 +12,7 @@
 #include "sim/import/scene.h"
 #include "sim/import/sdf.h"
 #include "sim/yaml_reader.h"
+#include "test_util.h"
 
 namespace hphs {
 namespace {
@@ -217,17 +218,9 @@ struct CsvRow {
 };
 
 std::vector<CsvRow> read_rows(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
   std::vector<CsvRow> rows;
   auto num = [](const std::string& s) { return s.empty() ? 0.0 : std::stod(s); };
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
-    f.resize(12);
+  for (const std::vector<std::string>& f : test::read_csv_rows(path, 12)) {
     CsvRow r{f[0] + "/" + f[1], f[2], f[11], num(f[3]), num(f[4]), num(f[5]), num(f[6]), num(f[7]),
              num(f[8]), num(f[9]), num(f[10])};
     if (r.kind != "mesh" && r.zmax <= 0.0) continue;  // below the floor: not imported

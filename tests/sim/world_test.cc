@@ -10,6 +10,7 @@
 #include "sim/generate.h"
 #include "sim/ground_truth.h"
 #include "sim/yaml_reader.h"
+#include "test_util.h"
 
 namespace hphs {
 namespace {
@@ -134,16 +135,8 @@ struct CsvScene {
 };
 
 CsvScene read_csv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
   CsvScene s;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
-    f.resize(12);
+  for (const std::vector<std::string>& f : test::read_csv_rows(path, 12)) {
     if (f[2] != "mesh" && std::stod(f[9]) <= 0.0) continue;  // wholly below the floor
     ++s.rows;
     // Box centres (the extent check below allows for their size).
