@@ -173,23 +173,10 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
     local_tree_.reset(robot);
     last_time_ = last_found_s_ = in.time_s;
   }
-  // The known bounding box, grown from the map's changes.
-  if (generation_ != map.generation() || in.changes == nullptr) {
-    generation_ = map.generation();
-    has_bounds_ = map.known_bounds(&known_lo_, &known_hi_);
-  } else {
-    for (const CellChange& ch : *in.changes) {
-      if (!has_bounds_) {
-        known_lo_ = known_hi_ = ch.cell;
-        has_bounds_ = true;
-      }
-      known_lo_ = {std::min(known_lo_.x, ch.cell.x), std::min(known_lo_.y, ch.cell.y)};
-      known_hi_ = {std::max(known_hi_.x, ch.cell.x), std::max(known_hi_.y, ch.cell.y)};
-    }
-  }
-  if (!has_bounds_) return PlannerDecision::keep();
+  if (!known_.update(in)) return PlannerDecision::keep();
   const double res = map.resolution();
-  Box2 box{known_lo_.x * res, known_lo_.y * res, (known_hi_.x + 1) * res, (known_hi_.y + 1) * res};
+  const CellIndex lo = known_.lo(), hi = known_.hi();
+  Box2 box{lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res};
 
   // Grow both trees by the iterations this much simulated time allows.
   iteration_credit_ += options_.iterations_per_s * (in.time_s - last_time_);

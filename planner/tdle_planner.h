@@ -35,6 +35,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planner/known_bounds.h"
 #include "planner/planner.h"
 
 namespace hphs {
@@ -103,9 +104,7 @@ class TdlePlanner : public Planner {
   bool has_goal_ = false;
   Vec2 goal_;
   PlannerDebug debug_;
-  int generation_ = -1;
-  bool has_bounds_ = false;
-  CellIndex known_lo_, known_hi_;  // bounding box of known cells, kept from the map's changes
+  KnownBounds known_;
 
   void grow(Tree* tree, const OccupancyGrid& map, const Box2& box, bool local, Vec2 robot);
   void add_point(Vec2 p);

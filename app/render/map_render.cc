@@ -211,7 +211,6 @@ RenderWarmUp::RenderWarmUp()
           World w;
           w.name = "warm-up";
           Primitive box;
-          box.vertices = {};
           box.center = {1, 1};
           box.size = {0.5, 0.5};
           box.z_max = 1;

@@ -239,21 +239,8 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   // Subregions over the known map's bounding box; the grid grows with it.
   // Known bounds, kept incrementally from the map's changes (a full scan
   // only when the map's window moved).
-  if (in.changes == nullptr || known_generation_ != map.generation()) {
-    has_known_ = map.known_bounds(&known_lo_, &known_hi_);
-    known_generation_ = map.generation();
-  } else {
-    for (const CellChange& c : *in.changes) {
-      if (c.after == CellState::kUnknown) continue;
-      if (!has_known_) {
-        known_lo_ = known_hi_ = c.cell;
-        has_known_ = true;
-      }
-      known_lo_ = {std::min(known_lo_.x, c.cell.x), std::min(known_lo_.y, c.cell.y)};
-      known_hi_ = {std::max(known_hi_.x, c.cell.x), std::max(known_hi_.y, c.cell.y)};
-    }
-  }
-  const CellIndex lo = known_lo_, hi = known_hi_;
+  known_.update(in);
+  const CellIndex lo = known_.lo(), hi = known_.hi();
   const double res = map.resolution();
   Box2 bounds{lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res};
   if (n_w_ == 0) n_w_ = n_h_ = options_.arrangement.initial_cells;

@@ -14,6 +14,7 @@
 #include "planner/hphs/path_field.h"
 #include "planner/hphs/arrangement.h"
 #include "planner/hphs/sampling.h"
+#include "planner/known_bounds.h"
 #include "planner/planner.h"
 
 namespace hphs {
@@ -122,9 +123,7 @@ class HphsPlanner : public Planner {
   PathField field_;
   double field_time_s_ = -1e9;
   int field_generation_ = -1;
-  CellIndex known_lo_, known_hi_;
-  bool has_known_ = false;
-  int known_generation_ = -1;
+  KnownBounds known_;
   std::vector<double> path_distances(const PlannerInput& in);
   void add_dense_frontier(const PlannerInput& in);
 
