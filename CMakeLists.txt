@@ -82,6 +82,7 @@ add_library(hphs_app STATIC
   app/render/canvas.cc
   app/render/map_render.cc
   app/video.cc
+  app/debug_dump.cc
   app/batch.cc
   app/aggregate.cc)
 target_link_libraries(hphs_app PUBLIC hphs_planner hphs_import PRIVATE nlohmann_json::nlohmann_json

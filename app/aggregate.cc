@@ -109,7 +109,10 @@ std::vector<RunRecord> collect_runs(const std::string& dir) {
           }
         }
         r.scene = s.value("scene", "");
-        r.planner = s.value("planner", "");
+        // The method is the folder's name: the batch's label, which is the
+        // planner's name unless one planner runs under several configs.
+        r.planner = planner.path().filename().string();
+        r.fields["planner"] = r.planner;
         r.status = s.value("status", "");
         r.seed = static_cast<long>(number(s, "seed"));
         r.completion = number(s, "completion");

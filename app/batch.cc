@@ -81,8 +81,18 @@ BatchConfig load_batch(const std::string& path) {
     if (std::find(known.begin(), known.end(), bp.name) == known.end()) {
       p.fail("name", "unknown planner '" + bp.name + "'");
     }
+    // One planner may run under several configurations (ablations), each
+    // with its own label; runs are filed, and tabled, by label.
+    bp.label = bp.name;
+    p.get("label", &bp.label);
+    const bool fits = !bp.label.empty() && bp.label.find_first_not_of(
+                                               "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                                               std::string::npos && bp.label[0] != '.';
+    if (!fits) p.fail("label", "a label is letters, digits, '_', '-' or '.', not starting with '.'");
     for (const BatchPlanner& other : c.planners) {
-      if (other.name == bp.name) p.fail("name", "planner '" + bp.name + "' is listed twice");
+      if (other.label == bp.label) {
+        p.fail(p.has("label") ? "label" : "name", "method '" + bp.label + "' is listed twice (give each a label)");
+      }
     }
     YAML::Node cfgs = p.child("configs");
     if (cfgs) {
@@ -135,9 +145,9 @@ std::vector<BatchJob> batch_jobs(const BatchConfig& c, const std::string& exe, c
       for (uint64_t seed : c.seeds) {
         BatchJob j;
         j.scene = c.scenes[w];
-        j.planner = p.name;
+        j.planner = p.label;
         j.seed = seed;
-        j.out_dir = (root / "runs" / j.scene / p.name / ("seed-" + std::to_string(seed))).string();
+        j.out_dir = (root / "runs" / j.scene / p.label / ("seed-" + std::to_string(seed))).string();
         j.argv = {exe, "run", "--world", c.worlds[w], "--planner", p.name};
         for (const std::string& f : p.configs) {
           j.argv.push_back("--config");

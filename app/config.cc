@@ -178,6 +178,7 @@ void read_hphs(MapReader r, HphsOptions* o) {
     l.get("r_gap_m", &o->lidar.r_gap_m, Range::positive());
     l.get("theta_inf_bins", &o->lidar.theta_inf_bins, Range::closed(1, 100000));
     l.get("open_sector_half_fov_deg", &o->lidar.open_sector_half_fov_deg, Range::closed(0, 180));
+    l.get("surface_tolerance_m", &o->lidar.surface_tolerance_m, Range::non_negative());
     l.finish();
   }
   if (r.has("image")) {
@@ -206,6 +207,7 @@ void read_hphs(MapReader r, HphsOptions* o) {
     f.get("recheck_max_occupied", &o->recheck_max_occupied, Range::closed(0, 100000));
     f.get("recheck_min_unknown", &o->recheck_min_unknown, Range::closed(0, 100000));
     f.get("unreachable_radius_m", &o->unreachable_radius_m, Range::non_negative());
+    f.get("revisit_radius_m", &o->revisit_radius_m, Range::non_negative());
     f.finish();
     if (o->min_unknown_fraction >= o->max_unknown_fraction) {
       f.fail("max_unknown_fraction", "must exceed min_unknown_fraction");
@@ -219,6 +221,7 @@ void read_hphs(MapReader r, HphsOptions* o) {
     a.get("lambda2", &o->arrangement.lambda2, Range::non_negative());
     a.get("lambda3", &o->arrangement.lambda3, Range::non_negative());
     a.get("exact_count", &o->arrangement.exact_count, Range::closed(1, 8));
+    a.get("tour", &o->arrangement.tour);
     std::string distance = "euclidean";
     a.get("distance", &distance);
     if (distance != "euclidean") a.fail("distance", "only 'euclidean' centre-to-centre distances are implemented");

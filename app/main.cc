@@ -1,7 +1,8 @@
 // hphs-sim: the command line.
 //
 //   hphs-sim run --world FILE [--planner NAME] [--config FILE]... [--seed N]
-//                [--max-time S] [--out DIR] [--video FILE.mp4] [--quiet]
+//                [--max-time S] [--out DIR] [--video FILE.mp4]
+//                [--debug-dir DIR [--debug-every S]] [--quiet]
 //   hphs-sim batch CONFIG [--jobs N] [--out DIR] [--resume] [--emit-jobs FILE]
 //   hphs-sim aggregate DIR
 //   hphs-sim check REGRESSION.yaml DIR
@@ -28,6 +29,7 @@
 #include "app/aggregate.h"
 #include "app/batch.h"
 #include "app/config.h"
+#include "app/debug_dump.h"
 #include "app/outputs.h"
 #include "app/render/map_render.h"
 #include "app/runner.h"
@@ -65,6 +67,8 @@ struct RunArgs {
   double max_time_s = -1;
   std::string out;
   std::string video;
+  std::string debug_dir;
+  double debug_every_s = 5.0;
   bool quiet = false;
 };
 
@@ -86,12 +90,17 @@ int cmd_run(const RunArgs& a) {
                  100.0 * p.completion, p.distance_m);
     std::fflush(stderr);
   };
+  const std::string label = world.name + " | " + a.planner + " | seed " + std::to_string(a.seed);
   std::unique_ptr<hphs::VideoRecorder> video;
+  if (!a.video.empty()) video = std::make_unique<hphs::VideoRecorder>(a.video, world, label);
+  std::unique_ptr<hphs::DebugRecorder> debug;
+  if (!a.debug_dir.empty()) debug = std::make_unique<hphs::DebugRecorder>(a.debug_dir, world, label, a.debug_every_s);
   std::function<void(const hphs::CycleView&)> on_cycle;
-  if (!a.video.empty()) {
-    video = std::make_unique<hphs::VideoRecorder>(a.video, world,
-                                                  world.name + " | " + a.planner + " | seed " + std::to_string(a.seed));
-    on_cycle = [&](const hphs::CycleView& v) { video->on_cycle(v); };
+  if (video || debug) {
+    on_cycle = [&](const hphs::CycleView& v) {
+      if (video) video->on_cycle(v);
+      if (debug) debug->on_cycle(v);
+    };
   }
   // The renderer gets ready on the other core while the run simulates.
   std::optional<hphs::RenderWarmUp> warm_up;
@@ -102,11 +111,13 @@ int cmd_run(const RunArgs& a) {
   if (tty) std::fprintf(stderr, "\n");
   if (g_signal) {
     if (!a.video.empty()) std::remove(a.video.c_str());  // a cut video is half-written
+    if (debug) debug->discard();
     std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
     return g_signal == SIGINT ? 130 : 143;
   }
   if (warm_up) warm_up->wait();
   if (!a.out.empty()) hphs::write_run(r, world, a.out);
+  if (debug) debug->finish(r);
   const hphs::RunSummary& s = r.summary;
   if (!a.quiet) {
     std::printf("%s %s seed %llu: %s, completion %.2f %%, distance %.1f m, time %.1f s, RTF %.0f\n",
@@ -175,13 +186,18 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "explore one world with one planner and seed");
   run_cmd->add_option("--world", run.world, "scene: world YAML, map_server map.yaml or SDF .world")->required();
   run_cmd->add_option("--start", run.start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
-  run_cmd->add_option("--planner", run.planner, "planner: hphs, frontier or oracle");
+  run_cmd->add_option("--planner", run.planner, "planner: hphs, frontier, tdle, tare or oracle (default frontier)");
   run_cmd->add_option("--config", run.configs, "config file(s) applied in order over the defaults");
   run_cmd->add_option("--seed", run.seed, "seed of the sensor noise");
   run_cmd->add_option("--max-time", run.max_time_s, "simulated-time limit in seconds")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--out", run.out, "output folder");
   run_cmd->add_option("--video", run.video, "also write an MP4 of the exploration (a frame every 0.5 s)");
+  CLI::Option* debug_dir = run_cmd->add_option("--debug-dir", run.debug_dir,
+                      "write the planner's state per cycle (cycles.jsonl) and overlay frames (PNG) here");
+  run_cmd->add_option("--debug-every", run.debug_every_s, "simulated seconds between --debug-dir frames (default 5)")
+      ->check(CLI::PositiveNumber)
+      ->needs(debug_dir);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line and no result line");
   BatchArgs batch;
   CLI::App* batch_cmd = app.add_subcommand("batch", "run every scene x planner x seed of a batch file");

@@ -138,10 +138,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
       planner_ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count());
       ++s.planner_cycles;
-      if (decision.kind == PlannerDecision::Kind::kDone) {
-        status = "complete";
-        break;
-      }
+      const bool done = decision.kind == PlannerDecision::Kind::kDone;
       if (trace) {
         for (const NavEvent& e : in.events) {
           std::fprintf(stderr, "t=%.1f nav %s (%.2f, %.2f)\n", t,
@@ -164,7 +161,12 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
         view.trajectory = &result.trajectory;
         view.completion = result.coverage.empty() ? 0.0 : result.coverage.back().completion;
         view.distance_m = distance_m;
+        view.decision = done ? "done" : (decision.kind == PlannerDecision::Kind::kGoal ? "go" : "keep");
         on_cycle(view);
+      }
+      if (done) {
+        status = "complete";
+        break;
       }
     }
     if (tick % coverage_ticks == 0) {

@@ -73,6 +73,7 @@ struct CycleView {
   const PlannerDebug* debug = nullptr;
   const std::vector<TrajectoryRow>* trajectory = nullptr;
   double completion = 0, distance_m = 0;
+  std::string decision;  // the cycle's PlannerDecision: go, keep or done
 };
 
 // Runs one exploration. `progress` (optional) is called about once per

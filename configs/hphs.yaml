@@ -23,6 +23,12 @@ hphs:
     r_gap_m: 1.2                # r_gap, Eq. 1: range jump between neighbouring bins (m) [code]
     theta_inf_bins: 15          # theta_inf, Eq. 2: empty run length (bins = deg) [code]
     open_sector_half_fov_deg: 90.0  # open sectors only within +-this of the heading (deg) [code]
+    surface_tolerance_m: 0.1    # a jump whose far return lies within this of the line through the near
+                                #   return and its other neighbour is one wall seen at a grazing angle,
+                                #   not an occlusion: no gap frontier (the paper: a gap is "a corridor
+                                #   passage or slightly larger occlusions"). 20 seeds: office 177.0 ->
+                                #   166.7 m, indoor 1 272.5 -> 260.2 m, maze and indoor 2 within 2 m;
+                                #   0 = off, as the code (m) [ours]
 
   image:                        # Sec. III-A-2
     window_half_m: 4.0          # d_s: local map window +-d_s around the robot (m) [code]
@@ -54,6 +60,9 @@ hphs:
     recheck_min_unknown: 1      #   or at most this many unknown cells [code]
     unreachable_radius_m: 0.5   # unreachable (reported by navigation): removed, and nothing is sampled
                                 #   again this close (m) [paper; radius ours]
+    revisit_radius_m: 1.5       # the termination searches take no point this close to a goal already
+                                #   removed as visited: the robot stood by it and what is left there
+                                #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m); 0 = off (m) [ours]
 
   subregion:                    # Sec. III-C, Eq. 3-4
     initial_cells: 3            # n_w = n_h at the start [code]
@@ -64,6 +73,11 @@ hphs:
     exact_count: 5              # K: the K nearest subregions are ordered over all K! orders; the rest
                                 #   follow by nearest neighbour [code for K; heuristic ours]
     distance: euclidean         # E in Eq. 4: centre-to-centre Euclidean distance [paper]
+    tour: false                 # true: order the subregions by the shortest open tour from the robot
+                                #   (nearest neighbour, 2-opt, Or-opt; first leg as above, no DTW) instead
+                                #   of Eq. 3, whose decaying sum leaves far remnants for last. A variant,
+                                #   not the paper's method: configs/hphs_tour.yaml, "hphs_tour" in the
+                                #   paper batch [ours]
 
   selection:                    # Sec. III-D, Eq. 5-8; min-max normalisation over the candidates [paper]
     tau1: 0.8                   # tau_1: travelling gain weight, Euclidean distance, Eq. 5 [code weight]

@@ -10,12 +10,20 @@ Navigation::Navigation(const NavigationOptions& options)
     : options_(options), costmap_(options.costmap) {}
 
 void Navigation::set_goal(Vec2 goal) {
+  // Being wedged is the robot's state, not the goal's. A goal that replaces
+  // another while driving keeps the stuck window, the recovery count (until
+  // the robot has moved away from where the last recovery began) and a
+  // recovery under way; otherwise a planner that switches goals every few
+  // seconds would keep a robot pressed against an obstacle it cannot see.
+  const bool switching = active_;
+  if (!switching || distance(last_pos_, recovery_pos_) > options_.stuck_distance_m) recoveries_ = 0;
+  if (!switching) {
+    mode_ = Mode::kFollow;
+    history_.clear();
+  }
   goal_ = goal;
   active_ = true;
   need_plan_ = true;
-  recoveries_ = 0;
-  mode_ = Mode::kFollow;
-  history_.clear();
   progress_started_ = false;
 }
 
@@ -99,6 +107,7 @@ void Navigation::fail(std::vector<NavEvent>* events) {
 DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEvent>* events) {
   if (!active_) return {};
   const Vec2 p = pose.position();
+  last_pos_ = p;
   const Vec2 end = path_.empty() ? goal_ : path_.back();
   if (distance(p, goal_) < options_.goal_tolerance_m ||
       (!path_.empty() && distance(p, end) < 0.5 * options_.goal_tolerance_m)) {
@@ -142,6 +151,7 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
       // Wedged into a spot the search cannot leave: try a recovery first.
       if (start_boxed_ && recoveries_ < options_.max_recoveries) {
         ++recoveries_;
+        recovery_pos_ = p;
         mode_ = Mode::kBackOff;
         mode_until_s_ = t + options_.recovery_backoff_s;
         turn_sign_ = (recoveries_ % 2 == 1) ? 1.0 : -1.0;
@@ -164,6 +174,7 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
         fail(events);
         return {};
       }
+      recovery_pos_ = p;
       mode_ = Mode::kBackOff;
       mode_until_s_ = t + options_.recovery_backoff_s;
       turn_sign_ = (recoveries_ % 2 == 1) ? 1.0 : -1.0;

@@ -93,6 +93,8 @@ class Navigation {
   bool path_blocked() const;
   bool segment_clear(Vec2 a, Vec2 b) const;
   bool start_boxed_ = false;  // the last plan started inside the inflation
+  Vec2 last_pos_;             // the robot at the last update
+  Vec2 recovery_pos_;         // ... when the last recovery began
   void fail(std::vector<NavEvent>* events);
 };
 

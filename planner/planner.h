@@ -54,6 +54,7 @@ struct PlannerDecision {
 struct PlannerDebug {
   std::vector<Vec2> frontiers;
   std::vector<int> frontier_kinds;  // planner-specific labels, one per frontier (may be empty)
+  std::vector<std::string> kind_names;  // the name of each label value, indexed by it
   bool has_target = false;
   Vec2 target;
   // Subregions (HPHS): rectangles, and per rectangle 0 filtered out (no

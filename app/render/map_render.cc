@@ -19,6 +19,14 @@ constexpr Rgb kOccupied{0, 0, 0};
 constexpr Rgb kUnknown{190, 190, 190};
 constexpr Rgb kOutline{170, 200, 235};
 constexpr Rgb kFrontier{245, 200, 0};
+// Frontiers by kind, when the planner labels them (HPHS: gap, open sector, image).
+constexpr Rgb kKindColours[] = {{245, 200, 0}, {0, 170, 220}, {240, 120, 170}, {120, 90, 40}};
+constexpr int kKindCount = sizeof kKindColours / sizeof kKindColours[0];
+
+Rgb frontier_colour(const PlannerDebug& d, size_t i) {
+  if (d.kind_names.empty() || i >= d.frontier_kinds.size()) return kFrontier;
+  return kKindColours[std::clamp(d.frontier_kinds[i], 0, kKindCount - 1)];
+}
 constexpr Rgb kTarget{150, 40, 200};
 constexpr Rgb kRemaining{60, 180, 75};
 constexpr Rgb kCurrent{20, 40, 140};
@@ -124,7 +132,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
     if (!f.has_robot) c.dot(pts.back(), 5.0, rainbow(1.0));
   }
   if (d != nullptr) {
-    for (const Vec2& p : d->frontiers) c.dot(p, 3.0, kFrontier);
+    for (size_t i = 0; i < d->frontiers.size(); ++i) c.dot(d->frontiers[i], 3.0, frontier_colour(*d, i));
     if (d->has_target) c.dot(d->target, 5.0, kTarget);
   }
   if (f.has_robot) {
@@ -161,7 +169,17 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
     Rgb colour;
   };
   std::vector<Entry> legend = {{"trajectory start", rainbow(0.0)}, {"trajectory end", rainbow(1.0)}};
-  if (d != nullptr && !d->frontiers.empty()) legend.push_back({"frontier", kFrontier});
+  if (d != nullptr && !d->frontiers.empty()) {
+    if (d->kind_names.empty()) {
+      legend.push_back({"frontier", kFrontier});
+    } else {
+      for (size_t k = 0; k < d->kind_names.size(); ++k) {
+        bool shown = std::find(d->frontier_kinds.begin(), d->frontier_kinds.end(), static_cast<int>(k)) !=
+                     d->frontier_kinds.end();
+        if (shown) legend.push_back({d->kind_names[k].c_str(), kKindColours[std::min<int>(k, kKindCount - 1)]});
+      }
+    }
+  }
   if (d != nullptr && d->has_target) legend.push_back({"target", kTarget});
   if (d != nullptr && std::any_of(d->region_states.begin(), d->region_states.end(), [](int st) { return st > 0; })) {
     legend.push_back({"subregion left", kRemaining});

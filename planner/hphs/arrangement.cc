@@ -5,6 +5,8 @@
 #include <limits>
 #include <numeric>
 
+#include "planner/common/tour.h"
+
 namespace hphs {
 
 std::vector<Subregion> segment(const Box2& b, int n_w, int n_h) {
@@ -43,6 +45,18 @@ std::vector<int> arrange(const std::vector<Vec2>& centres, Vec2 robot, const std
   std::vector<int> idx(centres.size());
   std::iota(idx.begin(), idx.end(), 0);
   auto leg = [&](int a) { return first_leg.empty() ? distance(robot, centres[a]) : first_leg[a]; };
+  if (o.tour) {
+    const size_t n = centres.size();
+    DistanceMatrix d(n + 1, std::vector<double>(n + 1, 0.0));  // node 0: the robot
+    for (size_t i = 0; i < n; ++i) {
+      d[0][i + 1] = d[i + 1][0] = leg(static_cast<int>(i));
+      for (size_t j = 0; j < n; ++j) d[i + 1][j + 1] = distance(centres[i], centres[j]);
+    }
+    std::vector<int> t = plan_tour(d);
+    std::vector<int> out;
+    for (size_t i = 1; i < t.size(); ++i) out.push_back(t[i] - 1);
+    return out;
+  }
   std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return leg(a) < leg(b); });
   const size_t k = std::min(idx.size(), static_cast<size_t>(std::max(1, o.exact_count)));
   std::vector<int> head(idx.begin(), idx.begin() + static_cast<long>(k));

@@ -22,6 +22,11 @@ struct ArrangementOptions {
   double lambda2 = 0.3;           // Eq. 3, DTW weight; 0 switches DTW off (published code)
   double lambda3 = 3.0;           // Eq. 4, weight of the first leg (published code)
   int exact_count = 5;            // K: the K nearest subregions are ordered exactly (K! orders)
+  // Ours, off by default: order every subregion by the shortest open tour
+  // from the robot (nearest neighbour, 2-opt, Or-opt) instead of Eq. 3.
+  // Eq. 3's decaying sum favours the nearest subregions and leaves far
+  // remnants for last; a tour weighs the trip back to them.
+  bool tour = false;
 };
 
 struct Subregion {
@@ -46,6 +51,8 @@ double revenue(const std::vector<Vec2>& order, Vec2 robot, const std::vector<Vec
 // contribute little.
 // first_leg (optional, one per centre): the robot's path distance to each
 // subregion, used for Eq. 4's first leg and to pick the K nearest.
+// With o.tour: the open tour's order (first_leg as above; centre to
+// centre Euclidean), no DTW.
 std::vector<int> arrange(const std::vector<Vec2>& centres, Vec2 robot, const std::vector<Vec2>& previous,
                          const ArrangementOptions& o, const std::vector<double>& first_leg = {});
 

@@ -40,6 +40,11 @@ bool HphsPlanner::valid_on_map(const OccupancyGrid& map, Vec2 p) const {
   return count_window(map, p, options_.obstacle_clearance_m).occupied == 0;
 }
 
+bool HphsPlanner::near_visited(Vec2 p) const {
+  return std::any_of(visited_.begin(), visited_.end(),
+                     [&](const Vec2& v) { return distance(v, p) < options_.revisit_radius_m; });
+}
+
 bool HphsPlanner::settled(const OccupancyGrid& map, Vec2 p) const {
   WindowCount w = count_window(map, p, options_.recheck_half_m);
   return w.occupied >= options_.recheck_max_occupied || w.unknown <= options_.recheck_min_unknown;
@@ -62,6 +67,7 @@ void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const O
     // goal it would be visited at once and sampled again next cycle.
     bool skip = distance(s.p, robot) < options_.min_sample_distance_m;
     for (const Vec2& u : unreachable_) skip = skip || distance(u, s.p) < options_.unreachable_radius_m;
+    if (global) skip = skip || near_visited(s.p);
     // A point the per-cycle recheck would drop at once is not added either:
     // it would only shadow a better one through the duplicate tests.
     if (skip || !valid_on_map(map, s.p) || settled(map, s.p)) continue;
@@ -93,7 +99,10 @@ void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
   auto gone = [&](const Frontier& f) {
     bool is_goal = has_goal_ && distance(f.p, goal_) < 1e-9;
     double visited = is_goal ? options_.visited_goal_radius_m : options_.visited_radius_m;
-    if (!f.global && distance(f.p, robot) < visited) return true;
+    if (!f.global && distance(f.p, robot) < visited) {
+      if (is_goal) visited_.push_back(f.p);
+      return true;
+    }
     if (f.dense) return count_window(map, f.p, options_.recheck_half_m).unknown <= options_.recheck_min_unknown;
     return settled(map, f.p);
   };
@@ -179,7 +188,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   for (int i = 0; i < w * h; ++i) {
     if (!flags[i] || sizes[group_of[i]] < options_.dense_check_min_cells) continue;
     Vec2 p = map.center_of(map.cell_at(i));
-    bool dead = false;
+    bool dead = near_visited(p);
     for (const Vec2& u : unreachable_) dead = dead || distance(u, p) < options_.unreachable_radius_m;
     if (dead) continue;
     double d = in.costmap != nullptr ? field_.distance_to(p) : distance(p, in.pose.position());
@@ -316,9 +325,11 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   Vec2 target = cand[best];
 
   debug_ = {};
+  // FrontierKind's values, then the two termination searches' finds.
+  debug_.kind_names = {"gap", "open sector", "image", "global search", "dense check"};
   for (const Frontier& f : frontiers_) {
     debug_.frontiers.push_back(f.p);
-    debug_.frontier_kinds.push_back(static_cast<int>(f.kind));
+    debug_.frontier_kinds.push_back(f.dense ? 4 : (f.global ? 3 : static_cast<int>(f.kind)));
   }
   debug_.has_target = true;
   debug_.target = target;

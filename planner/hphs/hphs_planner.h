@@ -37,6 +37,10 @@ struct HphsOptions {
   double visited_radius_m = 0.0;       // removed when the robot comes this close (0: only the goal)
   double min_sample_distance_m = 2.0;  // new points closer than this to the robot are not added
   double visited_goal_radius_m = 1.5;  // ... or this close for the current goal
+  // Ours: the termination searches (global and dense) take no point this
+  // close to a goal already removed as visited; the robot stood by it and
+  // what is left there could not be seen. 0 = off.
+  double revisit_radius_m = 1.5;
   double recheck_half_m = 0.6;         // each cycle: removed if this window holds
   int recheck_max_occupied = 5;        //   at least this many occupied cells
   int recheck_min_unknown = 1;         //   or at most this many unknown cells
@@ -112,6 +116,9 @@ class HphsPlanner : public Planner {
   std::vector<Frontier> frontiers_;
   std::array<std::vector<Vec2>, 3> memory_;  // every point ever added, per kind
   std::vector<Vec2> unreachable_;
+  // Goals removed because the robot came within visited_goal_radius_m:
+  // the termination searches do not send it back to them.
+  std::vector<Vec2> visited_;
   std::vector<Vec2> previous_order_;
   std::vector<Subregion> subregions_;
   int n_w_ = 0, n_h_ = 0;
@@ -133,6 +140,7 @@ class HphsPlanner : public Planner {
   bool line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const;
   // The per-cycle recheck: too many obstacles or too little unknown around p.
   bool settled(const OccupancyGrid& map, Vec2 p) const;
+  bool near_visited(Vec2 p) const;
 };
 
 }  // namespace hphs

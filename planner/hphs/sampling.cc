@@ -38,9 +38,26 @@ std::vector<FrontierPoint> sample_binned(const std::vector<double>& r, const Pos
     double a = pose.yaw + rel;
     return Vec2{pose.x + range * std::cos(a), pose.y + range * std::sin(a)};
   };
+  // A jump between bins i and i + 1 that continues the near return's
+  // surface: the near return, its other neighbour and the far return are
+  // collinear. A wall seen at a few degrees of incidence makes range jumps
+  // of metres between 1-degree bins without hiding anything.
+  auto one_surface = [&](int i) {
+    if (o.surface_tolerance_m <= 0.0) return false;
+    const int near = r[i] < r[i + 1] ? i : i + 1, far = near == i ? i + 1 : i;
+    const int before = near == i ? i - 1 : i + 2;  // the near surface's other neighbour
+    if (before < 0 || before >= n || r[far] >= o.max_range_m || r[before] >= o.max_range_m) return false;
+    const Vec2 a = point(r[before], angle_of(before)), b = point(r[near], angle_of(near));
+    const Vec2 c = point(r[far], angle_of(far));
+    const Vec2 ab = b - a;
+    const double len = norm(ab);
+    if (len < 1e-6) return false;
+    const double off = std::fabs(ab.x * (c.y - a.y) - ab.y * (c.x - a.x)) / len;
+    return off < o.surface_tolerance_m;
+  };
   // Eq. 1: a range jump between neighbouring bins (an occlusion edge).
   for (int i = 0; i + 1 < n; ++i) {
-    if (std::fabs(r[i + 1] - r[i]) >= o.r_gap_m) {
+    if (std::fabs(r[i + 1] - r[i]) >= o.r_gap_m && !one_surface(i)) {
       out.push_back({point(0.5 * (r[i] + r[i + 1]), angle_of(i + 0.5)), FrontierKind::kGap});
     }
   }

@@ -33,6 +33,10 @@ struct LidarSamplingOptions {
   double r_gap_m = 1.2;              // Eq. 1: r_gap
   int theta_inf_bins = 15;           // Eq. 2: theta_inf, in bins (15 deg)
   double open_sector_half_fov_deg = 90.0;  // open sectors only in front (published code)
+  // Ours: a range jump whose far return lies on the line of the near
+  // return's surface (within this, m) is one surface seen at a grazing
+  // angle, not an occlusion, and gives no gap frontier. 0 = off (the code).
+  double surface_tolerance_m = 0.1;
 };
 
 // The binned slice: planar range per bin (max_range_m where empty), bin i

@@ -114,6 +114,46 @@ bool any_partial(const fs::path& dir) {
   return false;
 }
 
+TEST(Batch, OnePlannerUnderTwoLabelsRunsAndTablesAsTwoMethods) {
+  std::string root = fs::current_path().string();
+  std::string cfg = write_file("labels.yaml", "name: labels\nscenes: [" + root +
+                                                  "/worlds/maze.yaml]\nplanners:\n  - {name: hphs}\n"
+                                                  "  - {name: hphs, label: hphs_tour, configs: [" + root +
+                                                  "/configs/hphs_tour.yaml]}\nseeds: [1]\nmax_time_s: 8\n");
+  BatchConfig c = load_batch(cfg);
+  std::vector<BatchJob> jobs = batch_jobs(c, "/bin/hphs-sim", "/tmp/out");
+  ASSERT_EQ(jobs.size(), 2u);
+  EXPECT_EQ(jobs[1].planner, "hphs_tour");
+  EXPECT_EQ(jobs[1].out_dir, "/tmp/out/runs/maze/hphs_tour/seed-1");
+  EXPECT_NE(emit_jobs(jobs).find("--planner hphs --config " + root + "/configs/hphs_tour.yaml"), std::string::npos);
+  fs::path out = fs::temp_directory_path() / "hphs_batch_labels";
+  fs::remove_all(out);
+  pid_t pid;
+  ASSERT_EQ(spawn_cli({"batch", cfg, "--out", out.string(), "--jobs", "2"}, &pid), 0);
+  ASSERT_EQ(wait_exit(pid), 0);
+  std::vector<RunRecord> runs = collect_runs(out.string());
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].planner, "hphs");
+  EXPECT_EQ(runs[1].planner, "hphs_tour");
+  std::ifstream table(out / "table.md");
+  std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| maze | hphs_tour |"), std::string::npos);
+  // Two entries under one label, or a label that is not a folder name: refused.
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"[{name: hphs}, {name: frontier, label: hphs}]", "key 'planners[1].label': method 'hphs' is listed twice"},
+      {"[{name: hphs, label: ../x}]", "key 'planners[0].label'"}};
+  for (const auto& [planners, message] : bad) {
+    std::string e;
+    try {
+      load_batch(write_file("labels_bad.yaml", "name: b\nscenes: [" + root + "/worlds/maze.yaml]\nplanners: " +
+                                                   planners + "\nseeds: [1]\n"));
+    } catch (const InputError& err) {
+      e = err.what();
+    }
+    EXPECT_NE(e.find(message), std::string::npos) << planners << ": " << e;
+  }
+}
+
 TEST(Batch, InterruptedThenResumedEqualsUninterruptedAndJobsDoNotMatter) {
   std::string cfg = batch_file("resume.yaml", "[1, 2]", 25);
   fs::path whole = fs::temp_directory_path() / "hphs_batch_whole";

@@ -77,6 +77,15 @@ TEST(Config, HphsFileHoldsTheHphsDefaultsInCode) {
   EXPECT_DOUBLE_EQ(f.hphs.min_commit_s, code.min_commit_s);
   EXPECT_DOUBLE_EQ(f.hphs.path_period_s, code.path_period_s);
   EXPECT_EQ(f.hphs.path_distances, code.path_distances);
+  EXPECT_DOUBLE_EQ(f.hphs.lidar.surface_tolerance_m, code.lidar.surface_tolerance_m);
+  EXPECT_DOUBLE_EQ(f.hphs.revisit_radius_m, code.revisit_radius_m);
+  EXPECT_EQ(f.hphs.arrangement.tour, code.arrangement.tour);
+  EXPECT_EQ(f.hphs.dense_check_min_cells, code.dense_check_min_cells);
+  // The tour variant's file switches the tour on and nothing else.
+  RunConfig t = f;
+  apply_config_file("configs/hphs_tour.yaml", &t);
+  EXPECT_TRUE(t.hphs.arrangement.tour);
+  EXPECT_DOUBLE_EQ(t.hphs.arrangement.lambda1, f.hphs.arrangement.lambda1);
 }
 
 TEST(Config, BaselineFilesHoldTheirDefaultsInCode) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/config.h"
@@ -114,6 +115,64 @@ TEST(Cli, BadInputExitsNonZeroAndWritesNothing) {
   // A timeout is its own exit code, and its files are written.
   EXPECT_EQ(run_cli("run --world worlds/maze.yaml --max-time 5 --quiet --out " + out.string()), 3);
   EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+// --debug-dir: one JSON line per planner cycle with the planner's state,
+// and overlay frames every --debug-every simulated seconds plus the last.
+TEST(Cli, DebugDirHoldsEveryPlannerCycleAndItsFrames) {
+  fs::path dbg = fs::temp_directory_path() / "hphs_cli_debug";
+  fs::path out = fs::temp_directory_path() / "hphs_cli_debug_run";
+  fs::remove_all(dbg);
+  fs::remove_all(out);
+  ASSERT_EQ(run_cli("run --world tests/data/two_rooms.yaml --planner hphs --config configs/hphs.yaml --quiet "
+                    "--debug-every 2 --debug-dir " + dbg.string() + " --out " + out.string()),
+            0);
+  nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  std::ifstream in(dbg / "cycles.jsonl");
+  std::string line;
+  int lines = 0, goals = 0, regions = 0;
+  nlohmann::json last;
+  while (std::getline(in, line)) {
+    nlohmann::json c = nlohmann::json::parse(line);
+    ++lines;
+    for (const char* key : {"t_s", "pose", "decision", "completion", "distance_m", "frontiers", "order", "target"}) {
+      ASSERT_TRUE(c.contains(key)) << key << " missing in line " << lines;
+    }
+    for (const auto& f : c["frontiers"]) {
+      ASSERT_EQ(f.size(), 3u);
+      const std::string kind = f[2];
+      EXPECT_TRUE(kind == "gap" || kind == "open sector" || kind == "image" || kind == "global search" ||
+                  kind == "dense check")
+          << kind;
+    }
+    if (c["decision"] == "go") {
+      ++goals;
+      // The target sent is one of the frontiers, inside the subregion being visited.
+      bool listed = false;
+      for (const auto& f : c["frontiers"]) listed = listed || (f[0] == c["target"][0] && f[1] == c["target"][1]);
+      EXPECT_TRUE(listed) << "line " << lines;
+      int now = 0;
+      for (const auto& r : c["regions"]) now += r[4] == 2;
+      EXPECT_EQ(now, 1) << "line " << lines;
+      regions += !c["regions"].empty();
+    }
+    last = c;
+  }
+  EXPECT_EQ(lines, summary["planner_cycles"].get<int>());
+  EXPECT_GT(goals, 3);
+  EXPECT_EQ(regions, goals);
+  EXPECT_EQ(last["decision"], "done");
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(dbg)) frames += e.path().extension() == ".png";
+  const double t = summary["sim_time_s"].get<double>();
+  EXPECT_GE(frames, static_cast<int>(t / 2.0));
+  EXPECT_LE(frames, static_cast<int>(t / 2.0) + 2);
+  EXPECT_TRUE(fs::exists(dbg / "frame-000000.png"));
+  EXPECT_FALSE(fs::exists(dbg.string() + ".partial"));
+  // --debug-every alone is a usage error.
+  EXPECT_EQ(run_cli("run --world tests/data/two_rooms.yaml --debug-every 2"), 2);
+  fs::remove_all(dbg);
+  fs::remove_all(out);
 }
 
 TEST(Cli, ConvertWritesAWorldThatLoadsAndRefusesBadInput) {

@@ -151,5 +151,32 @@ TEST(Navigation, ReportsAGoalBehindAWallAsUnreachable) {
   EXPECT_EQ(events[0].kind, NavEvent::Kind::kUnreachable);
 }
 
+TEST(Navigation, AWedgedRobotIsReportedEvenWhenTheGoalKeepsChanging) {
+  // The robot pushes against something the map does not hold (a cart below
+  // the LiDAR's lowest beam): it never moves. A planner that alternates
+  // between two goals every 2 s must still hear, within a few stuck
+  // windows, that they cannot be reached; a new goal does not reset the
+  // robot's recoveries while it has not moved.
+  OccupancyGrid g = test::grid_from_ascii(std::vector<std::string>(20, std::string(60, '.')));
+  NavigationOptions o;
+  Navigation nav(o);
+  nav.map_updated(g, {0, 0}, {59, 19});
+  const Pose2 pose{0.5, 1.0, 0.0};
+  const Vec2 goals[2] = {{5.0, 1.0}, {5.0, 1.6}};
+  std::vector<NavEvent> events;
+  const double dt = 0.02;
+  double reported_at = -1.0;
+  for (int i = 0; i < 3000 && reported_at < 0.0; ++i) {
+    if (i % 100 == 0) nav.set_goal(goals[(i / 100) % 2]);
+    nav.update(pose, i * dt, &events);
+    for (const NavEvent& e : events) {
+      if (e.kind == NavEvent::Kind::kUnreachable) reported_at = i * dt;
+    }
+    events.clear();
+  }
+  ASSERT_GE(reported_at, 0.0) << "the wedged robot was never reported";
+  EXPECT_LE(reported_at, (o.max_recoveries + 2) * (o.stuck_window_s + o.recovery_backoff_s + o.recovery_turn_s));
+}
+
 }  // namespace
 }  // namespace hphs

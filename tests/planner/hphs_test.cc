@@ -29,6 +29,29 @@ TEST(LidarSampling, RangeJumpGivesAGapFrontierBetweenTheReturns) {
   EXPECT_TRUE(sample_binned(r, {0, 0, 0}, lidar_options()).empty());
 }
 
+TEST(LidarSampling, AWallSeenAtAGrazingAngleGivesNoGapFrontier) {
+  // A straight wall 0.5 m to the robot's left: towards its far end the
+  // 1-degree bins meet it metres apart, jumps above r_gap that hide
+  // nothing. Behind the robot, a 3 m circle.
+  std::vector<double> r(361, 3.0);
+  for (int i = 181; i < 360; ++i) {
+    double range = 0.5 / std::sin(deg_to_rad(bin_angle_deg(i)));
+    r[i] = std::min(range, 10.0);
+  }
+  auto on_wall = [](const std::vector<FrontierPoint>& f) {
+    int n = 0;
+    for (const auto& p : f) n += p.kind == FrontierKind::kGap && std::fabs(p.p.y - 0.5) < 0.3;
+    return n;
+  };
+  LidarSamplingOptions o = lidar_options();
+  EXPECT_EQ(on_wall(sample_binned(r, {0, 0, 0}, o)), 0);
+  o.surface_tolerance_m = 0.0;  // the published code: every jump counts
+  EXPECT_GE(on_wall(sample_binned(r, {0, 0, 0}, o)), 2);
+  // The wall's open ends (into empty bins) and the circle's edges still
+  // give gap frontiers: they do hide something.
+  EXPECT_GE(sample_binned(r, {0, 0, 0}, lidar_options()).size(), 1u);
+}
+
 TEST(LidarSampling, EmptySectorGivesAnOpenSectorFrontierOnItsMiddleAngle) {
   LidarSamplingOptions o = lidar_options();
   std::vector<double> r(361, 3.0);
@@ -81,6 +104,21 @@ TEST(Arrangement, BestOrderIsTheBruteForceMaximumOfEq3) {
   // Without a previous order, Eq. 4's lambda3 makes the first leg
   // dominant: the order starts at the subregion nearest the robot.
   EXPECT_EQ(arrange(centres, robot, {}, o)[0], 0);
+}
+
+TEST(Arrangement, TourVariantWeighsTheTripBackThatEq3Discounts) {
+  // One subregion 3 m behind the robot, four in a row ahead from 1 m.
+  // Eq. 3 (lambda3 = 3 on the first leg) starts ahead and leaves the one
+  // behind for last (a 7 m trip back); the open tour goes behind first
+  // (10 m in all against 11 m).
+  const std::vector<Vec2> centres = {{-3, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}};
+  ArrangementOptions o;
+  o.lambda2 = 0.0;
+  std::vector<int> eq3 = arrange(centres, {0, 0}, {}, o);
+  EXPECT_EQ(eq3.front(), 1);
+  EXPECT_EQ(eq3.back(), 0);
+  o.tour = true;
+  EXPECT_EQ(arrange(centres, {0, 0}, {}, o), (std::vector<int>{0, 1, 2, 3, 4}));
 }
 
 TEST(Selection, PrefersNearPointsAheadAndUnknownSurroundings) {
