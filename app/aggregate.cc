@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kSceneOrder = {"maze", "office", "indoor_1", "indoor_2"};
-const std::vector<std::string> kPlannerOrder = {"hphs", "frontier", "tdle", "tare", "oracle"};
+const std::vector<std::string> kPlannerOrder = {"hphs", "hphs_tour", "frontier", "tdle", "tare", "oracle"};
 
 int rank(const std::vector<std::string>& order, const std::string& s) {
   auto it = std::find(order.begin(), order.end(), s);

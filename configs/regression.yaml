@@ -3,6 +3,7 @@ name: regression
 scenes: [../worlds/maze.yaml, ../worlds/office.yaml, ../worlds/indoor_1.yaml, ../worlds/indoor_2.yaml]
 planners:
   - {name: hphs, configs: [hphs.yaml]}
+  - {name: hphs, label: hphs_tour, configs: [hphs.yaml, hphs_tour.yaml]}
   - {name: frontier}
   - {name: tdle, configs: [tdle.yaml]}
   - {name: tare, configs: [tare.yaml]}

@@ -22,8 +22,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 SCENE_ORDER = ["maze", "office", "indoor_1", "indoor_2"]
-PLANNER_ORDER = ["hphs", "frontier", "tdle", "tare", "oracle"]
-COLOURS = {"hphs": "tab:red", "frontier": "tab:blue", "tdle": "tab:green", "tare": "tab:orange",
+PLANNER_ORDER = ["hphs", "hphs_tour", "frontier", "tdle", "tare", "oracle"]
+COLOURS = {"hphs": "tab:red", "hphs_tour": "tab:purple", "frontier": "tab:blue", "tdle": "tab:green", "tare": "tab:orange",
            "oracle": "tab:gray"}
 
 
