@@ -239,6 +239,7 @@ void read_hphs(MapReader r, HphsOptions* o) {
     g.get("switch_margin", &o->switch_margin, Range::non_negative());
     g.get("min_commit_s", &o->min_commit_s, Range::non_negative());
     g.get("dense_check_min_cells", &o->dense_check_min_cells, Range::closed(0, 1e6));
+    g.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 1e6));
     g.finish();
     if (!(o->s_occupied <= o->s_free && o->s_free <= o->s_unknown)) {
       g.fail("s_free", "Eq. 7 needs 0 <= s_occupied <= s_free <= s_unknown");

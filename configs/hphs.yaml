@@ -98,3 +98,9 @@ hphs:
                                 #   space keeps the exploration going (the published filter drops
                                 #   corridor-turn and doorway frontiers; without this 18 % of 200
                                 #   generated worlds ended below 95 %); 0 = Algorithm 1 as published [ours]
+                                #   (when the path field reaches no group, the nearest in a straight line,
+                                #   and navigation decides)
+    done_confirm_cycles: 10     # completion is declared after this many cycles in a row without a
+                                #   frontier (1 s): the first scans can leave none (6 of 200 soak worlds
+                                #   ended at 4 to 51 %, the robot still in its start room); 1 = at once,
+                                #   as Algorithm 1 [ours, as the frontier baseline]

@@ -183,21 +183,31 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
     field_time_s_ = in.time_s;
     field_generation_ = map.generation();
   }
-  double best = std::numeric_limits<double>::infinity();
-  Vec2 pick;
+  // The nearest cell by path distance; when the coarse field reaches none
+  // (a narrow door closes at 0.3 m cells), the nearest one in a straight
+  // line, and navigation's finer search decides (an unreachable one is
+  // blacklisted and the next check takes another).
+  double best = std::numeric_limits<double>::infinity(), best_line = best;
+  Vec2 pick, pick_line;
   for (int i = 0; i < w * h; ++i) {
     if (!flags[i] || sizes[group_of[i]] < options_.dense_check_min_cells) continue;
     Vec2 p = map.center_of(map.cell_at(i));
     bool dead = near_visited(p);
     for (const Vec2& u : unreachable_) dead = dead || distance(u, p) < options_.unreachable_radius_m;
     if (dead) continue;
-    double d = in.costmap != nullptr ? field_.distance_to(p) : distance(p, in.pose.position());
+    double line = distance(p, in.pose.position());
+    if (line < best_line) {
+      best_line = line;
+      pick_line = p;
+    }
+    double d = in.costmap != nullptr ? field_.distance_to(p) : line;
     if (d >= 0.0 && d < best) {
       best = d;
       pick = p;
     }
   }
-  if (std::isfinite(best)) frontiers_.push_back({pick, FrontierKind::kImage, /*global=*/true, /*dense=*/true});
+  if (!std::isfinite(best) && std::isfinite(best_line)) pick = pick_line;
+  if (std::isfinite(best_line)) frontiers_.push_back({pick, FrontierKind::kImage, /*global=*/true, /*dense=*/true});
 }
 
 PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
@@ -229,11 +239,18 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   }
   prune(map, pose);
   if (frontiers_.empty()) {
-    // Algorithm 1's termination, as the published code: one global search.
-    add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
-                map, pose.position(), /*global=*/true);
-    prune(map, pose);
-    if (frontiers_.empty() && options_.dense_check_min_cells > 0) add_dense_frontier(in);
+    // Algorithm 1's termination, as the published code: one global search
+    // (and our dense check). The first scans leave a speckled edge (cells
+    // waiting for their second hit) and can leave no frontier at all, so
+    // the verdict must hold for done_confirm_cycles cycles in a row; the
+    // costly searches run on the first and the last of them.
+    ++idle_cycles_;
+    if (idle_cycles_ == 1 || idle_cycles_ >= options_.done_confirm_cycles) {
+      add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
+                  map, pose.position(), /*global=*/true);
+      prune(map, pose);
+      if (frontiers_.empty() && options_.dense_check_min_cells > 0) add_dense_frontier(in);
+    }
     if (frontiers_.empty()) {
       // Keep the last subregion grid for the result map, all filtered out.
       debug_.frontiers.clear();
@@ -241,9 +258,11 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
       debug_.has_target = false;
       debug_.order.clear();
       for (int& st : debug_.region_states) st = 0;
-      return PlannerDecision::done();
+      if (idle_cycles_ >= options_.done_confirm_cycles) return PlannerDecision::done();
+      return PlannerDecision::keep();
     }
   }
+  idle_cycles_ = 0;
 
   // Subregions over the known map's bounding box; the grid grows with it.
   // Known bounds, kept incrementally from the map's changes (a full scan

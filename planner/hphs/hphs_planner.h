@@ -76,6 +76,9 @@ struct HphsOptions {
   // windows hold walls), which ended 18 % of 200 generated worlds below 95 %.
   // 0 = off (Algorithm 1 as published).
   int dense_check_min_cells = 10;
+  // Ours: completion is declared only after this many cycles in a row
+  // without a frontier (1 = Algorithm 1 at once). As the frontier baseline.
+  int done_confirm_cycles = 10;
 };
 
 struct Frontier {
@@ -116,6 +119,7 @@ class HphsPlanner : public Planner {
   std::vector<Frontier> frontiers_;
   std::array<std::vector<Vec2>, 3> memory_;  // every point ever added, per kind
   std::vector<Vec2> unreachable_;
+  int idle_cycles_ = 0;  // cycles in a row that found no frontier
   // Goals removed because the robot came within visited_goal_radius_m:
   // the termination searches do not send it back to them.
   std::vector<Vec2> visited_;

@@ -81,6 +81,7 @@ TEST(Config, HphsFileHoldsTheHphsDefaultsInCode) {
   EXPECT_DOUBLE_EQ(f.hphs.revisit_radius_m, code.revisit_radius_m);
   EXPECT_EQ(f.hphs.arrangement.tour, code.arrangement.tour);
   EXPECT_EQ(f.hphs.dense_check_min_cells, code.dense_check_min_cells);
+  EXPECT_EQ(f.hphs.done_confirm_cycles, code.done_confirm_cycles);
   // The tour variant's file switches the tour on and nothing else.
   RunConfig t = f;
   apply_config_file("configs/hphs_tour.yaml", &t);

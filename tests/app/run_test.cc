@@ -10,6 +10,7 @@
 
 #include "app/config.h"
 #include "app/outputs.h"
+#include "sim/generate.h"
 #include "sim/import/scene.h"
 #include "sim/world.h"
 
@@ -68,6 +69,25 @@ TEST(Run, HphsExploresImportedScenes) {
     EXPECT_EQ(r.summary.status, "complete") << path;
     EXPECT_GE(r.summary.completion, 0.97) << path;
   }
+}
+
+// Soak world w38 (rooms, seed 38, 21 x 12 m): the first two scans leave
+// no frontier the filter keeps and none the dense check reaches, and HPHS
+// used to declare completion at 18 % before the robot had moved. The
+// verdict must now hold for a second (done_confirm_cycles).
+TEST(Run, HphsDoesNotStopOnItsFirstScans) {
+  GenerateOptions g;
+  g.kind = "rooms";
+  g.seed = 38;
+  g.width_m = 21;
+  g.height_m = 12;
+  World world = generate_world(g);
+  RunConfig config;
+  RunResult r = run_exploration(world, config, "hphs", 38);
+  EXPECT_EQ(r.summary.status, "complete");
+  EXPECT_GE(r.summary.completion, 0.99);
+  config.hphs.done_confirm_cycles = 1;  // Algorithm 1's verdict at once
+  EXPECT_LT(run_exploration(world, config, "hphs", 38).summary.completion, 0.5);
 }
 
 TEST(Run, SavedMapLoadsAsAWorldAndIsExplored) {
