@@ -80,17 +80,10 @@ void DebugRecorder::on_cycle(const CycleView& v) {
 }
 
 void DebugRecorder::frame(const CycleView& v) {
-  FrameContent f;
-  f.world = &world_;
-  f.map = v.map;
-  f.trajectory = v.trajectory;
-  f.debug = v.debug;
-  f.has_robot = true;
-  f.robot = v.pose;
   char title[256];
   std::snprintf(title, sizeof title, "%s | t %.1f s | %.1f m | completion %.1f%% | %s", label_.c_str(), v.t,
                 v.distance_m, 100.0 * v.completion, v.decision.c_str());
-  f.title = title;
+  FrameContent f = cycle_frame(world_, v, title);
   Image img = render_frame(f);
   cv::Mat rgb(img.height, img.width, CV_8UC3, img.rgb.data());
   cv::Mat bgr;

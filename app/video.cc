@@ -37,26 +37,10 @@ VideoRecorder::~VideoRecorder() = default;
 
 void VideoRecorder::on_cycle(const CycleView& v) {
   if (cycle_++ % every_ != 0) return;
-  FrameContent f;
-  f.world = &world_;
-  f.map = v.map;
-  f.trajectory = v.trajectory;
-  f.debug = v.debug;
-  f.has_robot = true;
-  f.robot = v.pose;
   char title[200];
   std::snprintf(title, sizeof title, "%s | t %.1f s | %.1f m | completion %.1f%%", label_.c_str(), v.t, v.distance_m,
                 100.0 * v.completion);
-  f.title = title;
-  if (v.scan != nullptr) {
-    const Scan& s = *v.scan;
-    for (int k = 0; k < s.columns(); ++k) {
-      float r = s.band_range_m[k];
-      if (r == Scan::kNoReturn) continue;
-      double a = s.pose.yaw + s.azimuth_rad[k];
-      f.lidar_points.push_back({s.pose.x + r * std::cos(a), s.pose.y + r * std::sin(a)});
-    }
-  }
+  FrameContent f = cycle_frame(world_, v, title);
   Image img = render_frame(f, impl_->render);
   // Encoders want even sizes.
   cv::Mat rgb(img.height, img.width, CV_8UC3, img.rgb.data());

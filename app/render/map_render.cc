@@ -209,6 +209,27 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
   return result;
 }
 
+FrameContent cycle_frame(const World& world, const CycleView& v, const std::string& title) {
+  FrameContent f;
+  f.world = &world;
+  f.map = v.map;
+  f.trajectory = v.trajectory;
+  f.debug = v.debug;
+  f.has_robot = true;
+  f.robot = v.pose;
+  f.title = title;
+  if (v.scan != nullptr) {
+    const Scan& s = *v.scan;
+    for (int k = 0; k < s.columns(); ++k) {
+      float r = s.band_range_m[k];
+      if (r == Scan::kNoReturn) continue;
+      double a = s.pose.yaw + s.azimuth_rad[k];
+      f.lidar_points.push_back({s.pose.x + r * std::cos(a), s.pose.y + r * std::sin(a)});
+    }
+  }
+  return f;
+}
+
 void render_map_png(const RunResult& r, const World& world, const std::string& path, const RenderOptions& o) {
   FrameContent f;
   f.world = &world;

@@ -38,6 +38,11 @@ struct RenderOptions {
 
 Image render_frame(const FrameContent& content, const RenderOptions& options = {});
 
+// The frame of one planner cycle (videos, --debug-dir): the map so far, the
+// trajectory, the planner's overlay, the robot and its LiDAR slice. The
+// pointers in `view` must outlive the frame.
+FrameContent cycle_frame(const World& world, const CycleView& view, const std::string& title);
+
 // The final map of a run as PNG (title: scene, planner, seed, distance,
 // time, completion). Throws std::runtime_error if it cannot be written.
 void render_map_png(const RunResult& result, const World& world, const std::string& path,
