@@ -3,8 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "app/render/map_render.h"
@@ -83,15 +81,9 @@ void DebugRecorder::frame(const CycleView& v) {
   char title[256];
   std::snprintf(title, sizeof title, "%s | t %.1f s | %.1f m | completion %.1f%% | %s", label_.c_str(), v.t,
                 v.distance_m, 100.0 * v.completion, v.decision.c_str());
-  FrameContent f = cycle_frame(world_, v, title);
-  Image img = render_frame(f);
-  cv::Mat rgb(img.height, img.width, CV_8UC3, img.rgb.data());
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   char name[64];
   std::snprintf(name, sizeof name, "frame-%06lld.png", static_cast<long long>(std::llround(v.t * 10.0)));
-  const std::string path = (fs::path(tmp_) / name).string();
-  if (!cv::imwrite(path, bgr)) throw std::runtime_error(path + ": cannot write PNG");
+  write_png(render_frame(cycle_frame(world_, v, title)), (fs::path(tmp_) / name).string());
   ++frames_;
 }
 

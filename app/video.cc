@@ -1,6 +1,5 @@
 #include "app/video.h"
 
-#include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>

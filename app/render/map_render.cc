@@ -237,11 +237,14 @@ void render_map_png(const RunResult& r, const World& world, const std::string& p
   f.trajectory = &r.trajectory;
   f.debug = &r.last_debug;
   f.title = run_title(r.summary);
-  Image img = render_frame(f, o);
-  cv::Mat rgb(img.height, img.width, CV_8UC3, img.rgb.data());
-  cv::Mat bgr_img;
-  cv::cvtColor(rgb, bgr_img, cv::COLOR_RGB2BGR);
-  if (!cv::imwrite(path, bgr_img)) throw std::runtime_error(path + ": cannot write PNG");
+  write_png(render_frame(f, o), path);
+}
+
+void write_png(const Image& img, const std::string& path) {
+  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  if (!cv::imwrite(path, bgr)) throw std::runtime_error(path + ": cannot write PNG");
 }
 
 RenderWarmUp::RenderWarmUp()

@@ -38,6 +38,9 @@ struct RenderOptions {
 
 Image render_frame(const FrameContent& content, const RenderOptions& options = {});
 
+// Writes an image as PNG. Throws std::runtime_error if it cannot.
+void write_png(const Image& image, const std::string& path);
+
 // The frame of one planner cycle (videos, --debug-dir): the map so far, the
 // trajectory, the planner's overlay, the robot and its LiDAR slice. The
 // pointers in `view` must outlive the frame.

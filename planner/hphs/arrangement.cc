@@ -42,8 +42,6 @@ double revenue(const std::vector<Vec2>& order, Vec2 robot, const std::vector<Vec
 
 std::vector<int> arrange(const std::vector<Vec2>& centres, Vec2 robot, const std::vector<Vec2>& previous,
                          const ArrangementOptions& o, const std::vector<double>& first_leg) {
-  std::vector<int> idx(centres.size());
-  std::iota(idx.begin(), idx.end(), 0);
   auto leg = [&](int a) { return first_leg.empty() ? distance(robot, centres[a]) : first_leg[a]; };
   if (o.tour) {
     const size_t n = centres.size();
@@ -57,6 +55,8 @@ std::vector<int> arrange(const std::vector<Vec2>& centres, Vec2 robot, const std
     for (size_t i = 1; i < t.size(); ++i) out.push_back(t[i] - 1);
     return out;
   }
+  std::vector<int> idx(centres.size());
+  std::iota(idx.begin(), idx.end(), 0);
   std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return leg(a) < leg(b); });
   const size_t k = std::min(idx.size(), static_cast<size_t>(std::max(1, o.exact_count)));
   std::vector<int> head(idx.begin(), idx.begin() + static_cast<long>(k));

@@ -206,8 +206,8 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
       pick = p;
     }
   }
-  if (!std::isfinite(best) && std::isfinite(best_line)) pick = pick_line;
-  if (std::isfinite(best_line)) frontiers_.push_back({pick, FrontierKind::kImage, /*global=*/true, /*dense=*/true});
+  if (!std::isfinite(best_line)) return;  // no group at all
+  frontiers_.push_back({std::isfinite(best) ? pick : pick_line, FrontierKind::kImage, /*global=*/true, /*dense=*/true});
 }
 
 PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
