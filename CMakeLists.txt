@@ -36,6 +36,7 @@ add_compile_options(-Wall -Wextra)
 # sim/: world, physics, LiDAR, mapper, ground truth. Produces data.
 add_library(hphs_sim STATIC
   sim/yaml_reader.cc
+  sim/file_io.cc
   sim/world.cc
   sim/physics.cc
   sim/lidar.cc
@@ -79,6 +80,7 @@ add_library(hphs_app STATIC
   app/config.cc
   app/runner.cc
   app/outputs.cc
+  app/output_dir.cc
   app/render/canvas.cc
   app/render/map_render.cc
   app/video.cc

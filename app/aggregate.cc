@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/file_io.h"
 #include "sim/yaml_reader.h"
 
 namespace hphs {
@@ -53,10 +54,6 @@ const std::map<std::string, std::map<std::string, PaperRow>> kPaper = {
       {"hphs", {197.5, 25.9, 4.05, 208.2, 29.8, 0.998}}}},
 };
 
-double number(const nlohmann::json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
-}
-
 struct Stats {
   double mean = 0, std = 0;
   size_t n = 0;
@@ -83,42 +80,87 @@ std::string fmt(const char* f, double v) {
 
 }  // namespace
 
+namespace {
+
+nlohmann::json read_json_object(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(file.string() + ": not valid JSON");
+  }
+  if (!j.is_object()) throw InputError(file.string() + ": expected a JSON object of fields");
+  return j;
+}
+
+// A field that must be there with the right type: a wrong value is an
+// error naming the file and the key, never a silent 0 in a mean.
+double json_number(const nlohmann::json& j, const fs::path& file, const char* key) {
+  if (!j.contains(key)) throw InputError(file.string() + ": key '" + key + "': missing");
+  const nlohmann::json& v = j[key];
+  if (!v.is_number()) throw InputError(file.string() + ": key '" + key + "': expected a number, got " + v.dump());
+  double d = v.get<double>();
+  if (!std::isfinite(d)) throw InputError(file.string() + ": key '" + key + "': not a finite number");
+  return d;
+}
+
+std::string json_string(const nlohmann::json& j, const fs::path& file, const char* key) {
+  if (!j.contains(key)) throw InputError(file.string() + ": key '" + key + "': missing");
+  const nlohmann::json& v = j[key];
+  if (!v.is_string()) throw InputError(file.string() + ": key '" + key + "': expected a string, got " + v.dump());
+  return v.get<std::string>();
+}
+
+const std::vector<std::string> kStatuses = {"complete", "timeout", "stuck", "invalid"};
+
+}  // namespace
+
 std::vector<RunRecord> collect_runs(const std::string& dir) {
   std::vector<RunRecord> runs;
   fs::path root = fs::path(dir) / "runs";
-  if (!fs::is_directory(root)) throw InputError(dir + ": no runs/ folder");
-  for (const auto& scene : fs::directory_iterator(root)) {
-    if (!scene.is_directory()) continue;
-    for (const auto& planner : fs::directory_iterator(scene.path())) {
-      if (!planner.is_directory()) continue;
-      for (const auto& run : fs::directory_iterator(planner.path())) {
-        fs::path summary = run.path() / "summary.json";
-        if (!run.is_directory() || !fs::exists(summary)) continue;
+  std::error_code ec;
+  if (!fs::is_directory(root, ec)) throw InputError(dir + ": no runs/ folder");
+  // In name order, so that the same folders give the same table.
+  auto sorted_dirs = [](const fs::path& p) {
+    std::vector<fs::path> out;
+    for (const auto& e : fs::directory_iterator(p)) {
+      if (e.is_directory()) out.push_back(e.path());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  for (const fs::path& scene : sorted_dirs(root)) {
+    for (const fs::path& planner : sorted_dirs(scene)) {
+      for (const fs::path& run : sorted_dirs(planner)) {
+        fs::path summary = run / "summary.json";
+        if (!fs::exists(summary)) continue;
         RunRecord r;
-        r.dir = run.path().string();
-        nlohmann::json s, t;
-        try {
-          std::ifstream(summary) >> s;
-          if (fs::exists(run.path() / "timing.json")) std::ifstream(run.path() / "timing.json") >> t;
-        } catch (const nlohmann::json::exception& e) {
-          throw InputError(summary.string() + ": not valid JSON: " + e.what());
-        }
+        r.dir = run.string();
+        nlohmann::json s = read_json_object(summary), t;
+        if (fs::exists(run / "timing.json")) t = read_json_object(run / "timing.json");
         for (const auto* j : {&s, &t}) {
           for (auto it = j->begin(); it != j->end(); ++it) {
             r.fields[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
           }
         }
-        r.scene = s.value("scene", "");
+        r.scene = json_string(s, summary, "scene");
         // The method is the folder's name: the batch's label, which is the
         // planner's name unless one planner runs under several configs.
-        r.planner = planner.path().filename().string();
+        r.planner = planner.filename().string();
         r.fields["planner"] = r.planner;
-        r.status = s.value("status", "");
-        r.seed = static_cast<long>(number(s, "seed"));
-        r.completion = number(s, "completion");
-        r.distance_m = number(s, "distance_m");
-        r.sim_time_s = number(s, "sim_time_s");
-        r.rate = number(s, "exploration_rate_m2_per_m");
+        r.status = json_string(s, summary, "status");
+        if (std::find(kStatuses.begin(), kStatuses.end(), r.status) == kStatuses.end()) {
+          throw InputError(summary.string() + ": key 'status': unknown status '" + r.status + "'");
+        }
+        const double seed = json_number(s, summary, "seed");
+        if (seed < 0 || seed != std::floor(seed)) throw InputError(summary.string() + ": key 'seed': not a seed");
+        r.seed = static_cast<long>(seed);
+        r.completion = json_number(s, summary, "completion");
+        r.distance_m = json_number(s, summary, "distance_m");
+        r.sim_time_s = json_number(s, summary, "sim_time_s");
+        r.rate = json_number(s, summary, "exploration_rate_m2_per_m");
         runs.push_back(r);
       }
     }
@@ -240,19 +282,37 @@ std::string table_markdown(const std::vector<RunRecord>& runs) {
   return md.str();
 }
 
-std::vector<std::string> check_regression(const std::vector<RunRecord>& runs, const std::string& path) {
+RegressionCheck check_regression(const std::vector<RunRecord>& runs, const std::string& path) {
   YAML::Node root = load_yaml_file(path);
   MapReader r(root, path, "");
   std::string note, source;
   r.get("margin_note", &note);  // how the limits were set, for people
   r.get("source", &source);
-  std::vector<std::string> problems;
+  // The seeds the limits were made from: only those runs are compared,
+  // so a 10-seed reproduction checks like with like.
+  std::set<long> seeds;
+  YAML::Node seed_list = r.child("seeds");
+  if (seed_list) {
+    if (!seed_list.IsSequence() || seed_list.size() == 0) r.fail("seeds", "expected a list of seeds");
+    for (const auto& sd : seed_list) {
+      if (!sd.IsScalar()) r.fail_at(sd, "seeds", "expected a seed");
+      try {
+        if (!seeds.insert(static_cast<long>(parse_seed(sd.Scalar(), "seeds"))).second) {
+          r.fail_at(sd, "seeds", "seed " + sd.Scalar() + " is listed twice");
+        }
+      } catch (const InputError& e) {
+        r.fail_at(sd, "seeds", e.what());
+      }
+    }
+  }
+  RegressionCheck out;
   YAML::Node limits = r.child("limits");
   if (!limits || !limits.IsMap()) r.fail("limits", "expected limits: {scene: {planner: {...}}}");
   r.finish();
+  MapReader lr(limits, path, "limits");  // rejects a scene given twice
   for (const auto& sc : limits) {
     const std::string scene = sc.first.Scalar();
-    MapReader sr(sc.second, path, "limits." + scene);
+    MapReader sr = lr.child_map(scene);  // rejects a planner given twice
     for (const auto& pl : sc.second) {
       const std::string planner = pl.first.Scalar();
       MapReader pr = sr.child_map(planner);
@@ -262,42 +322,44 @@ std::vector<std::string> check_regression(const std::vector<RunRecord>& runs, co
       std::vector<double> d;
       for (const RunRecord& run : runs) {
         if (run.scene != scene || run.planner != planner) continue;
+        if (!seeds.empty() && !seeds.count(run.seed)) continue;
         d.push_back(run.distance_m);
+        ++out.checked;
         if (run.completion < floor) {
-          problems.push_back(scene + "/" + planner + " seed " + std::to_string(run.seed) + ": completion " +
-                             fmt("%.4f", run.completion) + " below its floor " + fmt("%.4f", floor));
+          out.problems.push_back(scene + "/" + planner + " seed " + std::to_string(run.seed) + ": completion " +
+                                 fmt("%.4f", run.completion) + " below its floor " + fmt("%.4f", floor));
         }
         if (run.status != "complete") {
-          problems.push_back(scene + "/" + planner + " seed " + std::to_string(run.seed) + ": status " + run.status);
+          out.problems.push_back(scene + "/" + planner + " seed " + std::to_string(run.seed) + ": status " +
+                                 run.status);
         }
       }
       if (d.empty()) {
-        problems.push_back(scene + "/" + planner + ": no runs to check");
+        out.problems.push_back(scene + "/" + planner + ": no runs to check");
         continue;
+      }
+      if (!seeds.empty() && d.size() != seeds.size()) {
+        out.problems.push_back(scene + "/" + planner + ": " + std::to_string(d.size()) + " of the " +
+                               std::to_string(seeds.size()) + " seeds the limits were made from");
       }
       double mean = stats(d).mean;
       if (mean > ceiling) {
-        problems.push_back(scene + "/" + planner + ": mean distance " + fmt("%.1f", mean) + " m above its ceiling " +
-                           fmt("%.1f", ceiling) + " m (seeds: " + std::to_string(d.size()) + ")");
+        out.problems.push_back(scene + "/" + planner + ": mean distance " + fmt("%.1f", mean) +
+                               " m above its ceiling " + fmt("%.1f", ceiling) + " m (seeds: " +
+                               std::to_string(d.size()) + ")");
       }
     }
     sr.finish();
   }
-  return problems;
+  lr.finish();
+  return out;
 }
 
 std::string aggregate(const std::string& dir) {
   std::vector<RunRecord> runs = collect_runs(dir);
   auto write = [&](const std::string& name, const std::string& text) {
     fs::path p = fs::path(dir) / name;
-    fs::path tmp = p;
-    tmp += ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary);
-      out << text;
-      if (!out) throw std::runtime_error(p.string() + ": cannot write");
-    }
-    fs::rename(tmp, p);
+    write_file_atomic(p.string(), text);
     return p.string();
   };
   write("summary.csv", summary_csv(runs));

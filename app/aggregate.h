@@ -17,6 +17,8 @@ struct RunRecord {
 };
 
 // Sorted by scene (the paper's order first), planner (hphs first), seed.
+// Every summary.json must hold its fields with the right types: anything
+// else is an InputError naming the file and the key.
 std::vector<RunRecord> collect_runs(const std::string& dir);
 
 // One row per run, every summary and timing field.
@@ -28,12 +30,18 @@ std::string summary_csv(const std::vector<RunRecord>& runs);
 std::string table_markdown(const std::vector<RunRecord>& runs);
 
 // Checks the runs against results/regression.yaml: per scene and planner a
-// completion floor (every run) and a mean-distance ceiling. Returns the
-// violations, each naming scene, planner, seed and figure; throws
-// InputError for a bad file.
-std::vector<std::string> check_regression(const std::vector<RunRecord>& runs, const std::string& regression_yaml);
+// completion floor (every run) and a mean-distance ceiling, over the seeds
+// the limits list (`seeds:`; all runs when absent). Returns the
+// violations, each naming scene, planner, seed and figure, and how many
+// runs were compared; throws InputError for a bad file.
+struct RegressionCheck {
+  std::vector<std::string> problems;
+  size_t checked = 0;
+};
+RegressionCheck check_regression(const std::vector<RunRecord>& runs, const std::string& regression_yaml);
 
-// Writes summary.csv and table.md into dir; returns the table's path.
+// Writes summary.csv and table.md into dir (atomically); returns the
+// table's path. Throws InputError (bad runs) or OutputError (writes).
 std::string aggregate(const std::string& dir);
 
 }  // namespace hphs

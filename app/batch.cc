@@ -1,11 +1,13 @@
 #include "app/batch.h"
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <sys/prctl.h>
+
 #include <algorithm>
+#include <cassert>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -13,6 +15,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/output_dir.h"
 #include "app/runner.h"
 #include "sim/import/scene.h"
 #include "sim/world.h"
@@ -61,6 +64,11 @@ BatchConfig load_batch(const std::string& path) {
     std::string world = resolve(base, s.Scalar());
     if (!fs::exists(world)) r.fail_at(s, "scenes", "no such world file: " + world);
     std::string name = load_scene(world).name;
+    if (!is_folder_name(name)) {
+      r.fail_at(s, "scenes", world + ": the scene's name '" + name +
+                                 "' cannot be a folder under runs/ (letters, digits, '_', '-' or '.', not starting "
+                                 "with '.'); rename it in the world file");
+    }
     // Runs are filed under runs/<scene>/<planner>/seed-<k>: two scenes of
     // one name would write into each other's folders.
     if (std::find(c.scenes.begin(), c.scenes.end(), name) != c.scenes.end()) {
@@ -85,10 +93,10 @@ BatchConfig load_batch(const std::string& path) {
     // with its own label; runs are filed, and tabled, by label.
     bp.label = bp.name;
     p.get("label", &bp.label);
-    const bool fits = !bp.label.empty() && bp.label.find_first_not_of(
-                                               "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
-                                               std::string::npos && bp.label[0] != '.';
-    if (!fits) p.fail("label", "a label is letters, digits, '_', '-' or '.', not starting with '.'");
+    if (!is_folder_name(bp.label)) {
+      p.fail(p.has("label") ? "label" : "name",
+             "a label is 1 to 100 letters, digits, '_', '-' or '.', not starting with '.'");
+    }
     for (const BatchPlanner& other : c.planners) {
       if (other.label == bp.label) {
         p.fail(p.has("label") ? "label" : "name", "method '" + bp.label + "' is listed twice (give each a label)");
@@ -111,13 +119,14 @@ BatchConfig load_batch(const std::string& path) {
   if (!seeds) r.fail("seeds", "missing required key");
   if (seeds.IsSequence()) {
     for (const auto& s : seeds) {
-      int v = 0;
+      if (!s.IsScalar()) r.fail_at(s, "seeds", "seeds are whole numbers");
+      uint64_t v = 0;
       try {
-        v = s.as<int>();
-      } catch (const YAML::Exception&) {
-        r.fail_at(s, "seeds", "seeds are whole numbers");
+        v = parse_seed(s.Scalar(), "seeds");
+      } catch (const InputError&) {
+        r.fail_at(s, "seeds", "seeds are whole numbers in [0, " + std::to_string(kMaxSeed) + "], got '" +
+                                  s.Scalar() + "'");
       }
-      if (v < 0) r.fail_at(s, "seeds", "seeds are >= 0");
       if (std::find(c.seeds.begin(), c.seeds.end(), static_cast<uint64_t>(v)) != c.seeds.end()) {
         r.fail_at(s, "seeds", "seed " + std::to_string(v) + " is listed twice");
       }
@@ -126,7 +135,7 @@ BatchConfig load_batch(const std::string& path) {
   } else {
     MapReader s(seeds, path, "seeds");
     int first = 1, count = 1;
-    s.get("first", &first, Range::closed(0, 1e9));
+    s.get("first", &first, Range::closed(0, 2e9));
     s.get("count", &count, Range::closed(1, 100000));
     s.finish();
     for (int k = 0; k < count; ++k) c.seeds.push_back(static_cast<uint64_t>(first + k));
@@ -137,7 +146,8 @@ BatchConfig load_batch(const std::string& path) {
   return c;
 }
 
-std::vector<BatchJob> batch_jobs(const BatchConfig& c, const std::string& exe, const std::string& out_root) {
+std::vector<BatchJob> batch_jobs(const BatchConfig& c, const std::string& exe, const std::string& out_root,
+                                 bool overwrite) {
   std::vector<BatchJob> jobs;
   const fs::path root = fs::absolute(out_root).lexically_normal();
   for (size_t w = 0; w < c.worlds.size(); ++w) {
@@ -153,7 +163,11 @@ std::vector<BatchJob> batch_jobs(const BatchConfig& c, const std::string& exe, c
           j.argv.push_back("--config");
           j.argv.push_back(f);
         }
+        // Scene names and labels are single folder names (load_batch), so
+        // every run lands under out_root/runs/.
+        assert(is_folder_name(j.scene) && is_folder_name(j.planner));
         j.argv.insert(j.argv.end(), {"--seed", std::to_string(seed), "--quiet", "--out", j.out_dir});
+        if (overwrite) j.argv.push_back("--overwrite");
         if (c.max_time_s > 0) {
           char buf[64];
           std::snprintf(buf, sizeof buf, "%g", c.max_time_s);
@@ -183,20 +197,38 @@ struct Running {
   std::chrono::steady_clock::time_point start;
 };
 
+// fork + exec rather than posix_spawn: the child asks the kernel for a
+// SIGTERM when the batch dies (PR_SET_PDEATHSIG), so a killed batch leaves
+// no orphaned runs writing into its folder.
 pid_t spawn(const BatchJob& j, const std::string& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  int in = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  int out = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  int err = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   std::vector<char*> argv;
   for (const std::string& a : j.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  const pid_t parent = ::getpid();
   pid_t pid = -1;
-  int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
+  if (in >= 0 && out >= 0 && err >= 0) pid = ::fork();
+  if (pid == 0) {
+    // Only async-signal-safe calls between fork and exec.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(143);  // the batch died before prctl
+    ::dup2(in, STDIN_FILENO);
+    ::dup2(out, STDOUT_FILENO);
+    ::dup2(err, STDERR_FILENO);
+    ::execve(argv[0], argv.data(), environ);
+    ::_exit(127);
+  }
+  for (int fd : {in, out, err}) {
+    if (fd >= 0) ::close(fd);
+  }
+  return pid;
 }
+
+}  // namespace
+
+namespace {
 
 std::string eta(double seconds) {
   char buf[32];
@@ -218,6 +250,12 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& o)
   for (size_t i = 0; i < jobs.size(); ++i) {
     if (o.resume && fs::exists(fs::path(jobs[i].out_dir) / "summary.json")) {
       ++out.skipped;
+    } else if (OutputLock::held(jobs[i].out_dir)) {
+      // Another process (a run of an earlier, killed batch, or a second
+      // batch) is writing this seed: never run it twice at once.
+      ++out.held;
+      std::fprintf(stderr, "batch: %s/%s/seed-%llu is being written by another process; skipped\n",
+                   jobs[i].scene.c_str(), jobs[i].planner.c_str(), static_cast<unsigned long long>(jobs[i].seed));
     } else {
       todo.push_back(i);
     }
@@ -291,14 +329,17 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& o)
     for (const Running& r : running) {
       int status = 0;
       waitpid(r.pid, &status, 0);
+      // A run removes its own partial folder when stopped; one it could
+      // not (killed) is removed here, if it is one of ours.
       std::error_code ec;
-      fs::remove_all(jobs[r.job].out_dir + ".partial", ec);
+      const std::string partial = jobs[r.job].out_dir + ".partial";
+      if (has_marker(partial, OutputKind::kRun)) fs::remove_all(partial, ec);
       fs::remove(jobs[r.job].out_dir + ".log", ec);
     }
   }
   if (o.progress_bar) std::fprintf(stderr, "\n");
-  std::fprintf(stderr, "batch: %d finished, %d skipped, %d failed in %.1f s%s\n", out.finished, out.skipped,
-               out.failed, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+  std::fprintf(stderr, "batch: %d finished, %d skipped, %d held by another process, %d failed in %.1f s%s\n",
+               out.finished, out.skipped, out.held, out.failed, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                out.signal ? " (interrupted)" : "");
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);

@@ -39,8 +39,9 @@ struct BatchJob {
 
 // Every run of the batch, in a fixed order (scene, planner, seed), with
 // its self-contained command line for `exe` writing under `out_root`.
+// With `overwrite`, each run replaces its earlier folder (--overwrite).
 std::vector<BatchJob> batch_jobs(const BatchConfig& config, const std::string& exe,
-                                 const std::string& out_root);
+                                 const std::string& out_root, bool overwrite = false);
 
 // One command line per job, shell-quoted, for GNU parallel or a Slurm array.
 std::string emit_jobs(const std::vector<BatchJob>& jobs);
@@ -54,12 +55,15 @@ struct BatchOptions {
 struct BatchOutcome {
   int finished = 0;  // ended complete, timeout or stuck, with their files
   int skipped = 0;   // already there (--resume)
+  int held = 0;      // locked by another live process (never run twice at once)
   int failed = 0;    // a run that exited with an error
   int signal = 0;    // SIGINT / SIGTERM that stopped the batch, or 0
 };
 
-// Runs the jobs as child processes. On SIGINT / SIGTERM it stops the
-// running ones, removes their partial folders and returns with `signal` set.
+// Runs the jobs as child processes, which die with the batch
+// (PR_SET_PDEATHSIG). On SIGINT / SIGTERM it stops the running ones (each
+// removes its partial folder) and returns with `signal` set. A run whose
+// folder another process holds locked is skipped, never started twice.
 BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& options);
 
 }  // namespace hphs

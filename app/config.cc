@@ -1,6 +1,7 @@
 #include "app/config.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "sim/yaml_reader.h"
 
@@ -8,38 +9,44 @@ namespace hphs {
 
 namespace {
 
+// Durations: at most one simulated day (the trajectory and coverage
+// records grow with it; 86400 s at 10 Hz is under 30 MB).
+const Range kTimeRange{0.0, 86400.0, true};
+// Sensor and mapping ranges: the longest-range LiDARs reach about 300 m.
+const Range kRangeRange{0.0, 300.0, true};
+
 void read_sim(MapReader r, SimOptions* o) {
-  r.get("step_hz", &o->step_hz, Range::closed(1, 10000));
-  r.get("max_time_s", &o->max_time_s, Range::positive());
-  r.get("stuck_timeout_s", &o->stuck_timeout_s, Range::positive());
-  r.get("coverage_period_s", &o->coverage_period_s, Range::positive());
+  r.get("step_hz", &o->step_hz, Range::closed(1, 1000));
+  r.get("max_time_s", &o->max_time_s, kTimeRange);
+  r.get("stuck_timeout_s", &o->stuck_timeout_s, kTimeRange);
+  r.get("coverage_period_s", &o->coverage_period_s, Range{0.0, 3600.0, true});
   r.finish();
 }
 
 void read_robot(MapReader r, RobotOptions* o) {
-  r.get("radius_m", &o->radius_m, Range::positive());
-  r.get("ground_clearance_m", &o->ground_clearance_m, Range::non_negative());
-  r.get("height_m", &o->height_m, Range::positive());
-  r.get("max_speed_mps", &o->max_speed_mps, Range::positive());
-  r.get("max_yaw_rate_dps", &o->max_yaw_rate_dps, Range::positive());
-  r.get("max_accel_mps2", &o->max_accel_mps2, Range::positive());
-  r.get("max_yaw_accel_dps2", &o->max_yaw_accel_dps2, Range::positive());
+  r.get("radius_m", &o->radius_m, Range::closed(0.05, 2.0));
+  r.get("ground_clearance_m", &o->ground_clearance_m, Range::closed(0.0, 2.0));
+  r.get("height_m", &o->height_m, Range{0.0, 5.0, true});
+  r.get("max_speed_mps", &o->max_speed_mps, Range{0.0, 10.0, true});
+  r.get("max_yaw_rate_dps", &o->max_yaw_rate_dps, Range{0.0, 1800.0, true});
+  r.get("max_accel_mps2", &o->max_accel_mps2, Range{0.0, 50.0, true});
+  r.get("max_yaw_accel_dps2", &o->max_yaw_accel_dps2, Range{0.0, 36000.0, true});
   r.finish();
   if (o->height_m <= o->ground_clearance_m) r.fail("height_m", "must exceed ground_clearance_m");
 }
 
 void read_lidar(MapReader r, LidarOptions* o) {
-  r.get("channels", &o->channels, Range::closed(1, 256));
+  r.get("channels", &o->channels, Range::closed(1, 128));
   r.get("min_elevation_deg", &o->min_elevation_deg, Range::closed(-89, 89));
   r.get("max_elevation_deg", &o->max_elevation_deg, Range::closed(-89, 89));
-  r.get("mount_height_m", &o->mount_height_m, Range::positive());
-  r.get("columns", &o->columns, Range::closed(3, 100000));
-  r.get("rate_hz", &o->rate_hz, Range::positive());
-  r.get("min_range_m", &o->min_range_m, Range::non_negative());
-  r.get("max_range_m", &o->max_range_m, Range::positive());
-  r.get("noise_sigma_m", &o->noise_sigma_m, Range::non_negative());
-  r.get("band_min_m", &o->band_min_m, Range::non_negative());
-  r.get("band_max_m", &o->band_max_m, Range::positive());
+  r.get("mount_height_m", &o->mount_height_m, Range{0.0, 5.0, true});
+  r.get("columns", &o->columns, Range::closed(3, 7200));
+  r.get("rate_hz", &o->rate_hz, Range{0.0, 100.0, true});
+  r.get("min_range_m", &o->min_range_m, Range::closed(0.0, 10.0));
+  r.get("max_range_m", &o->max_range_m, kRangeRange);
+  r.get("noise_sigma_m", &o->noise_sigma_m, Range::closed(0.0, 1.0));
+  r.get("band_min_m", &o->band_min_m, Range::closed(0.0, 5.0));
+  r.get("band_max_m", &o->band_max_m, Range{0.0, 10.0, true});
   r.finish();
   if (o->max_elevation_deg < o->min_elevation_deg) {
     r.fail("max_elevation_deg", "must be >= min_elevation_deg");
@@ -50,14 +57,14 @@ void read_lidar(MapReader r, LidarOptions* o) {
 
 void read_mapper(MapReader r, MapperOptions* o) {
   const Range prob{0.0, 1.0, true};
-  r.get("resolution_m", &o->resolution_m, Range::closed(0.01, 1.0));
+  r.get("resolution_m", &o->resolution_m, Range::closed(0.02, 1.0));
   r.get("hit_prob", &o->hit_prob, prob);
   r.get("miss_prob", &o->miss_prob, prob);
   r.get("min_prob", &o->min_prob, prob);
   r.get("max_prob", &o->max_prob, prob);
   r.get("free_prob", &o->free_prob, prob);
   r.get("occupied_prob", &o->occupied_prob, prob);
-  r.get("mapping_range_m", &o->mapping_range_m, Range::positive());
+  r.get("mapping_range_m", &o->mapping_range_m, kRangeRange);
   r.finish();
   if (o->hit_prob <= 0.5) r.fail("hit_prob", "must be > 0.5 (a return raises occupancy)");
   if (o->miss_prob >= 0.5) r.fail("miss_prob", "must be < 0.5 (a pass-through lowers occupancy)");
@@ -66,29 +73,29 @@ void read_mapper(MapReader r, MapperOptions* o) {
 }
 
 void read_costmap(MapReader r, CostmapOptions* o) {
-  r.get("lethal_radius_m", &o->lethal_radius_m, Range::positive());
-  r.get("soft_radius_m", &o->soft_radius_m, Range::positive());
-  r.get("soft_cost", &o->soft_cost, Range::non_negative());
-  r.get("unknown_cost", &o->unknown_cost, Range::non_negative());
-  r.get("escape_radius_m", &o->escape_radius_m, Range::non_negative());
+  r.get("lethal_radius_m", &o->lethal_radius_m, Range{0.0, 5.0, true});
+  r.get("soft_radius_m", &o->soft_radius_m, Range{0.0, 10.0, true});
+  r.get("soft_cost", &o->soft_cost, Range::closed(0.0, 1000.0));
+  r.get("unknown_cost", &o->unknown_cost, Range::closed(0.0, 1000.0));
+  r.get("escape_radius_m", &o->escape_radius_m, Range::closed(0.0, 10.0));
   r.finish();
   if (o->soft_radius_m < o->lethal_radius_m) r.fail("soft_radius_m", "must be >= lethal_radius_m");
 }
 
 void read_navigation(MapReader r, NavigationOptions* o) {
   if (r.has("costmap")) read_costmap(r.child_map("costmap"), &o->costmap);
-  r.get("lookahead_m", &o->lookahead_m, Range::positive());
-  r.get("goal_tolerance_m", &o->goal_tolerance_m, Range::positive());
-  r.get("goal_snap_radius_m", &o->goal_snap_radius_m, Range::non_negative());
-  r.get("replan_period_s", &o->replan_period_s, Range::positive());
+  r.get("lookahead_m", &o->lookahead_m, Range{0.0, 20.0, true});
+  r.get("goal_tolerance_m", &o->goal_tolerance_m, Range{0.0, 10.0, true});
+  r.get("goal_snap_radius_m", &o->goal_snap_radius_m, Range::closed(0.0, 10.0));
+  r.get("replan_period_s", &o->replan_period_s, Range{0.0, 3600.0, true});
   r.get("rotate_in_place_deg", &o->rotate_in_place_deg, Range::closed(1, 180));
-  r.get("stuck_window_s", &o->stuck_window_s, Range::positive());
-  r.get("stuck_distance_m", &o->stuck_distance_m, Range::positive());
-  r.get("recovery_backoff_s", &o->recovery_backoff_s, Range::non_negative());
-  r.get("recovery_turn_s", &o->recovery_turn_s, Range::non_negative());
+  r.get("stuck_window_s", &o->stuck_window_s, Range{0.0, 3600.0, true});
+  r.get("stuck_distance_m", &o->stuck_distance_m, Range{0.0, 10.0, true});
+  r.get("recovery_backoff_s", &o->recovery_backoff_s, Range::closed(0.0, 60.0));
+  r.get("recovery_turn_s", &o->recovery_turn_s, Range::closed(0.0, 60.0));
   r.get("max_recoveries", &o->max_recoveries, Range::closed(0, 100));
-  r.get("progress_timeout_s", &o->progress_timeout_s, Range::positive());
-  r.get("progress_distance_m", &o->progress_distance_m, Range::non_negative());
+  r.get("progress_timeout_s", &o->progress_timeout_s, kTimeRange);
+  r.get("progress_distance_m", &o->progress_distance_m, Range::closed(0.0, 100.0));
   r.finish();
 }
 
@@ -97,33 +104,33 @@ void read_frontier(MapReader r, FrontierOptions* o) {
   r.get("min_free_neighbours", &o->min_free_neighbours, Range::closed(0, 8));
   r.get("min_group_cells", &o->min_group_cells, Range::closed(1, 100000));
   r.get("group_radius_cells", &o->group_radius_cells, Range::closed(1, 10));
-  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::non_negative());
-  r.get("progress_timeout_s", &o->progress_timeout_s, Range::positive());
-  r.get("goal_check_radius_m", &o->goal_check_radius_m, Range::non_negative());
+  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::closed(0.0, 100.0));
+  r.get("progress_timeout_s", &o->progress_timeout_s, kTimeRange);
+  r.get("goal_check_radius_m", &o->goal_check_radius_m, Range::closed(0.0, 100.0));
   r.get("boxed_in_cells", &o->boxed_in_cells, Range::closed(0, 1e9));
   r.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 100000));
   r.finish();
 }
 
 void read_oracle(MapReader r, OracleOptions* o) {
-  r.get("viewpoint_spacing_m", &o->viewpoint_spacing_m, Range::positive());
-  r.get("clearance_m", &o->clearance_m, Range::non_negative());
-  r.get("sensor_range_m", &o->sensor_range_m, Range::positive());
-  r.get("free_range_m", &o->free_range_m, Range::positive());
-  r.get("rays", &o->rays, Range::closed(8, 100000));
+  r.get("viewpoint_spacing_m", &o->viewpoint_spacing_m, Range::closed(0.1, 100.0));
+  r.get("clearance_m", &o->clearance_m, Range::closed(0.0, 10.0));
+  r.get("sensor_range_m", &o->sensor_range_m, kRangeRange);
+  r.get("free_range_m", &o->free_range_m, kRangeRange);
+  r.get("rays", &o->rays, Range::closed(8, 7200));
   r.get("target_stride_cells", &o->target_stride_cells, Range::closed(1, 100));
   r.get("cover_fraction", &o->cover_fraction, {0.0, 1.0, true});
-  r.get("path_cell_m", &o->path_cell_m, Range::positive());
+  r.get("path_cell_m", &o->path_cell_m, Range::closed(0.05, 10.0));
   r.get("skip_unknown_fraction", &o->skip_unknown_fraction, Range::closed(0.0, 1.0));
   r.finish();
 }
 
 void read_tdle(MapReader r, TdleOptions* o) {
-  r.get("stride_m", &o->stride_m, Range::positive());
+  r.get("stride_m", &o->stride_m, Range::closed(0.01, 100.0));
   r.get("iterations_per_s", &o->iterations_per_s, Range::closed(1, 100000));
-  r.get("min_spacing_m", &o->min_spacing_m, Range::non_negative());
+  r.get("min_spacing_m", &o->min_spacing_m, Range::closed(0.0, 100.0));
   r.get("max_points", &o->max_points, Range::closed(1, 100000));
-  r.get("max_extra_cost", &o->max_extra_cost, Range::non_negative());
+  r.get("max_extra_cost", &o->max_extra_cost, Range::closed(0.0, 1000.0));
   r.get("info_samples", &o->info_samples, Range::closed(1, 99));
   r.get("info_spacing_cells", &o->info_spacing_cells, Range::closed(1, 100));
   r.get("min_unknown_samples", &o->min_unknown_samples, Range::closed(0, 10000));
@@ -131,10 +138,10 @@ void read_tdle(MapReader r, TdleOptions* o) {
   r.get("region_min_points", &o->region_min_points, Range::closed(1, 10000));
   r.get("region_unknown_share", &o->region_unknown_share, Range::closed(0.0, 1.0));
   r.get("exact_below", &o->exact_below, Range::closed(1, 9));
-  r.get("ig_radius_m", &o->ig_radius_m, Range::positive());
-  r.get("resend_period_s", &o->resend_period_s, Range::non_negative());
-  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::non_negative());
-  r.get("idle_done_s", &o->idle_done_s, Range::positive());
+  r.get("ig_radius_m", &o->ig_radius_m, Range{0.0, 100.0, true});
+  r.get("resend_period_s", &o->resend_period_s, Range::closed(0.0, 3600.0));
+  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::closed(0.0, 100.0));
+  r.get("idle_done_s", &o->idle_done_s, kTimeRange);
   int seed = static_cast<int>(o->seed);
   r.get("seed", &seed, Range::closed(0, 1e9));
   o->seed = static_cast<uint64_t>(seed);
@@ -145,20 +152,22 @@ void read_tdle(MapReader r, TdleOptions* o) {
 }
 
 void read_tare(MapReader r, TareOptions* o) {
-  r.get("cell_m", &o->cell_m, Range::positive());
+  r.get("cell_m", &o->cell_m, Range::closed(0.5, 1000.0));
   r.get("covered_max_targets", &o->covered_max_targets, Range::closed(0, 100000));
-  r.get("horizon_m", &o->horizon_m, Range::positive());
-  r.get("viewpoint_spacing_m", &o->viewpoint_spacing_m, {0.05, 100.0, false});
-  r.get("coverage_range_m", &o->coverage_range_m, Range::positive());
+  r.get("horizon_m", &o->horizon_m, Range::closed(0.5, 200.0));
+  r.get("viewpoint_spacing_m", &o->viewpoint_spacing_m, Range::closed(0.1, 100.0));
+  r.get("coverage_range_m", &o->coverage_range_m, kRangeRange);
   r.get("min_view_gain", &o->min_view_gain, Range::closed(1, 100000));
   r.get("top_k", &o->top_k, Range::closed(1, 100));
   r.get("cover_rounds", &o->cover_rounds, Range::closed(1, 1000));
-  r.get("replan_period_s", &o->replan_period_s, Range::non_negative());
-  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::non_negative());
+  r.get("replan_period_s", &o->replan_period_s, Range::closed(0.0, 3600.0));
+  r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::closed(0.0, 100.0));
   int seed = static_cast<int>(o->seed);
   r.get("seed", &seed, Range::closed(0, 1e9));
   o->seed = static_cast<uint64_t>(seed);
   r.finish();
+  const double per_side = o->horizon_m / o->viewpoint_spacing_m;
+  if (per_side * per_side > 250000) r.fail("viewpoint_spacing_m", "the horizon holds more than 250000 viewpoints (horizon_m / viewpoint_spacing_m > 500)");
 }
 
 void read_hphs(MapReader r, HphsOptions* o) {
@@ -168,46 +177,46 @@ void read_hphs(MapReader r, HphsOptions* o) {
   r.get("subregions", &o->subregions);
   r.get("path_distances", &o->path_distances);
   r.get("path_cell_factor", &o->path_cell_factor, Range::closed(1, 10));
-  r.get("path_period_s", &o->path_period_s, Range::non_negative());
+  r.get("path_period_s", &o->path_period_s, Range::closed(0.0, 3600.0));
   if (r.has("lidar")) {
     MapReader l = r.child_map("lidar");
-    l.get("slice_half_height_m", &o->lidar.slice_half_height_m, Range::positive());
-    l.get("min_range_m", &o->lidar.min_range_m, Range::non_negative());
-    l.get("max_range_m", &o->lidar.max_range_m, Range::positive());
-    l.get("bins", &o->lidar.bins, Range::closed(8, 100000));
-    l.get("r_gap_m", &o->lidar.r_gap_m, Range::positive());
-    l.get("theta_inf_bins", &o->lidar.theta_inf_bins, Range::closed(1, 100000));
+    l.get("slice_half_height_m", &o->lidar.slice_half_height_m, Range{0.0, 5.0, true});
+    l.get("min_range_m", &o->lidar.min_range_m, Range::closed(0.0, 10.0));
+    l.get("max_range_m", &o->lidar.max_range_m, kRangeRange);
+    l.get("bins", &o->lidar.bins, Range::closed(8, 7200));
+    l.get("r_gap_m", &o->lidar.r_gap_m, Range{0.0, 100.0, true});
+    l.get("theta_inf_bins", &o->lidar.theta_inf_bins, Range::closed(1, 7200));
     l.get("open_sector_half_fov_deg", &o->lidar.open_sector_half_fov_deg, Range::closed(0, 180));
-    l.get("surface_tolerance_m", &o->lidar.surface_tolerance_m, Range::non_negative());
+    l.get("surface_tolerance_m", &o->lidar.surface_tolerance_m, Range::closed(0.0, 10.0));
     l.finish();
   }
   if (r.has("image")) {
     MapReader m = r.child_map("image");
-    m.get("window_half_m", &o->image.window_half_m, Range::positive());
-    m.get("global_window_half_m", &o->image.global_window_half_m, Range::positive());
+    m.get("window_half_m", &o->image.window_half_m, Range{0.0, 200.0, true});
+    m.get("global_window_half_m", &o->image.global_window_half_m, Range{0.0, 1000.0, true});
     m.get("obstacle_grow_px", &o->image.obstacle_grow_px, Range::closed(1, 100));
     m.finish();
   }
   if (r.has("filter")) {
     MapReader f = r.child_map("filter");
-    f.get("window_half_m", &o->window_half_m, Range::positive());
+    f.get("window_half_m", &o->window_half_m, Range{0.0, 10.0, true});
     f.get("min_unknown_fraction", &o->min_unknown_fraction, frac);
     f.get("max_unknown_fraction", &o->max_unknown_fraction, frac);
     f.get("max_occupied_fraction", &o->max_occupied_fraction, frac);
-    f.get("obstacle_clearance_m", &o->obstacle_clearance_m, Range::non_negative());
-    f.get("dedup_gap_m", &o->dedup_radius_m[0], Range::non_negative());
-    f.get("dedup_open_sector_m", &o->dedup_radius_m[1], Range::non_negative());
-    f.get("dedup_image_m", &o->dedup_radius_m[2], Range::non_negative());
-    f.get("dedup_any_m", &o->dedup_any_m, Range::non_negative());
-    f.get("fov_radius_m", &o->fov_radius_m, Range::non_negative());
-    f.get("visited_radius_m", &o->visited_radius_m, Range::non_negative());
-    f.get("visited_goal_radius_m", &o->visited_goal_radius_m, Range::non_negative());
-    f.get("min_sample_distance_m", &o->min_sample_distance_m, Range::non_negative());
-    f.get("recheck_half_m", &o->recheck_half_m, Range::positive());
+    f.get("obstacle_clearance_m", &o->obstacle_clearance_m, Range::closed(0.0, 10.0));
+    f.get("dedup_gap_m", &o->dedup_radius_m[0], Range::closed(0.0, 100.0));
+    f.get("dedup_open_sector_m", &o->dedup_radius_m[1], Range::closed(0.0, 100.0));
+    f.get("dedup_image_m", &o->dedup_radius_m[2], Range::closed(0.0, 100.0));
+    f.get("dedup_any_m", &o->dedup_any_m, Range::closed(0.0, 100.0));
+    f.get("fov_radius_m", &o->fov_radius_m, Range::closed(0.0, 100.0));
+    f.get("visited_radius_m", &o->visited_radius_m, Range::closed(0.0, 100.0));
+    f.get("visited_goal_radius_m", &o->visited_goal_radius_m, Range::closed(0.0, 100.0));
+    f.get("min_sample_distance_m", &o->min_sample_distance_m, Range::closed(0.0, 100.0));
+    f.get("recheck_half_m", &o->recheck_half_m, Range{0.0, 10.0, true});
     f.get("recheck_max_occupied", &o->recheck_max_occupied, Range::closed(0, 100000));
     f.get("recheck_min_unknown", &o->recheck_min_unknown, Range::closed(0, 100000));
-    f.get("unreachable_radius_m", &o->unreachable_radius_m, Range::non_negative());
-    f.get("revisit_radius_m", &o->revisit_radius_m, Range::non_negative());
+    f.get("unreachable_radius_m", &o->unreachable_radius_m, Range::closed(0.0, 100.0));
+    f.get("revisit_radius_m", &o->revisit_radius_m, Range::closed(0.0, 100.0));
     f.finish();
     if (o->min_unknown_fraction >= o->max_unknown_fraction) {
       f.fail("max_unknown_fraction", "must exceed min_unknown_fraction");
@@ -216,10 +225,10 @@ void read_hphs(MapReader r, HphsOptions* o) {
   if (r.has("subregion")) {
     MapReader a = r.child_map("subregion");
     a.get("initial_cells", &o->arrangement.initial_cells, Range::closed(1, 100));
-    a.get("max_cell_size_m", &o->arrangement.max_cell_size_m, Range::positive());
-    a.get("lambda1", &o->arrangement.lambda1, Range::non_negative());
-    a.get("lambda2", &o->arrangement.lambda2, Range::non_negative());
-    a.get("lambda3", &o->arrangement.lambda3, Range::non_negative());
+    a.get("max_cell_size_m", &o->arrangement.max_cell_size_m, Range::closed(0.5, 1000.0));
+    a.get("lambda1", &o->arrangement.lambda1, Range::closed(0.0, 1000.0));
+    a.get("lambda2", &o->arrangement.lambda2, Range::closed(0.0, 1000.0));
+    a.get("lambda3", &o->arrangement.lambda3, Range::closed(0.0, 1000.0));
     a.get("exact_count", &o->arrangement.exact_count, Range::closed(1, 8));
     a.get("tour", &o->arrangement.tour);
     std::string distance = "euclidean";
@@ -229,15 +238,15 @@ void read_hphs(MapReader r, HphsOptions* o) {
   }
   if (r.has("selection")) {
     MapReader g = r.child_map("selection");
-    g.get("tau1", &o->tau1, Range::non_negative());
-    g.get("tau2", &o->tau2, Range::non_negative());
-    g.get("tau3", &o->tau3, Range::non_negative());
-    g.get("kernel_m", &o->kernel_m, Range::positive());
-    g.get("s_occupied", &o->s_occupied, Range::non_negative());
-    g.get("s_free", &o->s_free, Range::non_negative());
-    g.get("s_unknown", &o->s_unknown, Range::non_negative());
-    g.get("switch_margin", &o->switch_margin, Range::non_negative());
-    g.get("min_commit_s", &o->min_commit_s, Range::non_negative());
+    g.get("tau1", &o->tau1, Range::closed(0.0, 1000.0));
+    g.get("tau2", &o->tau2, Range::closed(0.0, 1000.0));
+    g.get("tau3", &o->tau3, Range::closed(0.0, 1000.0));
+    g.get("kernel_m", &o->kernel_m, Range{0.0, 50.0, true});
+    g.get("s_occupied", &o->s_occupied, Range::closed(0.0, 100.0));
+    g.get("s_free", &o->s_free, Range::closed(0.0, 100.0));
+    g.get("s_unknown", &o->s_unknown, Range::closed(0.0, 100.0));
+    g.get("switch_margin", &o->switch_margin, Range::closed(0.0, 1000.0));
+    g.get("min_commit_s", &o->min_commit_s, Range::closed(0.0, 3600.0));
     g.get("dense_check_min_cells", &o->dense_check_min_cells, Range::closed(0, 1e6));
     g.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 1e6));
     g.finish();
@@ -282,6 +291,68 @@ void validate_config(const RunConfig& c, const std::string& source) {
   }
   if (c.navigation.costmap.lethal_radius_m < c.robot.radius_m) {
     throw InputError(source + ": key 'navigation.costmap.lethal_radius_m': must be >= robot.radius_m");
+  }
+  // Box2D moves a body at most b2_maxTranslation (2 m) and b2_maxRotation
+  // (90 deg) per step; half of each keeps the solver well inside them.
+  if (c.robot.max_speed_mps / c.sim.step_hz > 1.0) {
+    throw InputError(source + ": key 'robot.max_speed_mps': " + std::to_string(c.robot.max_speed_mps) +
+                     " m/s moves the robot more than 1 m per physics step at sim.step_hz " +
+                     std::to_string(c.sim.step_hz) + "; raise sim.step_hz or lower the speed");
+  }
+  if (c.robot.max_yaw_rate_dps / c.sim.step_hz > 45.0) {
+    throw InputError(source + ": key 'robot.max_yaw_rate_dps': turns the robot more than 45 deg per physics step at "
+                     "sim.step_hz " + std::to_string(c.sim.step_hz));
+  }
+  if (c.sim.coverage_period_s * c.sim.step_hz < 1.0 - 1e-9) {
+    throw InputError(source + ": key 'sim.coverage_period_s': shorter than one physics step");
+  }
+  if (c.mapper.mapping_range_m > c.lidar.max_range_m + 1e-9) {
+    throw InputError(source + ": key 'mapper.mapping_range_m': " + std::to_string(c.mapper.mapping_range_m) +
+                     " m exceeds the LiDAR's max_range_m (" + std::to_string(c.lidar.max_range_m) +
+                     " m): space beyond the sensor's reach would be mapped free");
+  }
+  // The costmap stores squared cell distances in 16 bits.
+  if (c.navigation.costmap.soft_radius_m / c.mapper.resolution_m > 250.0) {
+    throw InputError(source + ": key 'navigation.costmap.soft_radius_m': more than 250 map cells (" +
+                     std::to_string(c.mapper.resolution_m) + " m each)");
+  }
+}
+
+double estimated_memory_bytes(const World& world, const RunConfig& c) {
+  const Box2 b = world.bounds();
+  // The map window holds the scene plus every ray's end (mapping range)
+  // and the grid's growth margin (64 cells a side).
+  const double margin = 2.0 * (c.mapper.mapping_range_m + 64.0 * c.mapper.resolution_m) + 2.0;
+  const double cells = (b.max_x - b.min_x + margin) * (b.max_y - b.min_y + margin) /
+                       (c.mapper.resolution_m * c.mapper.resolution_m);
+  return cells * kBytesPerCell;
+}
+
+void validate_scene(const World& world, const RunConfig& c, const std::string& world_source) {
+  const double bytes = estimated_memory_bytes(world, c);
+  if (bytes > kMaxRunMemoryBytes) {
+    char msg[320];
+    const Box2 b = world.bounds();
+    std::snprintf(msg, sizeof msg,
+                  ": the scene (%.0f x %.0f m at %.3f m cells, mapping range %.0f m) needs about %.1f GB for its "
+                  "grids, more than the %.0f GB a run may use; use coarser mapper.resolution_m or a smaller scene",
+                  b.max_x - b.min_x, b.max_y - b.min_y, c.mapper.resolution_m, c.mapper.mapping_range_m, bytes / 1e9,
+                  kMaxRunMemoryBytes / 1e9);
+    throw InputError(world_source + msg);
+  }
+  // The robot's body must fit where it starts.
+  const Pose2& s = world.start;
+  for (const Primitive& p : world.primitives) {
+    if (!p.overlaps_height(c.robot.ground_clearance_m, c.robot.height_m)) continue;
+    const double d = p.distance_to(s.position());
+    if (d < c.robot.radius_m) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    ": key 'start': the robot's body (radius %.3f m) at (%.3f, %.3f) overlaps primitive '%s' "
+                    "(%.3f m away); move the start (--start x,y[,yaw])",
+                    c.robot.radius_m, s.x, s.y, p.name.c_str(), d);
+      throw InputError(world_source + msg);
+    }
   }
 }
 

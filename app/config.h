@@ -14,6 +14,7 @@
 #include "sim/lidar.h"
 #include "sim/mapper.h"
 #include "sim/physics.h"
+#include "sim/world.h"
 
 namespace hphs {
 
@@ -44,7 +45,22 @@ struct RunConfig {
 void apply_config_file(const std::string& path, RunConfig* config);
 
 // Cross-option checks (contradictions such as a LiDAR rate that does not
-// divide the step rate). Throws InputError naming `source`.
+// divide the step rate, a speed Box2D cannot integrate). Throws InputError
+// naming `source`.
 void validate_config(const RunConfig& config, const std::string& source);
+
+// What a run's grids cost per map cell: the log-odds map and the mapper's
+// stamps (8 B), the costmap (6 B), the ground truth (3 B), a planner's and
+// navigation's search buffers (about 12 B each) and slack.
+constexpr double kBytesPerCell = 48.0;
+// The most memory a run may plan for, so a batch at --jobs 2 fits a
+// laptop: larger scenes are refused before they start.
+constexpr double kMaxRunMemoryBytes = 2.0e9;
+double estimated_memory_bytes(const World& world, const RunConfig& config);
+
+// The world against the run's config, before the run: the grids' memory,
+// and the robot's body clear of every obstacle it can hit at the start.
+// Throws InputError naming `world_source`.
+void validate_scene(const World& world, const RunConfig& config, const std::string& world_source);
 
 }  // namespace hphs

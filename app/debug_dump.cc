@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "app/render/map_render.h"
+#include "sim/file_io.h"
 #include "sim/yaml_reader.h"
 
 namespace hphs {
@@ -53,24 +54,17 @@ std::string cycle_json(const CycleView& v) {
 }
 
 DebugRecorder::DebugRecorder(const std::string& dir, const World& world, const std::string& label,
-                             double frame_period_s)
-    : dir_(dir), tmp_(dir + ".partial"), world_(world), label_(label), period_s_(frame_period_s) {
-  std::error_code ec;
-  fs::remove_all(tmp_, ec);
-  fs::create_directories(tmp_, ec);
-  if (ec) throw InputError("--debug-dir: " + tmp_ + ": cannot create folder: " + ec.message());
-  cycles_ = std::fopen((fs::path(tmp_) / "cycles.jsonl").c_str(), "w");
-  if (cycles_ == nullptr) throw InputError("--debug-dir: " + tmp_ + "/cycles.jsonl: cannot open for writing");
-}
+                             double frame_period_s, bool overwrite)
+    : out_(std::make_unique<OutputDir>("--debug-dir", dir, OutputKind::kDebug, overwrite)),
+      world_(world),
+      label_(label),
+      period_s_(frame_period_s) {}
 
-DebugRecorder::~DebugRecorder() {
-  if (cycles_ != nullptr) discard();
-}
+DebugRecorder::~DebugRecorder() = default;
 
 void DebugRecorder::on_cycle(const CycleView& v) {
-  std::string line = cycle_json(v);
-  line += '\n';
-  std::fwrite(line.data(), 1, line.size(), cycles_);
+  cycles_ += cycle_json(v);
+  cycles_ += '\n';
   if (v.t + 1e-9 >= next_frame_s_) {
     frame(v);
     next_frame_s_ = (std::floor(v.t / period_s_ + 1e-9) + 1.0) * period_s_;
@@ -83,7 +77,7 @@ void DebugRecorder::frame(const CycleView& v) {
                 v.distance_m, 100.0 * v.completion, v.decision.c_str());
   char name[64];
   std::snprintf(name, sizeof name, "frame-%06lld.png", static_cast<long long>(std::llround(v.t * 10.0)));
-  write_png(render_frame(cycle_frame(world_, v, title)), (fs::path(tmp_) / name).string());
+  write_png(render_frame(cycle_frame(world_, v, title)), (fs::path(out_->partial()) / name).string());
   ++frames_;
 }
 
@@ -98,22 +92,10 @@ void DebugRecorder::finish(const RunResult& r) {
   v.distance_m = r.summary.distance_m;
   v.decision = r.summary.status;
   frame(v);
-  if (std::fclose(cycles_) != 0) {
-    cycles_ = nullptr;
-    throw std::runtime_error(tmp_ + "/cycles.jsonl: cannot write");
-  }
-  cycles_ = nullptr;
-  std::error_code ec;
-  fs::remove_all(dir_, ec);
-  fs::rename(tmp_, dir_, ec);
-  if (ec) throw std::runtime_error(dir_ + ": cannot move the debug files in place: " + ec.message());
+  write_file_atomic((fs::path(out_->partial()) / "cycles.jsonl").string(), cycles_);
+  out_->commit();
 }
 
-void DebugRecorder::discard() {
-  if (cycles_ != nullptr) std::fclose(cycles_);
-  cycles_ = nullptr;
-  std::error_code ec;
-  fs::remove_all(tmp_, ec);
-}
+void DebugRecorder::discard() { out_->discard(); }
 
 }  // namespace hphs

@@ -7,13 +7,16 @@
 //                      renderer as map.png, every `frame_period_s` of
 //                      simulated time (TTTTTT: tenths of a second) and at
 //                      the last cycle.
-// Written into DIR.partial and moved to DIR by finish(), as the run's
-// outputs are; an interrupted run leaves nothing behind (discard()).
+// Written into DIR.partial and moved to DIR by finish(), with the rules of
+// every output folder (app/output_dir.h: a new folder, or an earlier debug
+// recording with --overwrite; one writer); an interrupted run leaves
+// nothing behind (discard()).
 #pragma once
 
-#include <cstdio>
+#include <memory>
 #include <string>
 
+#include "app/output_dir.h"
 #include "app/runner.h"
 #include "sim/world.h"
 
@@ -24,8 +27,9 @@ std::string cycle_json(const CycleView& view);
 
 class DebugRecorder {
  public:
-  // Throws InputError if DIR.partial cannot be created.
-  DebugRecorder(const std::string& dir, const World& world, const std::string& label, double frame_period_s = 5.0);
+  // Throws InputError for a refused path (see app/output_dir.h).
+  DebugRecorder(const std::string& dir, const World& world, const std::string& label, double frame_period_s = 5.0,
+                bool overwrite = false);
   ~DebugRecorder();
   DebugRecorder(const DebugRecorder&) = delete;
   DebugRecorder& operator=(const DebugRecorder&) = delete;
@@ -40,12 +44,12 @@ class DebugRecorder {
  private:
   void frame(const CycleView& view);
 
-  std::string dir_, tmp_;
+  std::unique_ptr<OutputDir> out_;
   const World& world_;
   std::string label_;
   double period_s_;
   double next_frame_s_ = 0.0;
-  std::FILE* cycles_ = nullptr;
+  std::string cycles_;  // cycles.jsonl, written whole by finish()
   int frames_ = 0;
 };
 

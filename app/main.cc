@@ -1,19 +1,19 @@
 // hphs-sim: the command line.
 //
 //   hphs-sim run --world FILE [--planner NAME] [--config FILE]... [--seed N]
-//                [--max-time S] [--out DIR] [--video FILE.mp4]
+//                [--max-time S] [--out DIR] [--overwrite] [--video FILE.mp4]
 //                [--debug-dir DIR [--debug-every S]] [--quiet]
-//   hphs-sim batch CONFIG [--jobs N] [--out DIR] [--resume] [--emit-jobs FILE]
+//   hphs-sim batch CONFIG [--jobs N] [--out DIR] [--resume | --overwrite] [--emit-jobs FILE]
 //   hphs-sim aggregate DIR
 //   hphs-sim check REGRESSION.yaml DIR
-//   hphs-sim generate --kind maze|rooms [--seed N] [--size WxH] --out FILE
-//   hphs-sim convert IN OUT [--start x,y[,yaw]]
+//   hphs-sim generate --kind maze|rooms [--seed N] [--size WxH] --out FILE [--overwrite]
+//   hphs-sim convert IN OUT [--start x,y[,yaw]] [--overwrite]
 //
 // --world and convert's IN take a world YAML, a ROS map_server map.yaml or
-// a Gazebo SDF .world (sim/import/scene.h).
-//
-// Exit codes: 0 complete, 3 timeout, 4 stuck, 2 bad input or usage,
-// 1 internal error, 130 / 143 interrupted by SIGINT / SIGTERM.
+// a Gazebo SDF .world (sim/import/scene.h). Outputs follow
+// app/output_dir.h: nothing a user had is replaced unless --overwrite
+// says so, and then only what hphs-sim wrote itself. Exit codes:
+// app/exit_codes.h.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -22,18 +22,22 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <new>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "app/aggregate.h"
 #include "app/batch.h"
 #include "app/config.h"
 #include "app/debug_dump.h"
+#include "app/exit_codes.h"
+#include "app/output_dir.h"
 #include "app/outputs.h"
 #include "app/render/map_render.h"
 #include "app/runner.h"
 #include "app/video.h"
+#include "sim/file_io.h"
 #include "sim/generate.h"
 #include "sim/import/scene.h"
 #include "sim/world.h"
@@ -41,21 +45,59 @@
 
 namespace {
 
-constexpr int kExitComplete = 0;
-constexpr int kExitInternal = 1;
-constexpr int kExitInput = 2;
-constexpr int kExitTimeout = 3;
-constexpr int kExitStuck = 4;
+using hphs::ExitCode;
+using hphs::exit_code;
 
 std::atomic<int> g_signal{0};
 
 void on_signal(int sig) { g_signal = sig; }
 
+// Installed before main() (and before any other static initialiser of this
+// program), so that a signal during start-up still ends in 130 / 143.
+__attribute__((constructor(101))) void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+int interrupted_code() { return g_signal == SIGINT ? exit_code(ExitCode::kSigint) : exit_code(ExitCode::kSigterm); }
+
 int exit_code_for(const std::string& status) {
-  if (status == "complete") return kExitComplete;
-  if (status == "timeout") return kExitTimeout;
-  if (status == "stuck") return kExitStuck;
-  return kExitInternal;
+  if (status == "complete") return exit_code(ExitCode::kComplete);
+  if (status == "timeout") return exit_code(ExitCode::kTimeout);
+  if (status == "stuck") return exit_code(ExitCode::kStuck);
+  return exit_code(ExitCode::kError);
+}
+
+// A CLI11 validator for a finite number in a range, with a readable message.
+CLI::Validator number_in(hphs::Range range) {
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        try {
+          hphs::parse_number(text, "value", range);
+        } catch (const hphs::InputError& e) {
+          std::string m = e.what();
+          return m.substr(m.find(": ") + 2);
+        }
+        return {};
+      },
+      "NUMBER " + hphs::describe(range));
+}
+
+CLI::Validator seed_text() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          hphs::parse_seed(text, "seed");
+        } catch (const hphs::InputError& e) {
+          std::string m = e.what();
+          return m.substr(m.find(": ") + 2);
+        }
+        return {};
+      },
+      "SEED in [0, 4294967295]");
 }
 
 struct RunArgs {
@@ -63,9 +105,10 @@ struct RunArgs {
   std::string start;
   std::string planner = "frontier";
   std::vector<std::string> configs;
-  uint64_t seed = 1;
+  std::string seed = "1";
   double max_time_s = -1;
   std::string out;
+  bool overwrite = false;
   std::string video;
   std::string debug_dir;
   double debug_every_s = 5.0;
@@ -73,6 +116,7 @@ struct RunArgs {
 };
 
 int cmd_run(const RunArgs& a) {
+  const uint64_t seed = hphs::parse_seed(a.seed, "--seed");
   std::optional<hphs::Pose2> start;
   if (!a.start.empty()) start = hphs::parse_start(a.start, "--start");
   hphs::World world = hphs::load_scene(a.world, start);
@@ -80,21 +124,31 @@ int cmd_run(const RunArgs& a) {
   for (const std::string& c : a.configs) hphs::apply_config_file(c, &config);
   if (a.max_time_s > 0) config.sim.max_time_s = a.max_time_s;
   hphs::validate_config(config, "command line");
+  hphs::validate_scene(world, config, a.world);
   hphs::check_planner_name(a.planner);  // before the run
+
+  // Every output is checked, locked and opened before the simulation, so
+  // a refused path costs nothing and a second writer is turned away.
+  std::unique_ptr<hphs::OutputDir> out;
+  if (!a.out.empty()) out = std::make_unique<hphs::OutputDir>("--out", a.out, hphs::OutputKind::kRun, a.overwrite);
+  const std::string label = world.name + " | " + a.planner + " | seed " + std::to_string(seed);
+  std::unique_ptr<hphs::VideoRecorder> video;
+  if (!a.video.empty()) {
+    video = std::make_unique<hphs::VideoRecorder>(a.video, world, label, 5, 20.0, a.overwrite);
+  }
+  std::unique_ptr<hphs::DebugRecorder> debug;
+  if (!a.debug_dir.empty()) {
+    debug = std::make_unique<hphs::DebugRecorder>(a.debug_dir, world, label, a.debug_every_s, a.overwrite);
+  }
 
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   auto progress = [&](const hphs::Progress& p) {
     if (!tty) return;
     std::fprintf(stderr, "\r%s/%s seed %llu  t %7.1f s  completion %5.1f %%  distance %7.1f m ",
-                 world.name.c_str(), a.planner.c_str(), static_cast<unsigned long long>(a.seed), p.t,
+                 world.name.c_str(), a.planner.c_str(), static_cast<unsigned long long>(seed), p.t,
                  100.0 * p.completion, p.distance_m);
     std::fflush(stderr);
   };
-  const std::string label = world.name + " | " + a.planner + " | seed " + std::to_string(a.seed);
-  std::unique_ptr<hphs::VideoRecorder> video;
-  if (!a.video.empty()) video = std::make_unique<hphs::VideoRecorder>(a.video, world, label);
-  std::unique_ptr<hphs::DebugRecorder> debug;
-  if (!a.debug_dir.empty()) debug = std::make_unique<hphs::DebugRecorder>(a.debug_dir, world, label, a.debug_every_s);
   std::function<void(const hphs::CycleView&)> on_cycle;
   if (video || debug) {
     on_cycle = [&](const hphs::CycleView& v) {
@@ -104,19 +158,21 @@ int cmd_run(const RunArgs& a) {
   }
   // The renderer gets ready on the other core while the run simulates.
   std::optional<hphs::RenderWarmUp> warm_up;
-  if (!a.out.empty()) warm_up.emplace();
-  hphs::RunResult r = hphs::run_exploration(world, config, a.planner, a.seed, progress,
+  if (out) warm_up.emplace();
+  hphs::RunResult r = hphs::run_exploration(world, config, a.planner, seed, progress,
                                             [] { return g_signal.load() != 0; }, on_cycle);
-  video.reset();  // closes the file
   if (tty) std::fprintf(stderr, "\n");
   if (g_signal) {
-    if (!a.video.empty()) std::remove(a.video.c_str());  // a cut video is half-written
-    if (debug) debug->discard();
+    // The recorders' destructors remove what they started.
     std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
-    return g_signal == SIGINT ? 130 : 143;
+    return interrupted_code();
   }
   if (warm_up) warm_up->wait();
-  if (!a.out.empty()) hphs::write_run(r, world, a.out);
+  if (video) video->finish();
+  if (out) {
+    hphs::write_run_files(r, world, out->partial());
+    out->commit();
+  }
   if (debug) debug->finish(r);
   const hphs::RunSummary& s = r.summary;
   if (!a.quiet) {
@@ -134,13 +190,18 @@ std::string self_exe() {
   return ec ? std::string("hphs-sim") : p.string();
 }
 
-// Figures through Debian's matplotlib, when it is there.
-void plot(const std::string& dir) {
+// Figures through Debian's matplotlib, when it is there. Returns false
+// (with a message) when the script ran and failed.
+bool plot(const std::string& dir) {
   std::filesystem::path script =
       std::filesystem::path(self_exe()).parent_path().parent_path() / "scripts" / "plot_runs.py";
-  if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) return;
+  if (!std::filesystem::exists(script) || !std::filesystem::exists("/usr/bin/python3")) return true;
   std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + dir + "'";
-  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "hphs-sim: the figures were not made (%s)\n", cmd.c_str());
+  if (std::system(cmd.c_str()) != 0) {
+    std::fprintf(stderr, "hphs-sim: error: the figures were not made (%s)\n", cmd.c_str());
+    return false;
+  }
+  return true;
 }
 
 struct BatchArgs {
@@ -148,141 +209,173 @@ struct BatchArgs {
   int jobs = 0;
   std::string out;
   bool resume = false;
+  bool overwrite = false;
   std::string emit;
 };
 
 int cmd_batch(const BatchArgs& a) {
   hphs::BatchConfig c = hphs::load_batch(a.config);
   std::string out = a.out.empty() ? "results/" + c.name : a.out;
-  std::vector<hphs::BatchJob> jobs = hphs::batch_jobs(c, self_exe(), out);
   if (!a.emit.empty()) {
-    std::ofstream f(a.emit);
-    f << hphs::emit_jobs(jobs);
-    if (!f) throw std::runtime_error(a.emit + ": cannot write");
+    // The command lines only; the runs themselves check their folders.
+    hphs::check_output_file("--emit-jobs", a.emit, a.overwrite);
+    std::vector<hphs::BatchJob> jobs =
+        hphs::batch_jobs(c, self_exe(), hphs::checked_output_path("--out", out), a.overwrite);
+    hphs::write_file_atomic(a.emit, hphs::emit_jobs(jobs));
     std::printf("%zu commands written to %s\n", jobs.size(), a.emit.c_str());
-    return 0;
+    return exit_code(ExitCode::kComplete);
   }
+  hphs::BatchDir dir("--out", out, a.resume, a.overwrite);
+  std::vector<hphs::BatchJob> jobs = hphs::batch_jobs(c, self_exe(), dir.path(), a.overwrite);
   hphs::BatchOptions o;
   o.jobs = a.jobs;
   o.resume = a.resume;
   o.progress_bar = isatty(STDERR_FILENO);
   hphs::BatchOutcome r = hphs::run_batch(jobs, o);
-  if (r.signal) return r.signal == SIGINT ? 130 : 143;
-  std::string table = hphs::aggregate(out);
-  plot(out);
+  if (r.signal) return r.signal == SIGINT ? exit_code(ExitCode::kSigint) : exit_code(ExitCode::kSigterm);
+  std::string table = hphs::aggregate(dir.path());
+  const bool plotted = plot(dir.path());
   std::printf("table: %s\n", table.c_str());
-  return r.failed ? kExitInternal : 0;
+  return r.failed || r.held || !plotted ? exit_code(ExitCode::kError) : exit_code(ExitCode::kComplete);
+}
+
+// One line for the user, whatever went wrong.
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // From the start, so a signal during loading still ends the run cleanly.
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   CLI::App app{"hphs-sim: headless 2.5-D exploration simulator for the HPHS paper's scenes"};
   app.require_subcommand(1);
+  app.footer(hphs::kExitCodeHelp);
+  app.option_defaults()->always_capture_default();
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "explore one world with one planner and seed");
+  run_cmd->footer(hphs::kExitCodeHelp);
   run_cmd->add_option("--world", run.world, "scene: world YAML, map_server map.yaml or SDF .world")->required();
   run_cmd->add_option("--start", run.start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
-  run_cmd->add_option("--planner", run.planner, "planner: hphs, frontier, tdle, tare or oracle (default frontier)");
+  std::string known;
+  for (const std::string& n : hphs::planner_names()) known += (known.empty() ? "" : ", ") + n;
+  run_cmd->add_option("--planner", run.planner, "planner: " + known);
   run_cmd->add_option("--config", run.configs, "config file(s) applied in order over the defaults");
-  run_cmd->add_option("--seed", run.seed, "seed of the sensor noise");
-  run_cmd->add_option("--max-time", run.max_time_s, "simulated-time limit in seconds")
-      ->check(CLI::PositiveNumber);
-  run_cmd->add_option("--out", run.out, "output folder");
+  run_cmd->add_option("--seed", run.seed, "seed of the sensor noise")->check(seed_text());
+  run_cmd->add_option("--max-time", run.max_time_s, "simulated-time limit in seconds (default: sim.max_time_s, 1800)")
+      ->check(number_in({0.0, 86400.0, true}))
+      ->default_str("1800");
+  run_cmd->add_option("--out", run.out, "output folder (must not exist, see --overwrite)");
+  run_cmd->add_flag("--overwrite", run.overwrite,
+                    "replace earlier hphs-sim outputs at --out, --debug-dir and --video (only ones hphs-sim wrote)");
   run_cmd->add_option("--video", run.video, "also write an MP4 of the exploration (a frame every 0.5 s)");
   CLI::Option* debug_dir = run_cmd->add_option("--debug-dir", run.debug_dir,
                       "write the planner's state per cycle (cycles.jsonl) and overlay frames (PNG) here");
-  run_cmd->add_option("--debug-every", run.debug_every_s, "simulated seconds between --debug-dir frames (default 5)")
-      ->check(CLI::PositiveNumber)
+  run_cmd->add_option("--debug-every", run.debug_every_s, "simulated seconds between --debug-dir frames")
+      ->check(number_in({0.0, 86400.0, true}))
       ->needs(debug_dir);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line and no result line");
   BatchArgs batch;
   CLI::App* batch_cmd = app.add_subcommand("batch", "run every scene x planner x seed of a batch file");
+  batch_cmd->footer(hphs::kExitCodeHelp);
   batch_cmd->add_option("config", batch.config, "batch file (configs/paper.yaml)")->required();
-  batch_cmd->add_option("--jobs", batch.jobs, "runs at a time (default: the machine's cores)")
-      ->check(CLI::PositiveNumber);
+  batch_cmd->add_option("--jobs", batch.jobs, "runs at a time (0: the machine's cores)")
+      ->check(CLI::Range(0, 1024));
   batch_cmd->add_option("--out", batch.out, "output folder (default: results/<batch name>)");
-  batch_cmd->add_flag("--resume", batch.resume, "only the runs whose folder is missing");
+  CLI::Option* resume = batch_cmd->add_flag("--resume", batch.resume, "only the runs whose folder is missing");
+  batch_cmd->add_flag("--overwrite", batch.overwrite, "run every seed again, replacing earlier runs")->excludes(resume);
   batch_cmd->add_option("--emit-jobs", batch.emit, "write one command line per run instead of running");
   std::string agg_dir;
   CLI::App* agg_cmd = app.add_subcommand("aggregate", "summary.csv, table.md and figures of a batch folder");
   agg_cmd->add_option("dir", agg_dir, "a folder with runs/<scene>/<planner>/seed-<k>/")->required();
   std::string check_file, check_dir;
-  CLI::App* check_cmd = app.add_subcommand("check", "compare a batch folder with regression limits");
+  CLI::App* check_cmd = app.add_subcommand("check", "compare a batch folder with regression limits (exit 5 if broken)");
   check_cmd->add_option("limits", check_file, "results/regression.yaml")->required();
   check_cmd->add_option("dir", check_dir, "a folder with runs/")->required();
   hphs::GenerateOptions gen;
-  std::string gen_size = "30x20", gen_out;
+  std::string gen_size = "30x20", gen_out, gen_seed = "1";
+  bool gen_overwrite = false;
   CLI::App* gen_cmd = app.add_subcommand("generate", "write a generated world (a maze, or rooms joined by doors)");
   gen_cmd->add_option("--kind", gen.kind, "maze or rooms")->required();
-  gen_cmd->add_option("--seed", gen.seed, "the same seed gives the same world");
+  gen_cmd->add_option("--seed", gen_seed, "the same seed gives the same world")->check(seed_text());
   gen_cmd->add_option("--size", gen_size, "width x height in metres, e.g. 30x20");
   gen_cmd->add_option("--out", gen_out, "world file to write")->required();
+  gen_cmd->add_flag("--overwrite", gen_overwrite, "replace an existing file");
   std::string conv_in, conv_out, conv_start;
+  bool conv_overwrite = false;
   CLI::App* conv_cmd = app.add_subcommand("convert", "turn an SDF world or a map_server map into a world YAML");
   conv_cmd->add_option("in", conv_in, "SDF .world, map_server map.yaml or world YAML")->required();
   conv_cmd->add_option("out", conv_out, "world YAML to write")->required();
   conv_cmd->add_option("--start", conv_start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
+  conv_cmd->add_flag("--overwrite", conv_overwrite, "replace an existing file");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return kExitInput;
+    return exit_code(ExitCode::kInput);
   }
   try {
     if (run_cmd->parsed()) return cmd_run(run);
     if (batch_cmd->parsed()) return cmd_batch(batch);
     if (agg_cmd->parsed()) {
       std::printf("table: %s\n", hphs::aggregate(agg_dir).c_str());
-      plot(agg_dir);
-      return 0;
+      return plot(agg_dir) ? exit_code(ExitCode::kComplete) : exit_code(ExitCode::kError);
     }
     if (gen_cmd->parsed()) {
+      gen.seed = hphs::parse_seed(gen_seed, "--seed");
       double w = 0, h = 0;
       char x = 0, extra = 0;
       if (std::sscanf(gen_size.c_str(), "%lf%c%lf%c", &w, &x, &h, &extra) != 3 || x != 'x' || !(w > 0) || !(h > 0) ||
-          !std::isfinite(w) || !std::isfinite(h)) {
-        throw hphs::InputError("--size: expected WxH in metres, e.g. 30x20, got '" + gen_size + "'");
+          !std::isfinite(w) || !std::isfinite(h) || w > hphs::kMaxSceneExtentM || h > hphs::kMaxSceneExtentM) {
+        throw hphs::InputError("--size: expected WxH in metres, each in (0, 1000], e.g. 30x20, got '" + gen_size + "'");
       }
       gen.width_m = w;
       gen.height_m = h;
+      hphs::check_output_file("--out", gen_out, gen_overwrite);
       hphs::World world = hphs::generate_world(gen);
       hphs::save_world(world, gen_out,
                        "generated by: hphs-sim generate --kind " + gen.kind + " --seed " + std::to_string(gen.seed) +
                            " --size " + gen_size);
       std::printf("%s: %s, %zu primitives\n", gen_out.c_str(), world.name.c_str(), world.primitives.size());
-      return 0;
+      return exit_code(ExitCode::kComplete);
     }
     if (conv_cmd->parsed()) {
       std::optional<hphs::Pose2> start;
       if (!conv_start.empty()) start = hphs::parse_start(conv_start, "--start");
+      hphs::check_output_file("out", conv_out, conv_overwrite);
       hphs::World world = hphs::load_scene(conv_in, start);
-      // Written beside the target and renamed, so OUT is whole or absent.
-      std::string tmp = conv_out + ".partial";
-      hphs::save_world(world, tmp, "converted by: hphs-sim convert " + conv_in);
-      std::filesystem::rename(tmp, conv_out);
+      hphs::save_world(world, conv_out, "converted by: hphs-sim convert " + conv_in);  // atomic
       std::printf("%s: %s, %zu primitives, start (%.3f, %.3f, %.3f)\n", conv_out.c_str(), world.name.c_str(),
                   world.primitives.size(), world.start.x, world.start.y, world.start.yaw);
-      return 0;
+      return exit_code(ExitCode::kComplete);
     }
     if (check_cmd->parsed()) {
       std::vector<hphs::RunRecord> runs = hphs::collect_runs(check_dir);
-      std::vector<std::string> problems = hphs::check_regression(runs, check_file);
-      for (const std::string& p : problems) std::fprintf(stderr, "REGRESSION %s\n", p.c_str());
-      std::printf("%zu runs checked against %s: %zu problem(s)\n", runs.size(), check_file.c_str(), problems.size());
-      return problems.empty() ? 0 : 5;
+      hphs::RegressionCheck result = hphs::check_regression(runs, check_file);
+      for (const std::string& p : result.problems) std::fprintf(stderr, "REGRESSION %s\n", p.c_str());
+      std::printf("%zu runs checked against %s: %zu problem(s)\n", result.checked, check_file.c_str(),
+                  result.problems.size());
+      return result.problems.empty() ? exit_code(ExitCode::kComplete) : exit_code(ExitCode::kRegression);
     }
   } catch (const hphs::InputError& e) {
-    std::fprintf(stderr, "hphs-sim: %s\n", e.what());
-    return kExitInput;
+    std::fprintf(stderr, "hphs-sim: %s\n", one_line(e.what()).c_str());
+    return g_signal ? interrupted_code() : exit_code(ExitCode::kInput);
+  } catch (const hphs::OutputError& e) {
+    std::fprintf(stderr, "hphs-sim: error: %s\n", one_line(e.what()).c_str());
+    return exit_code(ExitCode::kError);
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "hphs-sim: error: %s\n", one_line(e.what()).c_str());
+    return exit_code(ExitCode::kError);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "hphs-sim: error: out of memory\n");
+    return exit_code(ExitCode::kError);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hphs-sim: error: %s\n", e.what());
-    return kExitInternal;
+    std::fprintf(stderr, "hphs-sim: internal error: %s\n", one_line(e.what()).c_str());
+    return exit_code(ExitCode::kError);
   }
-  return kExitInternal;
+  return exit_code(ExitCode::kError);
 }

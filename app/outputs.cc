@@ -9,7 +9,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/output_dir.h"
 #include "app/render/map_render.h"
+#include "sim/file_io.h"
 
 namespace hphs {
 
@@ -27,11 +29,7 @@ nlohmann::ordered_json time_or_null(double t) {
   return t < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(round_to(t, 2));
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
-}
+void write_text(const fs::path& path, const std::string& text) { write_file_atomic(path.string(), text); }
 
 }  // namespace
 
@@ -100,15 +98,8 @@ void write_map_server(const OccupancyGrid& map, const std::string& dir, const st
   write_text(fs::path(dir) / (stem + ".yaml"), yaml.str());
 }
 
-void write_run(const RunResult& r, const World& world, const std::string& dir) {
-  fs::path final_dir(dir);
-  fs::path tmp = final_dir;
-  tmp += ".partial";
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp, ec);
-  if (ec) throw std::runtime_error(tmp.string() + ": cannot create folder: " + ec.message());
-
+void write_run_files(const RunResult& r, const World& world, const std::string& dir) {
+  const fs::path tmp(dir);
   write_text(tmp / "summary.json", summary_json(r.summary));
   {
     std::string csv = "t_s,x_m,y_m,yaw_rad\n";
@@ -135,10 +126,12 @@ void write_run(const RunResult& r, const World& world, const std::string& dir) {
   RunTiming timing = r.timing;
   timing.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   write_text(tmp / "timing.json", timing_json(timing));
+}
 
-  fs::remove_all(final_dir, ec);
-  fs::rename(tmp, final_dir, ec);
-  if (ec) throw std::runtime_error(final_dir.string() + ": cannot move results in place: " + ec.message());
+void write_run(const RunResult& r, const World& world, const std::string& dir, bool overwrite) {
+  OutputDir out("--out", dir, OutputKind::kRun, overwrite);
+  write_run_files(r, world, out.partial());
+  out.commit();
 }
 
 }  // namespace hphs

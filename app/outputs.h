@@ -1,7 +1,7 @@
 // A run's files: summary.json (deterministic), timing.json (wall clock),
 // trajectory.csv, coverage.csv, map.pgm + map.yaml (ROS map_server) and
 // map.png. Written into DIR.partial and renamed to DIR when complete, so a
-// crash or a kill never leaves a half-written run folder.
+// crash or a kill never leaves a half-written run folder (app/output_dir.h).
 #pragma once
 
 #include <string>
@@ -19,8 +19,13 @@ std::string timing_json(const RunTiming& t);
 // top row first) cropped to the known cells plus a margin, and its YAML.
 void write_map_server(const OccupancyGrid& map, const std::string& dir, const std::string& stem);
 
-// Writes every output of the run into `dir` atomically (see above).
-// Throws std::runtime_error when the folder cannot be written.
-void write_run(const RunResult& result, const World& world, const std::string& dir);
+// Writes every output file of the run into the existing folder `dir`,
+// each through write_file_atomic(); throws OutputError naming the file.
+void write_run_files(const RunResult& result, const World& world, const std::string& dir);
+
+// The same into a new output folder (app/output_dir.h: DIR must not exist,
+// or be an earlier run's folder and `overwrite` set). Throws InputError for
+// the path, OutputError for a failing write; nothing is left half-written.
+void write_run(const RunResult& result, const World& world, const std::string& dir, bool overwrite = false);
 
 }  // namespace hphs

@@ -14,11 +14,14 @@ namespace hphs {
 class VideoRecorder {
  public:
   // Writes to `path` at `fps` frames per second, one frame every
-  // `every_cycles` planner cycles. Throws std::runtime_error if the file
-  // cannot be opened for writing.
+  // `every_cycles` planner cycles. An existing `path` is refused unless
+  // `overwrite`. Throws InputError if the file cannot be opened for writing.
   VideoRecorder(const std::string& path, const World& world, const std::string& label, int every_cycles = 5,
-                double fps = 20.0);
+                double fps = 20.0, bool overwrite = false);
+  // Removes the unfinished film (a run that was interrupted or failed).
   ~VideoRecorder();
+  // Checks the film and moves it into place; throws OutputError.
+  void finish();
   void on_cycle(const CycleView& view);
   int frames() const { return frames_; }
 

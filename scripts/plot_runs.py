@@ -15,11 +15,15 @@ import json
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+    import numpy as np  # noqa: E402
+except ImportError as e:  # figures are optional: the tables do not need them
+    print(f"hphs-sim: note: figures skipped ({e}; install python3-matplotlib and python3-numpy)", file=sys.stderr)
+    sys.exit(0)
 
 SCENE_ORDER = ["maze", "office", "indoor_1", "indoor_2"]
 PLANNER_ORDER = ["hphs", "hphs_tour", "frontier", "tdle", "tare", "oracle"]
@@ -49,6 +53,22 @@ def read_runs(root):
     return runs
 
 
+def save(fig, path):
+    """Atomically: a failed write never replaces a good figure."""
+    tmp = os.path.join(os.path.dirname(path), f".{os.path.basename(path)}.tmp-{os.getpid()}.png")
+    try:
+        fig.savefig(tmp, dpi=120)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    plt.close(fig)
+
+
+def has(run_dir, *names):
+    return all(os.path.exists(os.path.join(run_dir, n)) for n in names)
+
+
 def read_csv(path):
     with open(path) as f:
         return list(csv.DictReader(f))
@@ -71,9 +91,17 @@ def read_map(run_dir):
 
 
 def coverage_figure(root, scene, planners):
+    # Committed reproductions keep summaries only: runs without their
+    # coverage.csv are left out, and a scene with none keeps its figure.
+    all_curves = {p: [read_csv(os.path.join(d, "coverage.csv")) for d, _ in runs if has(d, "coverage.csv")]
+                  for p, runs in planners.items()}
+    if not any(all_curves.values()):
+        return False
     fig, ax = plt.subplots(figsize=(6, 4))
     for planner in order(planners.keys(), PLANNER_ORDER):
-        curves = [read_csv(os.path.join(d, "coverage.csv")) for d, _ in planners[planner]]
+        curves = all_curves[planner]
+        if not curves:
+            continue
         t_end = max(float(c[-1]["t_s"]) for c in curves)
         grid = np.linspace(0.0, t_end, 400)
         ys = []
@@ -91,18 +119,19 @@ def coverage_figure(root, scene, planners):
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right")
     fig.tight_layout()
-    fig.savefig(os.path.join(root, f"coverage-{scene}.png"), dpi=120)
-    plt.close(fig)
+    save(fig, os.path.join(root, f"coverage-{scene}.png"))
+    return True
 
 
 def trajectory_figure(root, scene, planners):
     best = {}
     for planner, runs in planners.items():
-        done = [(s["distance_m"], d, s) for d, s in runs if s["status"] == "complete"]
+        done = [(s["distance_m"], d, s) for d, s in runs
+                if s["status"] == "complete" and has(d, "trajectory.csv", "map.pgm", "map.yaml")]
         if done:
             best[planner] = min(done, key=lambda x: x[0])
     if not best:
-        return
+        return False
     back = best.get("hphs") or next(iter(best.values()))
     img, extent = read_map(back[1])
     fig, ax = plt.subplots(figsize=(7, 7 * (extent[3] - extent[2]) / max(1e-9, extent[1] - extent[0]) + 0.6))
@@ -119,17 +148,21 @@ def trajectory_figure(root, scene, planners):
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     fig.tight_layout()
-    fig.savefig(os.path.join(root, f"trajectories-{scene}.png"), dpi=120)
-    plt.close(fig)
+    save(fig, os.path.join(root, f"trajectories-{scene}.png"))
+    return True
 
 
 def main():
     root = sys.argv[1]
     runs = read_runs(root)
     for scene in order(runs.keys(), SCENE_ORDER):
-        coverage_figure(root, scene, runs[scene])
-        trajectory_figure(root, scene, runs[scene])
-        print(f"figures: {root}/coverage-{scene}.png, {root}/trajectories-{scene}.png")
+        made = [f"{root}/{kind}-{scene}.png" for kind, fn in (("coverage", coverage_figure),
+                                                               ("trajectories", trajectory_figure))
+                if fn(root, scene, runs[scene])]
+        if made:
+            print("figures: " + ", ".join(made))
+        else:
+            print(f"figures: none for {scene} (its runs keep no coverage.csv / trajectory.csv)")
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/file_io.h"
 #include "sim/yaml_reader.h"
 
 namespace hphs {
@@ -249,9 +250,7 @@ void save_world(const World& w, const std::string& path, const std::string& head
     }
     out += ", z_min_m: " + num(p.z_min) + ", z_max_m: " + num(p.z_max) + "}\n";
   }
-  std::ofstream f(path);
-  f << out;
-  if (!f) throw std::runtime_error(path + ": cannot write");
+  write_file_atomic(path, out);
 }
 
 }  // namespace hphs

@@ -29,7 +29,7 @@ struct GenerateOptions {
 World generate_world(const GenerateOptions& options);
 
 // Writes a world in the worlds/*.yaml format (loadable by load_world).
-// Throws std::runtime_error when the file cannot be written.
+// Written atomically (sim/file_io.h); throws OutputError when it cannot be.
 void save_world(const World& world, const std::string& path, const std::string& header_comment = "");
 
 }  // namespace hphs

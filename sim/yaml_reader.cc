@@ -1,6 +1,8 @@
 #include "sim/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <sstream>
 
 namespace hphs {
@@ -13,6 +15,9 @@ std::string where(const std::string& file, const YAML::Node& node) {
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a YAML file");
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
@@ -20,6 +25,40 @@ YAML::Node load_yaml_file(const std::string& path) {
   } catch (const YAML::ParserException& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
+}
+
+std::string describe(const Range& r) {
+  auto num = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  if (std::isinf(r.max)) return (r.min_exclusive ? "> " : ">= ") + num(r.min);
+  if (std::isinf(r.min)) return "<= " + num(r.max);
+  return std::string("in ") + (r.min_exclusive ? "(" : "[") + num(r.min) + ", " + num(r.max) + "]";
+}
+
+double parse_number(const std::string& text, const std::string& what, Range range) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InputError(what + ": expected a number, got '" + text + "'");
+  if (!std::isfinite(v)) throw InputError(what + ": must be a finite number, got '" + text + "'");
+  bool below = range.min_exclusive ? v <= range.min : v < range.min;
+  if (below || v > range.max) throw InputError(what + ": " + text + " is out of range: must be " + describe(range));
+  return v;
+}
+
+uint64_t parse_seed(const std::string& text, const std::string& what) {
+  const bool digits = !text.empty() && text.size() <= 10 && text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || std::stoull(text) > kMaxSeed) {
+    throw InputError(what + ": a seed is a whole number in [0, " + std::to_string(kMaxSeed) + "], got '" + text + "'");
+  }
+  return std::stoull(text);
 }
 
 MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
@@ -32,6 +71,22 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
     throw InputError(where(file_, node_) + ": " +
                      (path_.empty() ? std::string("document") : "key '" + path_ + "'") +
                      " must be a mapping of key: value");
+  }
+  // yaml-cpp keeps duplicate keys and answers lookups with the first: a
+  // second value would be silently ignored.
+  std::map<std::string, YAML::Node> seen;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      throw InputError(where(file_, kv.first) + ": " + (path_.empty() ? std::string("document") : "key '" + path_ + "'") +
+                       ": keys must be plain names");
+    }
+    const std::string key = kv.first.Scalar();
+    auto it = seen.find(key);
+    if (it != seen.end()) {
+      throw InputError(where(file_, kv.first) + ": key '" + key_path(key) + "' is given twice (first at line " +
+                       std::to_string(it->second.Mark().line + 1) + ")");
+    }
+    seen.emplace(key, kv.first);
   }
 }
 
@@ -63,16 +118,7 @@ double MapReader::number_at(const YAML::Node& value, const std::string& key, Ran
   }
   if (!std::isfinite(v)) fail_at(value, key, "must be a finite number, got '" + text + "'");
   bool below = range.min_exclusive ? v <= range.min : v < range.min;
-  if (below || v > range.max) {
-    std::ostringstream msg;
-    msg << "value " << text << " out of range: must be ";
-    if (std::isinf(range.max)) {
-      msg << (range.min_exclusive ? "> " : ">= ") << range.min;
-    } else {
-      msg << "in [" << range.min << ", " << range.max << "]";
-    }
-    fail_at(value, key, msg.str());
-  }
+  if (below || v > range.max) fail_at(value, key, "value " + text + " out of range: must be " + describe(range));
   return v;
 }
 

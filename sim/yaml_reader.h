@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -77,6 +78,15 @@ class MapReader {
   std::set<std::string> used_;
   double number_at(const YAML::Node& value, const std::string& key, Range range) const;
 };
+
+// Strict text-to-number parsing for flags and list items: the whole text
+// is one finite number inside `range` (a seed: a whole number in
+// [0, kMaxSeed]). Throws InputError "what: ..." with a readable range.
+constexpr uint64_t kMaxSeed = 4294967295ull;
+double parse_number(const std::string& text, const std::string& what, Range range);
+uint64_t parse_seed(const std::string& text, const std::string& what);
+// The range in words: "> 0", "in [1, 100]", "in (0, 86400]".
+std::string describe(const Range& range);
 
 // "file:line" for a node (line is 1-based), or "file" when unknown.
 std::string where(const std::string& file, const YAML::Node& node);

@@ -6,6 +6,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <string_view>
+
+#include "sim/file_io.h"
 
 namespace hphs {
 
@@ -57,12 +60,16 @@ Box2 view_of(const World& w) {
 void draw_map(Canvas& c, const OccupancyGrid& map, Box2 view) {
   // Only the part of the grid inside the view.
   CellIndex lo = map.cell_of({view.min_x, view.min_y}), hi = map.cell_of({view.max_x, view.max_y});
-  const int w = hi.x - lo.x + 1, h = hi.y - lo.y + 1;
+  // At most about two raster cells per output pixel: a large map is
+  // sampled, so the raster (and its texture) stays as small as the image.
+  const double res = map.resolution();
+  const int stride = std::max(1, static_cast<int>(std::floor(0.5 / (c.scale() * res))));
+  const int w = (hi.x - lo.x) / stride + 1, h = (hi.y - lo.y) / stride + 1;
   std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
   for (int row = 0; row < h; ++row) {
-    int gy = hi.y - row;
+    int gy = hi.y - row * stride;
     for (int x = 0; x < w; ++x) {
-      CellState st = map.state({lo.x + x, gy});
+      CellState st = map.state({lo.x + x * stride, gy});
       Rgb v = st == CellState::kFree ? kFree : (st == CellState::kOccupied ? kOccupied : kUnknown);
       uint8_t* p = &rgb[(static_cast<size_t>(row) * w + x) * 3];
       p[0] = v.r;
@@ -70,8 +77,8 @@ void draw_map(Canvas& c, const OccupancyGrid& map, Box2 view) {
       p[2] = v.b;
     }
   }
-  const double res = map.resolution();
-  c.raster(rgb, w, h, {lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res});
+  const int top = hi.y, right = lo.x + (w - 1) * stride;
+  c.raster(rgb, w, h, {lo.x * res, (top - (h - 1) * stride) * res, (right + stride) * res, (top + 1) * res});
 }
 
 std::vector<Vec2> box_corners(const Box2& b) {
@@ -92,8 +99,13 @@ std::string run_title(const RunSummary& s) {
 
 Image render_frame(const FrameContent& f, const RenderOptions& o) {
   const Box2 view = view_of(*f.world);
-  const int w = static_cast<int>(std::ceil((view.max_x - view.min_x) * o.pixels_per_m));
-  const int h = static_cast<int>(std::ceil((view.max_y - view.min_y) * o.pixels_per_m));
+  // The image is capped in pixels (kMaxImagePixels, kMaxImageSide), so any
+  // accepted world renders in bounded memory: a large scene gets fewer
+  // pixels per metre, never a larger buffer.
+  const double vw = view.max_x - view.min_x, vh = view.max_y - view.min_y;
+  const double ppm = std::min({o.pixels_per_m, std::sqrt(kMaxImagePixels / (vw * vh)), kMaxImageSide / std::max(vw, vh)});
+  const int w = std::max(1, static_cast<int>(std::ceil(vw * ppm)));
+  const int h = std::max(1, static_cast<int>(std::ceil(vh * ppm)));
   Canvas c(w, h, view, o.supersample);
   c.clear(kUnknown);
   if (f.map != nullptr) draw_map(c, *f.map, view);
@@ -244,7 +256,9 @@ void write_png(const Image& img, const std::string& path) {
   cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.rgb.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  if (!cv::imwrite(path, bgr)) throw std::runtime_error(path + ": cannot write PNG");
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", bgr, png)) throw OutputError(path + ": cannot encode the PNG");
+  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 RenderWarmUp::RenderWarmUp()

@@ -31,6 +31,11 @@ struct FrameContent {
   std::vector<Vec2> lidar_points;
 };
 
+// Caps of a rendered map (output pixels, before supersampling): about
+// 4 megapixels and 4096 pixels on a side, whatever the scene's size.
+constexpr double kMaxImagePixels = 4.0e6;
+constexpr double kMaxImageSide = 4096.0;
+
 struct RenderOptions {
   double pixels_per_m = 20.0;
   int supersample = 2;
@@ -38,7 +43,7 @@ struct RenderOptions {
 
 Image render_frame(const FrameContent& content, const RenderOptions& options = {});
 
-// Writes an image as PNG. Throws std::runtime_error if it cannot.
+// Writes an image as PNG, atomically (sim/file_io.h). Throws OutputError.
 void write_png(const Image& image, const std::string& path);
 
 // The frame of one planner cycle (videos, --debug-dir): the map so far, the

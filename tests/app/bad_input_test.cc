@@ -133,7 +133,7 @@ TEST(BadInput, BatchYaml) {
       {"malformed YAML", "b.yaml", "name: b\nscenes: [room.yaml\n", ":"},
       {"unknown key", "b.yaml", ok + "seeds: [1]\ncolour: red\n", ":5: unknown key 'colour'"},
       {"wrong type", "b.yaml", ok + "seeds: [one]\n", ":4: key 'seeds': seeds are whole numbers"},
-      {"negative", "b.yaml", ok + "seeds: [-1]\n", ":4: key 'seeds': seeds are >= 0"},
+      {"negative", "b.yaml", ok + "seeds: [-1]\n", ":4: key 'seeds': seeds are whole numbers in [0, 4294967295], got '-1'"},
       {"NaN", "b.yaml", ok + "seeds: [1]\nmax_time_s: .nan\n", ":5: key 'max_time_s'"},
       {"inf", "b.yaml", ok + "seeds: [1]\nmax_time_s: .inf\n", ":5: key 'max_time_s'"},
       {"empty", "b.yaml", "name: b\nscenes: []\nplanners: [{name: hphs}]\nseeds: [1]\n", "key 'scenes'"},

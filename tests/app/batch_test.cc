@@ -194,7 +194,12 @@ TEST(Run, SigintAndSigtermStopARunCleanly) {
                          "--video", video.string()},
                         &pid),
               0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    // The lock file appears once the run has validated its inputs and is
+    // about to simulate: from then on the signal must end it cleanly,
+    // however loaded the machine is.
+    const fs::path lock = out.string() + ".lock";
+    for (int i = 0; i < 1200 && !fs::exists(lock); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    ASSERT_TRUE(fs::exists(lock));
     kill(pid, sig);
     EXPECT_EQ(wait_exit(pid), sig == SIGINT ? 130 : 143);
     EXPECT_FALSE(fs::exists(out));  // nothing half-written
@@ -216,14 +221,20 @@ TEST(Regression, LimitsAreCheckedPerSceneAndPlanner) {
   runs[1].distance_m = 160;
   std::string limits = write_file("limits.yaml",
                                   "limits:\n  maze:\n    hphs: {completion_floor: 0.98, distance_ceiling_m: 150}\n");
-  std::vector<std::string> p = check_regression(runs, limits);
+  std::vector<std::string> p = check_regression(runs, limits).problems;
   ASSERT_EQ(p.size(), 1u);
   EXPECT_NE(p[0].find("maze/hphs seed 2: completion"), std::string::npos) << p[0];
   runs[1].completion = 0.99;
   runs[1].distance_m = 200;  // mean 160 > 150
-  p = check_regression(runs, limits);
+  p = check_regression(runs, limits).problems;
   ASSERT_EQ(p.size(), 1u);
   EXPECT_NE(p[0].find("mean distance 160.0 m above its ceiling 150.0 m"), std::string::npos) << p[0];
+  // Like with like: limits made from seed 1 compare seed 1 only.
+  std::string seed1 = write_file("limits1.yaml",
+                                 "seeds: [1]\nlimits:\n  maze:\n    hphs: {completion_floor: 0.98, distance_ceiling_m: 150}\n");
+  RegressionCheck one = check_regression(runs, seed1);
+  EXPECT_TRUE(one.problems.empty()) << one.problems[0];
+  EXPECT_EQ(one.checked, 1u);
 }
 
 }  // namespace

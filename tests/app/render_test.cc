@@ -94,6 +94,8 @@ TEST(Render, SubregionsAndFrontiersAreDrawn) {
 }  // namespace
 }  // namespace hphs
 
+#include <cstdio>
+#include <filesystem>
 #include <opencv2/videoio.hpp>
 
 #include "app/video.h"
@@ -104,12 +106,15 @@ namespace {
 TEST(Video, WritesAPlayableMp4WithOneFrameEveryFewCycles) {
   World world = load_world("worlds/maze.yaml");
   std::string path = ::testing::TempDir() + "hphs_video_test.mp4";
+  std::remove(path.c_str());
   RunConfig config;
   config.sim.max_time_s = 4.0;  // planner cycles at t = 0, 0.1, ..., 4.0: 41
   {
     VideoRecorder video(path, world, "maze", /*every_cycles=*/5);
     run_exploration(world, config, "frontier", 1, {}, {}, [&](const CycleView& v) { video.on_cycle(v); });
     EXPECT_EQ(video.frames(), 9);  // cycles 0, 5, ..., 40
+    EXPECT_FALSE(std::filesystem::exists(path));  // encoded under a temporary name until finish()
+    video.finish();
   }
   cv::VideoCapture cap(path, cv::CAP_FFMPEG);
   ASSERT_TRUE(cap.isOpened());

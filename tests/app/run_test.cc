@@ -34,6 +34,8 @@ TEST(Run, FrontierExploresTheMazeDeterministically) {
   RunConfig config;
   fs::path a = fs::temp_directory_path() / "hphs_run_test_a";
   fs::path b = fs::temp_directory_path() / "hphs_run_test_b";
+  fs::remove_all(a);
+  fs::remove_all(b);
   RunResult r1 = run_exploration(world, config, "frontier", 1);
   write_run(r1, world, a.string());
   RunResult r2 = run_exploration(world, config, "frontier", 1);
