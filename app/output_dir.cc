@@ -168,7 +168,12 @@ OutputDir::OutputDir(const std::string& option, const std::string& path, OutputK
                      (ec ? ec.message() : std::string("it exists")));
   }
   open_ = true;
-  write_file_atomic((fs::path(partial_) / kMarkerName).string(), marker_text(kind_));
+  try {
+    write_file_atomic((fs::path(partial_) / kMarkerName).string(), marker_text(kind_));
+  } catch (...) {
+    discard();  // a throwing constructor runs no destructor
+    throw;
+  }
 }
 
 OutputDir::~OutputDir() { discard(); }

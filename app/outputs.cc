@@ -1,5 +1,8 @@
 #include "app/outputs.h"
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -125,6 +128,10 @@ void write_run_files(const RunResult& r, const World& world, const std::string& 
   render_map_png(r, world, (tmp / "map.png").string());
   RunTiming timing = r.timing;
   timing.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // Sampled again after the render, so the figure is the run's true peak.
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  timing.peak_rss_mb = std::max(timing.peak_rss_mb, u.ru_maxrss / 1024.0);
   write_text(tmp / "timing.json", timing_json(timing));
 }
 

@@ -1,7 +1,15 @@
 #include "test_util.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace hphs::test {
 
@@ -64,6 +72,68 @@ World square_room(double half) {
   w.primitives = {box(-half - t, -half - t, half + t, -half), box(-half - t, half, half + t, half + t),
                   box(-half - t, -half, -half, half), box(half, -half, half + t, half)};
   return w;
+}
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int exec_cli(const std::vector<std::string>& args, const std::string& out, const std::string& err,
+             const std::string& cwd = "") {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(HPHS_SIM_BINARY));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = fork();
+  if (pid == 0) {
+    int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int in = ::open("/dev/null", O_RDONLY);
+    if (o < 0 || e < 0 || in < 0) _exit(126);
+    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
+    dup2(in, 0);
+    dup2(o, 1);
+    dup2(e, 2);
+    execv(HPHS_SIM_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+}  // namespace
+
+int wait_cli(int pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+CliResult run_cli(const std::vector<std::string>& args, const std::string& cwd) {
+  static int n = 0;
+  const std::string base = "/tmp/hphs_cli_" + std::to_string(getpid()) + "_" + std::to_string(n++);
+  CliResult r;
+  r.code = wait_cli(exec_cli(args, base + ".out", base + ".err", cwd));
+  r.out = slurp(base + ".out");
+  r.err = slurp(base + ".err");
+  std::remove((base + ".out").c_str());
+  std::remove((base + ".err").c_str());
+  return r;
+}
+
+int spawn_cli(const std::vector<std::string>& args) { return exec_cli(args, "/dev/null", "/dev/null"); }
+
+bool wait_until(const std::function<bool()>& pred, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
 }
 
 }  // namespace hphs::test

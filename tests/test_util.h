@@ -1,6 +1,7 @@
 // Fixtures shared by the unit tests: ASCII grids and tiny worlds.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,23 @@ std::vector<std::vector<std::string>> read_csv_rows(const std::string& path, siz
 
 // A closed square room [-half, half]^2 of 0.2 m walls, start at the origin.
 World square_room(double half);
+
+// The hphs-sim binary of this build, run with `args` from the repository
+// root: its exit code and what it printed on stdout and stderr.
+struct CliResult {
+  int code = -1;  // the exit code, or 128 + signal
+  std::string out, err;
+};
+// With `cwd` set, the program runs in that folder.
+CliResult run_cli(const std::vector<std::string>& args, const std::string& cwd = "");
+
+// Starts hphs-sim in the background (output discarded); wait_cli() reaps
+// it and returns its exit code (128 + signal when killed).
+int spawn_cli(const std::vector<std::string>& args);
+int wait_cli(int pid);
+
+// Polls until `pred` holds, for at most `seconds` (no fixed sleeps that
+// assume a fast machine); returns whether it held.
+bool wait_until(const std::function<bool()>& pred, double seconds = 60.0);
 
 }  // namespace hphs::test

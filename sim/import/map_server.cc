@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -26,6 +28,50 @@ bool is_map_server_yaml(const std::string& path) {
 }
 
 namespace {
+
+constexpr double kMaxMapPixels = 64e6;
+
+// Width and height from a PNG's IHDR or a PNM (P1-P6) header, without
+// decoding; false for other formats (they are checked after decoding).
+bool image_header_size(const std::string& path, long long* w, long long* h) {
+  std::ifstream in(path, std::ios::binary);
+  char head[32] = {0};
+  in.read(head, sizeof head);
+  const std::streamsize n = in.gcount();
+  const unsigned char* u = reinterpret_cast<const unsigned char*>(head);
+  if (n >= 24 && u[0] == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G') {
+    auto be32 = [&](int at) {
+      return (static_cast<long long>(u[at]) << 24) | (u[at + 1] << 16) | (u[at + 2] << 8) | u[at + 3];
+    };
+    *w = be32(16);
+    *h = be32(20);
+    return true;
+  }
+  if (n >= 2 && head[0] == 'P' && head[1] >= '1' && head[1] <= '6') {
+    in.clear();
+    in.seekg(2);
+    long long vals[2] = {0, 0};
+    for (long long& v : vals) {
+      // Whitespace and '#' comments may sit between the fields.
+      int c = in.get();
+      while (c != EOF && (std::isspace(c) || c == '#')) {
+        if (c == '#') {
+          while (c != EOF && c != '\n') c = in.get();
+        }
+        c = in.get();
+      }
+      if (c == EOF || !std::isdigit(c)) return false;
+      while (c != EOF && std::isdigit(c) && v < 1000000000LL) {
+        v = v * 10 + (c - '0');
+        c = in.get();
+      }
+    }
+    *w = vals[0];
+    *h = vals[1];
+    return true;
+  }
+  return false;
+}
 
 enum class Mode { kTrinary, kScale, kRaw };
 
@@ -105,6 +151,14 @@ MapServerImage read_map_server(const std::string& yaml_path) {
   if (!fs::is_regular_file(image_path)) {
     r.fail("image", "no image file '" + image_path.string() + "'");
   }
+  // The size is read from the header first, so an oversized image is
+  // refused before it is decoded (a 20000 x 20000 PNG decodes to 1.2 GB).
+  long long header_w = 0, header_h = 0;
+  if (image_header_size(image_path.string(), &header_w, &header_h) &&
+      static_cast<double>(header_w) * static_cast<double>(header_h) > kMaxMapPixels) {
+    r.fail("image", "'" + image_path.string() + "' is " + std::to_string(header_w) + " x " + std::to_string(header_h) +
+                        " pixels, more than 64 megapixels");
+  }
   cv::Mat img;
   try {
     img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
@@ -118,7 +172,7 @@ MapServerImage read_map_server(const std::string& yaml_path) {
   }
   if (img.depth() == CV_16U) img.convertTo(img, CV_8U, 1.0 / 257.0);
   if (img.depth() != CV_8U) r.fail("image", "'" + image_path.string() + "': unsupported pixel depth");
-  if (static_cast<double>(img.cols) * img.rows > 64e6) {
+  if (static_cast<double>(img.cols) * img.rows > kMaxMapPixels) {
     r.fail("image", "'" + image_path.string() + "' is larger than 64 megapixels");
   }
   m.width = img.cols;
