@@ -39,6 +39,8 @@ def main():
         f"# distance_ceiling_m = {CEILING_FACTOR} x mean distance. Checked by tests/regression.sh.",
         f"margin_note: 'floor: min completion - {FLOOR_MARGIN}; ceiling: {CEILING_FACTOR} x mean distance'",
         f"source: {src}",
+        "# check compares only these seeds' runs, so it reads a 10-seed reproduction like with like",
+        "seeds: [" + ", ".join(sorted(SEEDS, key=int)) + "]",
         "limits:",
     ]
     scene = None

@@ -8,6 +8,8 @@
 #include "app/aggregate.h"
 #include "app/batch.h"
 #include "app/config.h"
+#include "app/output_dir.h"
+#include "sim/file_io.h"
 #include "sim/ground_truth.h"
 #include "sim/import/map_server.h"
 #include "sim/import/scene.h"
@@ -102,12 +104,52 @@ void sdf(const uint8_t* d, size_t n) {
   build(w);
 }
 
+// An output path as a user types it (--out, --debug-dir): the checks must
+// answer every string with a path or an InputError. Paths that stay inside
+// the scratch folder are also opened, written and committed, twice (the
+// second time with --overwrite), so the whole protocol runs.
+void out_path(const uint8_t* d, size_t n) {
+  const std::string text(reinterpret_cast<const char*>(d), n);
+  if (text.find('\0') != std::string::npos) return;  // no such path on the command line
+  const fs::path base = scratch() / "out_path";
+  fs::create_directories(base);
+  const fs::path candidate = (base / text).lexically_normal();
+  std::string checked = checked_output_path("--out", text);  // relative to the cwd: checks only
+  (void)checked;
+  const fs::path rel = candidate.lexically_relative(base);
+  if (fs::path(text).is_absolute() || rel.empty() || rel == "." || *rel.begin() == "..") return;
+  for (bool overwrite : {false, true}) {
+    OutputDir out("--out", candidate.string(), OutputKind::kRun, overwrite);
+    write_file_atomic((fs::path(out.partial()) / "summary.json").string(), "{}\n");
+    out.commit();
+  }
+  fs::remove_all(base);
+}
+
+// A flag's number or seed as typed.
+void cli_number(const uint8_t* d, size_t n) {
+  const std::string text(reinterpret_cast<const char*>(d), n);
+  parse_number(text, "--max-time", Range{0.0, 86400.0, true});
+  parse_seed(text, "--seed");
+}
+
+// A run folder's summary.json as aggregate, check and the tables read it.
+void summary_json(const uint8_t* d, size_t n) {
+  const fs::path run = scratch() / "agg" / "runs" / "maze" / "hphs" / "seed-1";
+  fs::create_directories(run);
+  put("agg/runs/maze/hphs/seed-1/summary.json", d, n);
+  std::vector<RunRecord> runs = collect_runs((scratch() / "agg").string());
+  summary_csv(runs);
+  table_markdown(runs);
+}
+
 }  // namespace
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> t = {
       {"world", world_yaml}, {"config", config_yaml}, {"batch", batch_yaml}, {"regression", regression_yaml},
-      {"map_yaml", map_yaml}, {"map_image", map_image}, {"sdf", sdf}};
+      {"map_yaml", map_yaml}, {"map_image", map_image}, {"sdf", sdf},
+      {"out_path", out_path}, {"cli_number", cli_number}, {"summary_json", summary_json}};
   return t;
 }
 
