@@ -11,8 +11,14 @@ out="${2:-$root/build/soak}"
 exe="$root/build/hphs-sim"
 watchdog_s=300
 [ -x "$exe" ] || { echo "soak: build first (scripts/test.sh)"; exit 1; }
+# Only a folder an earlier soak made (it holds .hphs-soak) is replaced.
+if [ -e "$out" ] && [ ! -f "$out/.hphs-soak" ]; then
+  echo "soak: $out exists and was not made by soak.sh; give another OUT_DIR" >&2
+  exit 2
+fi
 rm -rf "$out"
 mkdir -p "$out/worlds"
+: > "$out/.hphs-soak"
 for i in $(seq 1 "$n"); do
   kind=$([ $((i % 2)) -eq 0 ] && echo rooms || echo maze)
   w=$((15 + (i * 7) % 26))

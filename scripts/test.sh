@@ -18,7 +18,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   cd "$dir"
   ctest --output-on-failure -j"$(nproc)" -LE regression
   "$dir/hphs-sim" run --world "$root/worlds/maze.yaml" --planner hphs --seed 1 --max-time 60 --quiet \
-    --out "$dir/sanitize-run" || [ $? -eq 3 ]
+    --out "$dir/sanitize-run" --overwrite || [ $? -eq 3 ]
   echo "sanitize: unit tests and a 60 s closed-loop run clean"
   exit 0
 fi
