@@ -23,7 +23,7 @@ endif()
 
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -53,7 +53,7 @@ add_library(hphs_import STATIC
   sim/import/sdf.cc
   sim/import/scene.cc)
 target_link_libraries(hphs_import PUBLIC hphs_sim PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen opencv_core opencv_imgproc
-  opencv_imgcodecs)
+  stb)
 target_include_directories(hphs_import SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # planner/: consumes a map, a pose and a scan; never includes Box2D.
@@ -88,10 +88,22 @@ add_library(hphs_app STATIC
   app/batch.cc
   app/aggregate.cc)
 target_link_libraries(hphs_app PUBLIC hphs_planner hphs_import PRIVATE nlohmann_json::nlohmann_json
-  opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio PkgConfig::OSMESA)
+  opencv_core opencv_imgproc stb ${CMAKE_DL_LIBS})
+# OSMesa's headers only: the library is loaded when the first picture is
+# drawn (app/render/canvas.cc), so runs and --help never map it.
+target_include_directories(hphs_app SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_include_directories(hphs_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
+# The video encoder: a module loaded only for --video (app/video_module.h).
+add_library(hphs_video MODULE app/video_module.cc)
+target_link_libraries(hphs_video PRIVATE opencv_core opencv_imgproc opencv_videoio)
+target_include_directories(hphs_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hphs_video SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_target_properties(hphs_video PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_compile_definitions(hphs_app PRIVATE HPHS_VIDEO_MODULE_PATH="$<TARGET_FILE:hphs_video>")
+
 add_executable(hphs-sim app/main.cc)
+add_dependencies(hphs-sim hphs_video)
 target_link_libraries(hphs-sim PRIVATE hphs_app CLI11::CLI11)
 
 if(HPHS_BUILD_TESTS)

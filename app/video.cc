@@ -1,14 +1,16 @@
 #include "app/video.h"
 
-#include <cstdio>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
-#include <stdexcept>
+#include <dlfcn.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
+#include <vector>
 
 #include "app/output_dir.h"
 #include "app/render/map_render.h"
+#include "app/video_module.h"
 #include "sim/file_io.h"
 #include "sim/yaml_reader.h"
 
@@ -16,13 +18,40 @@ namespace hphs {
 
 namespace fs = std::filesystem;
 
+const VideoModuleApi& video_module() {
+  static const VideoModuleApi* api = [] {
+    std::vector<std::string> tried;
+    if (const char* env = std::getenv("HPHS_VIDEO_MODULE")) tried.push_back(env);
+    std::error_code ec;
+    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) tried.push_back((exe.parent_path() / "libhphs_video.so").string());
+#ifdef HPHS_VIDEO_MODULE_PATH
+    tried.push_back(HPHS_VIDEO_MODULE_PATH);  // the build tree's, for the tests
+#endif
+    std::string where;
+    for (const std::string& p : tried) {
+      where += (where.empty() ? "" : ", ") + p;
+      void* lib = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (lib == nullptr) continue;
+      auto entry = reinterpret_cast<const VideoModuleApi* (*)()>(dlsym(lib, kVideoModuleEntry));
+      if (entry != nullptr && entry()->version == kVideoModuleVersion) return entry();
+    }
+    throw std::runtime_error("--video: cannot load the video module libhphs_video.so (looked in " + where + ")");
+  }();
+  return *api;
+}
+
 struct VideoRecorder::Impl {
-  cv::VideoWriter writer;
+  void* encoder = nullptr;
   std::string path, tmp;
   bool done = false;
   double fps;
   RenderOptions render{12.0, 2};
-  cv::Size size;
+  int width = 0, height = 0;
+  void close() {
+    if (encoder != nullptr) video_module().close(encoder);
+    encoder = nullptr;
+  }
 };
 
 VideoRecorder::VideoRecorder(const std::string& path, const World& world, const std::string& label,
@@ -39,9 +68,11 @@ VideoRecorder::VideoRecorder(const std::string& path, const World& world, const 
   FrameContent empty;
   empty.world = &world_;
   Image probe = render_frame(empty, impl_->render);
-  impl_->size = cv::Size(probe.width & ~1, probe.height & ~1);
-  impl_->writer.open(impl_->tmp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, impl_->size);
-  if (!impl_->writer.isOpened()) {
+  // Encoders want even sizes.
+  impl_->width = probe.width & ~1;
+  impl_->height = probe.height & ~1;
+  impl_->encoder = video_module().open(impl_->tmp.c_str(), fps, impl_->width, impl_->height);
+  if (impl_->encoder == nullptr) {
     std::error_code ec;
     fs::remove(impl_->tmp, ec);
     impl_->done = true;
@@ -50,25 +81,23 @@ VideoRecorder::VideoRecorder(const std::string& path, const World& world, const 
 }
 
 VideoRecorder::~VideoRecorder() {
+  impl_->close();
   if (impl_->done) return;
-  impl_->writer.release();
   std::error_code ec;
   fs::remove(impl_->tmp, ec);
 }
 
 void VideoRecorder::finish() {
-  impl_->writer.release();
+  impl_->close();
   // The encoder reports no write errors: read the file back and count its
   // frames, so a full disk is an error rather than a truncated film.
-  cv::VideoCapture check(impl_->tmp, cv::CAP_FFMPEG);
-  const double counted = check.isOpened() ? check.get(cv::CAP_PROP_FRAME_COUNT) : -1.0;
-  check.release();
-  if (counted != static_cast<double>(frames_)) {
+  const long counted = video_module().count_frames(impl_->tmp.c_str());
+  if (counted != frames_) {
     std::error_code ec;
     fs::remove(impl_->tmp, ec);
     impl_->done = true;
     throw OutputError(impl_->path + ": cannot write the video (" + std::to_string(frames_) + " frames encoded, " +
-                      std::to_string(static_cast<long long>(counted)) + " readable; is the disk full?)");
+                      std::to_string(counted) + " readable; is the disk full?)");
   }
   if (std::rename(impl_->tmp.c_str(), impl_->path.c_str()) != 0) {
     std::error_code ec;
@@ -86,11 +115,8 @@ void VideoRecorder::on_cycle(const CycleView& v) {
                 100.0 * v.completion);
   FrameContent f = cycle_frame(world_, v, title);
   Image img = render_frame(f, impl_->render);
-  // Encoders want even sizes.
-  cv::Mat rgb(img.height, img.width, CV_8UC3, img.rgb.data());
-  cv::Mat bgr;
-  cv::cvtColor(rgb(cv::Rect(0, 0, impl_->size.width, impl_->size.height)), bgr, cv::COLOR_RGB2BGR);
-  impl_->writer.write(bgr);
+  if (img.width < impl_->width || img.height < impl_->height) throw std::runtime_error("--video: frame size changed");
+  video_module().write_rgb(impl_->encoder, img.rgb.data(), img.width * 3);
   ++frames_;
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
+#include <stb/stb_image_write.h>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string_view>
@@ -253,12 +253,16 @@ void render_map_png(const RunResult& r, const World& world, const std::string& p
 }
 
 void write_png(const Image& img, const std::string& path) {
-  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", bgr, png)) throw OutputError(path + ": cannot encode the PNG");
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  // stb_image_write encodes into memory; the file is written atomically.
+  std::string png;
+  auto append = [](void* ctx, void* data, int size) {
+    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<size_t>(size));
+  };
+  if (img.width <= 0 || img.height <= 0 ||
+      !stbi_write_png_to_func(append, &png, img.width, img.height, 3, img.rgb.data(), img.width * 3)) {
+    throw OutputError(path + ": cannot encode the PNG");
+  }
+  write_file_atomic(path, png);
 }
 
 RenderWarmUp::RenderWarmUp()

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
+#include <stb/stb_image.h>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/yaml_reader.h"
@@ -31,46 +31,31 @@ namespace {
 
 constexpr double kMaxMapPixels = 64e6;
 
-// Width and height from a PNG's IHDR or a PNM (P1-P6) header, without
-// decoding; false for other formats (they are checked after decoding).
-bool image_header_size(const std::string& path, long long* w, long long* h) {
+// stb_image accepts a binary PGM/PPM cut short and pads it with zeros (a
+// wall): such a file is refused here. The header is "P5" or "P6", then
+// width, height and maximum value, separated by whitespace and '#'
+// comments, then one whitespace byte; the pixels fill the rest.
+bool pnm_truncated(const std::string& path, int w, int h, int channels, bool sixteen) {
   std::ifstream in(path, std::ios::binary);
-  char head[32] = {0};
-  in.read(head, sizeof head);
-  const std::streamsize n = in.gcount();
-  const unsigned char* u = reinterpret_cast<const unsigned char*>(head);
-  if (n >= 24 && u[0] == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G') {
-    auto be32 = [&](int at) {
-      return (static_cast<long long>(u[at]) << 24) | (u[at + 1] << 16) | (u[at + 2] << 8) | u[at + 3];
-    };
-    *w = be32(16);
-    *h = be32(20);
-    return true;
-  }
-  if (n >= 2 && head[0] == 'P' && head[1] >= '1' && head[1] <= '6') {
-    in.clear();
-    in.seekg(2);
-    long long vals[2] = {0, 0};
-    for (long long& v : vals) {
-      // Whitespace and '#' comments may sit between the fields.
-      int c = in.get();
-      while (c != EOF && (std::isspace(c) || c == '#')) {
-        if (c == '#') {
-          while (c != EOF && c != '\n') c = in.get();
-        }
-        c = in.get();
+  char magic[2] = {0, 0};
+  in.read(magic, 2);
+  if (!in || magic[0] != 'P' || (magic[1] != '5' && magic[1] != '6')) return false;
+  for (int field = 0; field < 3; ++field) {
+    int c = in.get();
+    while (c != EOF && (std::isspace(c) || c == '#')) {
+      if (c == '#') {
+        while (c != EOF && c != '\n') c = in.get();
       }
-      if (c == EOF || !std::isdigit(c)) return false;
-      while (c != EOF && std::isdigit(c) && v < 1000000000LL) {
-        v = v * 10 + (c - '0');
-        c = in.get();
-      }
+      c = in.get();
     }
-    *w = vals[0];
-    *h = vals[1];
-    return true;
+    while (c != EOF && std::isdigit(c)) c = in.get();
+    if (c == EOF) return true;
   }
-  return false;
+  const std::streamoff data = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff need = static_cast<std::streamoff>(w) * h * channels * (sixteen ? 2 : 1);
+  return size - data < need;
 }
 
 enum class Mode { kTrinary, kScale, kRaw };
@@ -151,44 +136,50 @@ MapServerImage read_map_server(const std::string& yaml_path) {
   if (!fs::is_regular_file(image_path)) {
     r.fail("image", "no image file '" + image_path.string() + "'");
   }
-  // The size is read from the header first, so an oversized image is
-  // refused before it is decoded (a 20000 x 20000 PNG decodes to 1.2 GB).
-  long long header_w = 0, header_h = 0;
-  if (image_header_size(image_path.string(), &header_w, &header_h) &&
-      static_cast<double>(header_w) * static_cast<double>(header_h) > kMaxMapPixels) {
-    r.fail("image", "'" + image_path.string() + "' is " + std::to_string(header_w) + " x " + std::to_string(header_h) +
+  // stb_image reads PNG, binary PGM/PPM (P5/P6), JPEG, BMP, TGA and GIF.
+  // The size comes from the header first, so an oversized image is refused
+  // before it is decoded (a 20000 x 20000 PNG decodes to 1.2 GB).
+  const std::string file = image_path.string();
+  int w = 0, h = 0, ch = 0;
+  if (!stbi_info(file.c_str(), &w, &h, &ch) || w <= 0 || h <= 0) {
+    r.fail("image", "cannot decode '" + file +
+                        "' (corrupt, or not a PNG, binary PGM/PPM, JPEG, BMP, TGA or GIF image)");
+  }
+  if (static_cast<double>(w) * static_cast<double>(h) > kMaxMapPixels) {
+    r.fail("image", "'" + file + "' is " + std::to_string(w) + " x " + std::to_string(h) +
                         " pixels, more than 64 megapixels");
   }
-  cv::Mat img;
-  try {
-    img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    // OpenCV throws, rather than failing, on some corrupt headers (an
-    // image wider than it accepts, found by fuzzing).
-    img.release();
+  std::vector<uint8_t> data;
+  if (stbi_is_16_bit(file.c_str())) {
+    uint16_t* d16 = stbi_load_16(file.c_str(), &w, &h, &ch, 0);
+    if (d16 != nullptr) {
+      data.resize(static_cast<size_t>(w) * h * ch);
+      for (size_t k = 0; k < data.size(); ++k) data[k] = static_cast<uint8_t>(std::lround(d16[k] / 257.0));
+      stbi_image_free(d16);
+    }
+  } else {
+    uint8_t* d8 = stbi_load(file.c_str(), &w, &h, &ch, 0);
+    if (d8 != nullptr) {
+      data.assign(d8, d8 + static_cast<size_t>(w) * h * ch);
+      stbi_image_free(d8);
+    }
   }
-  if (img.empty()) {
-    r.fail("image", "cannot decode '" + image_path.string() + "' (corrupt or not an image)");
+  if (data.empty() || pnm_truncated(file, w, h, ch, stbi_is_16_bit(file.c_str()) != 0)) {
+    r.fail("image", "cannot decode '" + file + "' (corrupt or truncated)");
   }
-  if (img.depth() == CV_16U) img.convertTo(img, CV_8U, 1.0 / 257.0);
-  if (img.depth() != CV_8U) r.fail("image", "'" + image_path.string() + "': unsupported pixel depth");
-  if (static_cast<double>(img.cols) * img.rows > kMaxMapPixels) {
-    r.fail("image", "'" + image_path.string() + "' is larger than 64 megapixels");
-  }
-  m.width = img.cols;
-  m.height = img.rows;
+  m.width = w;
+  m.height = h;
   m.pixels.resize(static_cast<size_t>(m.width) * m.height);
-  const int ch = img.channels();
   bool any_free = false;
   for (int row = 0; row < m.height; ++row) {
-    const uint8_t* line = img.ptr<uint8_t>(row);
+    const uint8_t* line = &data[static_cast<size_t>(row) * w * ch];
     for (int col = 0; col < m.width; ++col) {
       MapPixel p = classify(line + col * ch, ch, mode, negate, occ_th, free_th);
       m.pixels[static_cast<size_t>(row) * m.width + col] = p;
       any_free = any_free || p == MapPixel::kFree;
     }
   }
-  if (!any_free) r.fail("image", "'" + image_path.string() + "' has no free pixel: no scene to explore");
+  if (!any_free) r.fail("image", "'" + file + "' has no free pixel: no scene to explore");
   return m;
 }
 
