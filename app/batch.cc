@@ -141,7 +141,8 @@ BatchConfig load_batch(const std::string& path) {
     for (int k = 0; k < count; ++k) c.seeds.push_back(static_cast<uint64_t>(first + k));
   }
   if (c.seeds.empty()) r.fail("seeds", "no seeds");
-  r.get("max_time_s", &c.max_time_s, Range::positive());
+  r.get("max_time_s", &c.max_time_s, Range{0.0, 86400.0, true});
+  r.get("render", &c.render);
   r.finish();
   return c;
 }
@@ -168,6 +169,7 @@ std::vector<BatchJob> batch_jobs(const BatchConfig& c, const std::string& exe, c
         assert(is_folder_name(j.scene) && is_folder_name(j.planner));
         j.argv.insert(j.argv.end(), {"--seed", std::to_string(seed), "--quiet", "--out", j.out_dir});
         if (overwrite) j.argv.push_back("--overwrite");
+        if (!c.render) j.argv.push_back("--no-render");
         if (c.max_time_s > 0) {
           char buf[64];
           std::snprintf(buf, sizeof buf, "%g", c.max_time_s);

@@ -24,6 +24,7 @@ struct BatchConfig {
   std::vector<BatchPlanner> planners;
   std::vector<uint64_t> seeds;
   double max_time_s = -1;  // -1: the run's default
+  bool render = true;      // false: the runs leave map.png out (--no-render)
 };
 
 // Loads a batch file. Paths inside are relative to the file's folder.

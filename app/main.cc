@@ -113,6 +113,7 @@ struct RunArgs {
   std::string debug_dir;
   double debug_every_s = 5.0;
   bool quiet = false;
+  bool no_render = false;
 };
 
 int cmd_run(const RunArgs& a) {
@@ -158,7 +159,7 @@ int cmd_run(const RunArgs& a) {
   }
   // The renderer gets ready on the other core while the run simulates.
   std::optional<hphs::RenderWarmUp> warm_up;
-  if (out) warm_up.emplace();
+  if (out && !a.no_render) warm_up.emplace();
   hphs::RunResult r = hphs::run_exploration(world, config, a.planner, seed, progress,
                                             [] { return g_signal.load() != 0; }, on_cycle);
   if (tty) std::fprintf(stderr, "\n");
@@ -170,7 +171,7 @@ int cmd_run(const RunArgs& a) {
   if (warm_up) warm_up->wait();
   if (video) video->finish();
   if (out) {
-    hphs::write_run_files(r, world, out->partial());
+    hphs::write_run_files(r, world, out->partial(), !a.no_render);
     out->commit();
   }
   if (debug) debug->finish(r);
@@ -277,6 +278,7 @@ int main(int argc, char** argv) {
       ->check(number_in({0.0, 86400.0, true}))
       ->needs(debug_dir);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line and no result line");
+  run_cmd->add_flag("--no-render", run.no_render, "leave map.png out of --out (sweeps where nobody looks at the maps)");
   BatchArgs batch;
   CLI::App* batch_cmd = app.add_subcommand("batch", "run every scene x planner x seed of a batch file");
   batch_cmd->footer(hphs::kExitCodeHelp);

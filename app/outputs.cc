@@ -101,7 +101,7 @@ void write_map_server(const OccupancyGrid& map, const std::string& dir, const st
   write_text(fs::path(dir) / (stem + ".yaml"), yaml.str());
 }
 
-void write_run_files(const RunResult& r, const World& world, const std::string& dir) {
+void write_run_files(const RunResult& r, const World& world, const std::string& dir, bool render) {
   const fs::path tmp(dir);
   write_text(tmp / "summary.json", summary_json(r.summary));
   {
@@ -125,9 +125,10 @@ void write_run_files(const RunResult& r, const World& world, const std::string& 
   }
   write_map_server(r.map, tmp.string(), "map");
   auto t0 = std::chrono::steady_clock::now();
-  render_map_png(r, world, (tmp / "map.png").string());
+  if (render) render_map_png(r, world, (tmp / "map.png").string());
   RunTiming timing = r.timing;
-  timing.render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  timing.render_ms =
+      render ? std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() : 0.0;
   // Sampled again after the render, so the figure is the run's true peak.
   rusage u{};
   getrusage(RUSAGE_SELF, &u);

@@ -21,7 +21,8 @@ void write_map_server(const OccupancyGrid& map, const std::string& dir, const st
 
 // Writes every output file of the run into the existing folder `dir`,
 // each through write_file_atomic(); throws OutputError naming the file.
-void write_run_files(const RunResult& result, const World& world, const std::string& dir);
+// Without `render`, map.png is left out (sweeps where nobody looks at maps).
+void write_run_files(const RunResult& result, const World& world, const std::string& dir, bool render = true);
 
 // The same into a new output folder (app/output_dir.h: DIR must not exist,
 // or be an earlier run's folder and `overwrite` set). Throws InputError for

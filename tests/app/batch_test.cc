@@ -15,6 +15,7 @@
 
 #include "app/aggregate.h"
 #include "sim/yaml_reader.h"
+#include "test_util.h"
 
 extern char** environ;
 
@@ -53,6 +54,24 @@ TEST(Batch, JobsComeInAFixedOrderWithSelfContainedCommandLines) {
   EXPECT_NE(lines.find("/bin/hphs-sim run --world "), std::string::npos);
   EXPECT_NE(lines.find("--seed 4 --quiet --out /tmp/out/runs/office/frontier/seed-4 --max-time 10"),
             std::string::npos);
+}
+
+TEST(Batch, RenderFalseLeavesTheMapsOut) {
+  std::string root = fs::current_path().string();
+  BatchConfig c = load_batch(write_file("norender.yaml", "name: n\nscenes: [" + root +
+                                                              "/worlds/maze.yaml]\nplanners: [{name: frontier}]\n"
+                                                              "seeds: [1]\nmax_time_s: 3\nrender: false\n"));
+  EXPECT_FALSE(c.render);
+  std::vector<BatchJob> jobs = batch_jobs(c, HPHS_SIM_BINARY, (fs::temp_directory_path() / "hphs_norender").string());
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_NE(emit_jobs(jobs).find("--no-render"), std::string::npos);
+  fs::path out = fs::temp_directory_path() / "hphs_norender_run";
+  fs::remove_all(out);
+  test::CliResult r = test::run_cli(
+      {"run", "--world", root + "/worlds/maze.yaml", "--max-time", "3", "--quiet", "--no-render", "--out", out.string()});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_TRUE(fs::exists(out / "map.pgm"));
+  EXPECT_FALSE(fs::exists(out / "map.png"));
 }
 
 TEST(Batch, BadFilesNameTheKey) {
