@@ -42,10 +42,12 @@ add_library(hphs_sim STATIC
   sim/lidar.cc
   sim/occupancy_grid.cc
   sim/mapper.cc
+  sim/odometry.cc
+  sim/scan_matcher.cc
   sim/ground_truth.cc
   sim/generate.cc)
 target_include_directories(hphs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hphs_sim PUBLIC yaml-cpp PRIVATE box2d::box2d)
+target_link_libraries(hphs_sim PUBLIC yaml-cpp PRIVATE box2d::box2d Eigen3::Eigen)
 
 # sim/import/: other scene formats (map_server, SDF) turned into worlds.
 add_library(hphs_import STATIC

@@ -8,6 +8,8 @@ add_executable(hphs_tests
   sim/world_test.cc
   sim/lidar_test.cc
   sim/mapper_test.cc
+  sim/odometry_test.cc
+  sim/scan_matcher_test.cc
   sim/ground_truth_test.cc
   sim/generate_test.cc
   sim/import_test.cc

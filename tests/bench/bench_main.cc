@@ -18,6 +18,7 @@
 #include "sim/lidar.h"
 #include "sim/mapper.h"
 #include "sim/physics.h"
+#include "sim/scan_matcher.h"
 
 namespace hphs {
 namespace {
@@ -95,6 +96,24 @@ void BM_MapperInsert(benchmark::State& st) {
   st.SetLabel(kScenes[st.range(0)]);
 }
 BENCHMARK(BM_MapperInsert)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+// The scan matcher (issue 19's front end) on a scene's start: the map of
+// ten scans, then one scan matched from a prediction 0.15 m and 3 deg off.
+void BM_ScanMatch(benchmark::State& st) {
+  World w = scene(static_cast<int>(st.range(0)));
+  Physics physics(w, RobotOptions{}, 0.02);
+  Lidar lidar(LidarOptions{}, 1);
+  Scan scan;
+  Mapper mapper(MapperOptions{});
+  for (int i = 0; i < 10; ++i) {
+    lidar.scan(physics, w.start, &scan);
+    mapper.insert(scan);
+  }
+  const Pose2 prediction{w.start.x + 0.15, w.start.y - 0.1, w.start.yaw + deg_to_rad(3.0)};
+  for (auto _ : st) benchmark::DoNotOptimize(match_scan(mapper.grid(), scan, prediction, ScanMatcherOptions{}));
+  st.SetLabel(kScenes[st.range(0)]);
+}
+BENCHMARK(BM_ScanMatch)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 void BM_GridGrowth(benchmark::State& st) {
   for (auto _ : st) {

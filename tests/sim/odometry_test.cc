@@ -1,0 +1,87 @@
+#include "sim/odometry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace hphs {
+namespace {
+
+TEST(Odometry, WithoutNoiseTheEstimateIsTheTruthBitForBit) {
+  Odometry odo(OdometryOptions{}, 7, {1.0, 2.0, 0.3});
+  Pose2 truth{1.0, 2.0, 0.3};
+  for (int i = 0; i < 5000; ++i) {
+    Pose2 next{truth.x + 0.013 * std::cos(truth.yaw), truth.y + 0.013 * std::sin(truth.yaw),
+               wrap_angle(truth.yaw + 0.0071)};
+    odo.step(truth, next);
+    truth = next;
+  }
+  EXPECT_EQ(odo.estimate().x, truth.x);
+  EXPECT_EQ(odo.estimate().y, truth.y);
+  EXPECT_EQ(odo.estimate().yaw, truth.yaw);
+}
+
+// Many increments of one true motion: their errors have mean 0 and the
+// spread the model gives (a generous bound: 5 standard errors of the mean,
+// 10 % on the spread).
+TEST(Odometry, IncrementsHaveTheConfiguredMeanAndSpread) {
+  OdometryOptions o;
+  o.alpha1 = 0.05;
+  o.alpha2 = 0.01;
+  o.alpha3 = 0.04;
+  o.alpha4 = 0.02;
+  GaussianNoise noise(42);
+  const Pose2 before{0, 0, 0};
+  const double trans = 0.02, turn = 0.01;  // one 50 Hz step at 1 m/s and 0.5 rad/s
+  const Pose2 after{trans * std::cos(0.5 * turn), trans * std::sin(0.5 * turn), turn};
+  const int n = 40000;
+  double sum_t = 0, sum_t2 = 0, sum_r = 0, sum_r2 = 0;
+  for (int i = 0; i < n; ++i) {
+    Pose2 p = apply_odometry_noise(before, before, after, o, &noise);
+    const double et = std::hypot(p.x, p.y) - trans, er = wrap_angle(p.yaw - turn);
+    sum_t += et;
+    sum_t2 += et * et;
+    sum_r += er;
+    sum_r2 += er * er;
+  }
+  const double rot1 = 0.5 * turn, rot2 = 0.5 * turn;
+  const double var_trans = o.alpha3 * trans * trans + o.alpha4 * (rot1 * rot1 + rot2 * rot2);
+  // The heading error is the sum of the two turns' errors.
+  const double var_rot = 2.0 * (o.alpha1 * rot1 * rot1 + o.alpha2 * trans * trans);
+  const double mean_t = sum_t / n, sd_t = std::sqrt(sum_t2 / n - mean_t * mean_t);
+  const double mean_r = sum_r / n, sd_r = std::sqrt(sum_r2 / n - mean_r * mean_r);
+  EXPECT_LT(std::fabs(mean_t), 5.0 * std::sqrt(var_trans / n));
+  EXPECT_LT(std::fabs(mean_r), 5.0 * std::sqrt(var_rot / n));
+  EXPECT_NEAR(sd_t, std::sqrt(var_trans), 0.1 * std::sqrt(var_trans));
+  EXPECT_NEAR(sd_r, std::sqrt(var_rot), 0.1 * std::sqrt(var_rot));
+}
+
+std::vector<Pose2> drive(uint64_t seed) {
+  OdometryOptions o;
+  o.alpha1 = o.alpha2 = o.alpha3 = o.alpha4 = 0.1;
+  Pose2 truth{0, 0, 0};
+  Odometry odo(o, seed, truth);
+  std::vector<Pose2> out;
+  for (int i = 0; i < 2000; ++i) {
+    Pose2 next{truth.x + 0.02 * std::cos(truth.yaw), truth.y + 0.02 * std::sin(truth.yaw),
+               wrap_angle(truth.yaw + 0.004)};
+    odo.step(truth, next);
+    truth = next;
+    out.push_back(odo.estimate());
+  }
+  return out;
+}
+
+TEST(Odometry, TheSameSeedGivesTheSameDriftAndAnotherSeedAnother) {
+  std::vector<Pose2> a = drive(3), b = drive(3), c = drive(4);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x);
+    EXPECT_EQ(a[i].yaw, b[i].yaw);
+  }
+  EXPECT_GT(std::hypot(a.back().x - c.back().x, a.back().y - c.back().y), 1e-3);
+}
+
+}  // namespace
+}  // namespace hphs

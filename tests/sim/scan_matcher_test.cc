@@ -1,0 +1,63 @@
+#include "sim/scan_matcher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/lidar.h"
+#include "sim/mapper.h"
+#include "sim/physics.h"
+#include "test_util.h"
+
+namespace hphs {
+namespace {
+
+// A room with furniture that breaks its symmetry, mapped from a known pose.
+struct MappedRoom {
+  World world;
+  Mapper mapper{MapperOptions{}};
+  MappedRoom() : world(test::square_room(4.0)) {
+    world.primitives.push_back(test::box(1.0, 1.5, 2.0, 2.2));
+    world.primitives.push_back(test::box(-2.5, -1.0, -2.0, 0.5));
+    Primitive pillar;
+    pillar.type = PrimitiveType::kCylinder;
+    pillar.center = {1.5, -2.0};
+    pillar.radius = 0.3;
+    pillar.z_max = 2.0;
+    world.primitives.push_back(pillar);
+  }
+};
+
+TEST(ScanMatcher, RecoversAKnownOffsetOnAMappedRoom) {
+  MappedRoom room;
+  Physics physics(room.world, RobotOptions{}, 0.02);
+  Lidar lidar(LidarOptions{}, 1);
+  Scan scan;
+  const Pose2 truth{0.2, -0.3, 0.4};
+  for (int i = 0; i < 10; ++i) {
+    lidar.scan(physics, truth, &scan);
+    room.mapper.insert(scan);
+  }
+  lidar.scan(physics, truth, &scan);  // a new scan, new noise
+  const Pose2 prediction{truth.x + 0.17, truth.y - 0.12, truth.yaw + deg_to_rad(3.0)};
+  ScanMatch m = match_scan(room.mapper.grid(), scan, prediction, ScanMatcherOptions{});
+  ASSERT_TRUE(m.ok) << m.score;
+  EXPECT_LT(std::hypot(m.pose.x - truth.x, m.pose.y - truth.y), 0.03);
+  EXPECT_LT(std::fabs(rad_to_deg(wrap_angle(m.pose.yaw - truth.yaw))), 0.5);
+  EXPECT_GT(m.score, 0.8);
+}
+
+TEST(ScanMatcher, TooFewReturnsLeaveThePredictionStanding) {
+  MappedRoom room;
+  Scan scan;
+  scan.azimuth_rad = {0.0f, 0.1f};
+  scan.band_range_m = {2.0f, 2.0f};
+  const Pose2 prediction{0.5, 0.5, 0.1};
+  ScanMatch m = match_scan(room.mapper.grid(), scan, prediction, ScanMatcherOptions{});
+  EXPECT_FALSE(m.ok);
+  EXPECT_EQ(m.pose.x, prediction.x);
+  EXPECT_EQ(m.returns, 2);
+}
+
+}  // namespace
+}  // namespace hphs
