@@ -28,6 +28,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(assimp 5 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
@@ -46,13 +47,16 @@ add_library(hphs_sim STATIC
 target_include_directories(hphs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hphs_sim PUBLIC yaml-cpp PRIVATE box2d::box2d)
 
-# sim/import/: other scene formats (map_server, SDF) turned into worlds.
+# sim/import/: other scene formats (map_server, SDF with its model folders
+# and meshes) turned into worlds. Assimp reads the meshes.
 add_library(hphs_import STATIC
   sim/import/map_server.cc
+  sim/import/model_path.cc
+  sim/import/mesh.cc
   sim/import/sdf.cc
   sim/import/scene.cc)
-target_link_libraries(hphs_import PUBLIC hphs_sim PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen opencv_core opencv_imgproc
-  opencv_imgcodecs)
+target_link_libraries(hphs_import PUBLIC hphs_sim PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen assimp::assimp opencv_core
+  opencv_imgproc opencv_imgcodecs)
 target_include_directories(hphs_import SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # planner/: consumes a map, a pose and a scan; never includes Box2D.

@@ -47,6 +47,10 @@ constexpr int kExitInput = 2;
 constexpr int kExitTimeout = 3;
 constexpr int kExitStuck = 4;
 
+constexpr const char* kModelPathHelp =
+    "folder of Gazebo models for model:// URIs (repeatable; searched before GZ_SIM_RESOURCE_PATH, "
+    "IGN_GAZEBO_RESOURCE_PATH, GAZEBO_MODEL_PATH)";
+
 std::atomic<int> g_signal{0};
 
 void on_signal(int sig) { g_signal = sig; }
@@ -61,6 +65,7 @@ int exit_code_for(const std::string& status) {
 struct RunArgs {
   std::string world;
   std::string start;
+  std::vector<std::string> model_paths;
   std::string planner = "frontier";
   std::vector<std::string> configs;
   uint64_t seed = 1;
@@ -73,9 +78,10 @@ struct RunArgs {
 };
 
 int cmd_run(const RunArgs& a) {
-  std::optional<hphs::Pose2> start;
-  if (!a.start.empty()) start = hphs::parse_start(a.start, "--start");
-  hphs::World world = hphs::load_scene(a.world, start);
+  hphs::SceneOptions scene;
+  if (!a.start.empty()) scene.start = hphs::parse_start(a.start, "--start");
+  scene.model_paths = a.model_paths;
+  hphs::World world = hphs::load_scene(a.world, scene);
   hphs::RunConfig config;
   for (const std::string& c : a.configs) hphs::apply_config_file(c, &config);
   if (a.max_time_s > 0) config.sim.max_time_s = a.max_time_s;
@@ -186,6 +192,7 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand("run", "explore one world with one planner and seed");
   run_cmd->add_option("--world", run.world, "scene: world YAML, map_server map.yaml or SDF .world")->required();
   run_cmd->add_option("--start", run.start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
+  run_cmd->add_option("--model-path", run.model_paths, kModelPathHelp)->allow_extra_args(false);
   run_cmd->add_option("--planner", run.planner, "planner: hphs, frontier, tdle, tare or oracle (default frontier)");
   run_cmd->add_option("--config", run.configs, "config file(s) applied in order over the defaults");
   run_cmd->add_option("--seed", run.seed, "seed of the sensor noise");
@@ -222,10 +229,12 @@ int main(int argc, char** argv) {
   gen_cmd->add_option("--size", gen_size, "width x height in metres, e.g. 30x20");
   gen_cmd->add_option("--out", gen_out, "world file to write")->required();
   std::string conv_in, conv_out, conv_start;
+  std::vector<std::string> conv_model_paths;
   CLI::App* conv_cmd = app.add_subcommand("convert", "turn an SDF world or a map_server map into a world YAML");
   conv_cmd->add_option("in", conv_in, "SDF .world, map_server map.yaml or world YAML")->required();
   conv_cmd->add_option("out", conv_out, "world YAML to write")->required();
   conv_cmd->add_option("--start", conv_start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
+  conv_cmd->add_option("--model-path", conv_model_paths, kModelPathHelp)->allow_extra_args(false);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -259,12 +268,19 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (conv_cmd->parsed()) {
-      std::optional<hphs::Pose2> start;
-      if (!conv_start.empty()) start = hphs::parse_start(conv_start, "--start");
-      hphs::World world = hphs::load_scene(conv_in, start);
+      hphs::SceneOptions scene;
+      if (!conv_start.empty()) scene.start = hphs::parse_start(conv_start, "--start");
+      scene.model_paths = conv_model_paths;
+      std::vector<std::string> notes;
+      hphs::World world = hphs::load_scene(conv_in, scene, &notes);
+      std::string header = "converted by: hphs-sim convert " + conv_in;
+      for (const std::string& n : notes) {
+        std::fprintf(stderr, "hphs-sim: note: %s\n", n.c_str());
+        header += "\n# skipped: " + n;
+      }
       // Written beside the target and renamed, so OUT is whole or absent.
       std::string tmp = conv_out + ".partial";
-      hphs::save_world(world, tmp, "converted by: hphs-sim convert " + conv_in);
+      hphs::save_world(world, tmp, header);
       std::filesystem::rename(tmp, conv_out);
       std::printf("%s: %s, %zu primitives, start (%.3f, %.3f, %.3f)\n", conv_out.c_str(), world.name.c_str(),
                   world.primitives.size(), world.start.x, world.start.y, world.start.yaw);

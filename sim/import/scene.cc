@@ -13,16 +13,34 @@ namespace hphs {
 SceneFormat scene_format(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".world" || ext == ".sdf") return SceneFormat::kSdf;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    const std::filesystem::path dir(path);
+    if (std::filesystem::exists(dir / "model.config", ec) || std::filesystem::exists(dir / "model.sdf", ec)) {
+      return SceneFormat::kSdf;
+    }
+    throw InputError(path + ": a folder, but not a Gazebo model folder (no model.config nor model.sdf)");
+  }
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
   return is_map_server_yaml(path) ? SceneFormat::kMapServer : SceneFormat::kWorldYaml;
 }
 
 World load_scene(const std::string& path, const std::optional<Pose2>& start) {
+  SceneOptions o;
+  o.start = start;
+  return load_scene(path, o);
+}
+
+World load_scene(const std::string& path, const SceneOptions& options, std::vector<std::string>* notes) {
+  const std::optional<Pose2>& start = options.start;
   World w;
   switch (scene_format(path)) {
-    case SceneFormat::kSdf:
-      w = load_sdf(path);
+    case SceneFormat::kSdf: {
+      SdfOptions sdf;
+      sdf.model_paths = options.model_paths;
+      w = load_sdf(path, sdf, notes);
       break;
+    }
     case SceneFormat::kMapServer:
       w = world_from_map(read_map_server(path));
       break;

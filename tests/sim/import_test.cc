@@ -309,9 +309,9 @@ TEST(Sdf, BadInputNamesFileAndLine) {
       {world("<collision name='c'><geometry><cylinder><radius>1</radius></cylinder></geometry></collision>"),
        "w.world:5: <cylinder>: missing <length>"},
       {world("<collision name='c'><geometry><mesh><uri>model://x/y.dae</uri></mesh></geometry></collision>"),
-       "w.world:5: <mesh>: mesh 'model://x/y.dae' has no stand-in"},
+       "w.world:5: <mesh>: mesh 'model://x/y.dae': no folder 'x' found; searched:"},
       {"<sdf version='1.7'><world name='w'><include><uri>model://table</uri></include></world></sdf>",
-       "w.world:1: <include>: <include> is not supported"},
+       "w.world:1: <include>: include 'model://table': no folder 'table' found; searched:"},
       {world(""), "w.world: the world has no collision geometry above the floor"},
   };
   for (const Case& c : cases) {
