@@ -11,6 +11,7 @@ add_executable(hphs_tests
   sim/ground_truth_test.cc
   sim/generate_test.cc
   sim/import_test.cc
+  sim/gazebo_import_test.cc
   planner/grid_search_test.cc
   planner/frontier_planner_test.cc
   planner/hphs_test.cc
