@@ -43,7 +43,7 @@ target_link_libraries(hphs_bench PRIVATE hphs_app benchmark::benchmark)
 # libFuzzer targets, one per loader (clang only): scripts/fuzz.sh builds
 # them with -DHPHS_FUZZ=ON in build-fuzz/ and runs each for a bounded time.
 if(HPHS_FUZZ)
-  foreach(target world config batch regression map_yaml map_image sdf)
+  foreach(target world config batch regression map_yaml map_image sdf model_config mesh)
     add_executable(fuzz_${target} fuzz/fuzz_main.cc fuzz/entries.cc)
     target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(fuzz_${target} PRIVATE HPHS_FUZZ_TARGET="${target}")

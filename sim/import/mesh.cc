@@ -97,16 +97,23 @@ cv::Mat cross_section(const std::vector<Triangle3>& tris, double h, const Raster
     if (slice(t, h, &s)) segs.push_back(s);
   }
   cv::Mat m = cv::Mat::zeros(g.rows, g.cols, CV_8U);
-  std::vector<std::pair<double, int>> xs;
-  for (int r = 0; r < g.rows; ++r) {
-    const double y = g.y0 + (r + 0.5) * g.cell;
-    xs.clear();
-    for (const Segment& e : segs) {
-      bool up = e.y1 > e.y0;
-      double lo = up ? e.y0 : e.y1, hi = up ? e.y1 : e.y0;
-      if (!(y >= lo && y < hi)) continue;
-      xs.push_back({e.x0 + (y - e.y0) / (e.y1 - e.y0) * (e.x1 - e.x0), up ? 1 : -1});
+  // Each segment visits only the rows whose centres it spans, so a large
+  // mesh costs its crossings, not rows times segments.
+  std::vector<std::vector<std::pair<double, int>>> rows(g.rows);
+  for (const Segment& e : segs) {
+    bool up = e.y1 > e.y0;
+    double lo = up ? e.y0 : e.y1, hi = up ? e.y1 : e.y0;
+    int r0 = std::max(0, static_cast<int>(std::ceil(g.row_of(lo))));
+    int r1 = std::min(g.rows - 1, static_cast<int>(std::ceil(g.row_of(hi))) - 1);
+    for (int r = r0; r <= r1; ++r) {
+      const double y = g.y0 + (r + 0.5) * g.cell;
+      if (!(y >= lo && y < hi)) continue;  // half-open: a shared end counts once
+      rows[r].push_back({e.x0 + (y - e.y0) / (e.y1 - e.y0) * (e.x1 - e.x0), up ? 1 : -1});
     }
+  }
+  for (int r = 0; r < g.rows; ++r) {
+    std::vector<std::pair<double, int>>& xs = rows[r];
+    if (xs.empty()) continue;
     std::sort(xs.begin(), xs.end());
     int total = 0;
     for (const auto& x : xs) total += x.second;
@@ -179,18 +186,23 @@ void hole_free_outlines(const cv::Mat& mask, int depth, std::vector<std::vector<
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hier;
     cv::findContours(part.clone(), contours, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
-    int outer = -1, hole = -1;
+    int outer = -1;
+    std::vector<int> hole_x;
     for (size_t i = 0; i < contours.size(); ++i) {
       if (hier[i][3] < 0 && outer < 0) outer = static_cast<int>(i);
-      if (hier[i][3] >= 0 && hole < 0) hole = static_cast<int>(i);
+      if (hier[i][3] >= 0) {
+        cv::Rect hb = cv::boundingRect(contours[i]);
+        hole_x.push_back(hb.x + hb.width / 2);
+      }
     }
     if (outer < 0) continue;
-    if (hole < 0 || depth >= 16) {  // past 16 cuts the holes are filled
+    if (hole_x.empty() || depth >= 16) {  // past 16 cuts the holes are filled
       out->push_back(contours[outer]);
       continue;
     }
-    cv::Rect hb = cv::boundingRect(contours[hole]);
-    int cut = hb.x + hb.width / 2;
+    // Through the median hole, so that many rooms in a row take few cuts.
+    std::nth_element(hole_x.begin(), hole_x.begin() + hole_x.size() / 2, hole_x.end());
+    int cut = hole_x[hole_x.size() / 2];
     cv::Mat left = part.clone(), right = part.clone();
     left.colRange(cut + 1, part.cols).setTo(0);
     right.colRange(0, cut).setTo(0);

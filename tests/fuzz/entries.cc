@@ -102,12 +102,48 @@ void sdf(const uint8_t* d, size_t n) {
   build(w);
 }
 
+// A model folder whose model.config is the input, with two SDF files to
+// choose between; the folder is loaded as a scene.
+void model_config(const uint8_t* d, size_t n) {
+  fs::create_directories(scratch() / "mc");
+  auto model = [](const char* second_x) {
+    return std::string("<sdf version='1.7'><model name='m'><link name='l'><collision name='a'>"
+                       "<geometry><box><size>1 1 1</size></box></geometry></collision><collision name='b'><pose>") +
+           second_x + " 0 0 0 0 0</pose><geometry><box><size>1 1 1</size></box></geometry></collision></link></model></sdf>";
+  };
+  put("mc/model.sdf", model("3"));
+  put("mc/model-1_7.sdf", model("4"));
+  put("mc/model.config", d, n);
+  SceneOptions o;
+  o.start = Pose2{1.5, 0.0, 0.0};
+  build(load_scene((scratch() / "mc").string(), o));
+}
+
+// A mesh file (COLLADA when the input starts with '<', OBJ with 'v ' or
+// '#', STL otherwise) as the collision of a world's model.
+void mesh(const uint8_t* d, size_t n) {
+  std::string ext = ".stl";
+  if (n > 0 && d[0] == '<') ext = ".dae";
+  if (n > 1 && (d[0] == '#' || (d[0] == 'v' && d[1] == ' '))) ext = ".obj";
+  put("m" + ext, d, n);
+  std::string world = put("mesh.world",
+                          "<sdf version='1.7'><world name='w'><model name='m'><link name='l'><collision name='c'>"
+                          "<geometry><mesh><uri>m" + ext + "</uri><scale>1 1 1</scale></mesh></geometry></collision>"
+                          "<collision name='post'><pose>5 5 0.5 0 0 0</pose><geometry><box><size>0.1 0.1 1</size>"
+                          "</box></geometry></collision></link></model></world></sdf>");
+  World w = load_sdf(world);
+  validate_world(w, "fuzz");
+  Box2 b = w.bounds();
+  if (b.max_x - b.min_x < 200 && b.max_y - b.min_y < 200) build(w);
+}
+
 }  // namespace
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> t = {
       {"world", world_yaml}, {"config", config_yaml}, {"batch", batch_yaml}, {"regression", regression_yaml},
-      {"map_yaml", map_yaml}, {"map_image", map_image}, {"sdf", sdf}};
+      {"map_yaml", map_yaml}, {"map_image", map_image}, {"sdf", sdf},
+      {"model_config", model_config}, {"mesh", mesh}};
   return t;
 }
 
