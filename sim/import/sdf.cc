@@ -360,8 +360,15 @@ class SceneLoader {
                         describe_search_path(dirs_) + ")");
       }
     } else if (mu) {
-      if (!mu->rest.empty()) r.fail(inc, "include '" + uri + "': the URI must name a model folder, model://NAME");
+      // model://NAME/SUB names the folder SUB inside NAME (a model kept
+      // inside another model's folder).
       std::optional<std::string> found = find_model_dir(mu->model, dirs_);
+      if (found && !mu->rest.empty()) {
+        std::error_code ec;
+        fs::path sub = fs::path(*found) / mu->rest;
+        if (!fs::is_directory(sub, ec)) r.fail(inc, "include '" + uri + "': no model folder " + sub.string());
+        found = sub.string();
+      }
       if (!found) {
         if (is_known_empty_model(mu->model)) {
           note(where + ": include '" + uri + "' holds no collision geometry; skipped");

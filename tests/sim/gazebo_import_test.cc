@@ -392,6 +392,8 @@ TEST(GazeboImport, ErrorsNameTheFileAndLineOrTheUriAndTheFolders) {
        "w.world:3: <include>: include 'https://fuel.gazebosim.org/1.0/OpenRobotics/models/Cafe table': models are "
        "not fetched from a model server; download it into a folder named 'Cafe table' on the model path (" + searched},
       {"", "w.world:3: <include>: <include> without a <uri>"},
+      {"model://hill/nowhere", "w.world:3: <include>: include 'model://hill/nowhere': no model folder " +
+                                   (models / "hill/nowhere").string()},
   };
   SdfOptions o;
   o.model_paths = {models.string()};
@@ -402,6 +404,16 @@ TEST(GazeboImport, ErrorsNameTheFileAndLineOrTheUriAndTheFolders) {
     EXPECT_NE(err.find(c.expect), std::string::npos) << "got: " << err << "\nwanted: " << c.expect;
     EXPECT_EQ(err.find('\n'), std::string::npos) << "one line: " << err;
   }
+  // model://NAME/SUB: a model folder kept inside another's.
+  write(models / "hill/post/model.sdf", "<sdf version='1.7'><model name='post'><pose>1 0 0 0 0 0</pose><link name='l'>"
+                                        "<collision name='c'><geometry><box><size>0.2 0.2 1</size></box></geometry>"
+                                        "</collision></link></model></sdf>");
+  write(d / "w.world", "<sdf version='1.7'>\n<world name='w'>\n<include><uri>model://hill/post</uri></include>\n"
+                       "</world>\n</sdf>\n");
+  World post = load_sdf((d / "w.world").string(), o);
+  ASSERT_EQ(post.primitives.size(), 1u);
+  EXPECT_EQ(post.primitives[0].name, "post/l");
+  EXPECT_NEAR(post.primitives[0].center.x, 1.0, 1e-12);  // the model's own pose, the include having none
   // The sun and ground plane of a Gazebo install, when not on the path.
   write(d / "w.world", "<sdf version='1.7'>\n<world name='w'>\n<include><uri>model://sun</uri></include>\n"
                        "</world>\n</sdf>\n");
