@@ -219,8 +219,8 @@ TEST(BadInput, SdfWorld) {
       {"empty world", "w.world", "<sdf version='1.7'><world name='w'></world></sdf>",
        "the world has no collision geometry above the floor"},
       {"unsupported geometry", "w.world", world("<heightmap/>"), ":7: <heightmap>: geometry <heightmap> is not"},
-      {"mesh without a stand-in", "w.world", world("<mesh><uri>model://a/b.dae</uri></mesh>"),
-       ":7: <mesh>: mesh 'model://a/b.dae' has no stand-in"},
+      {"mesh not found", "w.world", world("<mesh><uri>model://a/b.dae</uri></mesh>"),
+       ":7: <mesh>: mesh 'model://a/b.dae': no folder 'a' found; searched:"},
       {"start inside an obstacle", "w.world", world("<box><size>1 1 1</size></box>"),
        "key 'start': start lies inside primitive 'm/l'"},
   };
