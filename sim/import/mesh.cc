@@ -4,7 +4,6 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <tinyxml2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,17 +34,6 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], m, out);
-}
-
-// COLLADA's <up_axis>; Assimp is told to leave it alone so that the turn
-// to z up is the one Gazebo makes, stated here.
-std::string collada_up_axis(const std::string& path) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) return "Y_UP";
-  const tinyxml2::XMLElement* root = doc.RootElement();
-  const tinyxml2::XMLElement* asset = root != nullptr ? root->FirstChildElement("asset") : nullptr;
-  const tinyxml2::XMLElement* up = asset != nullptr ? asset->FirstChildElement("up_axis") : nullptr;
-  return up != nullptr && up->GetText() != nullptr ? up->GetText() : "Y_UP";
 }
 
 // Where a triangle meets the plane z = h (h strictly inside its z range):
@@ -254,6 +242,9 @@ std::vector<Triangle3> read_mesh(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such mesh file");
   Assimp::Importer importer;
+  // Gazebo reads COLLADA vertices with z up whatever <up_axis> says
+  // (TurtleBot3's Y_UP hexagons stand upright there), so Assimp must not
+  // turn them; it still applies <unit>.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
   if (scene == nullptr || scene->mRootNode == nullptr) {
@@ -262,17 +253,6 @@ std::vector<Triangle3> read_mesh(const std::string& path) {
   }
   std::vector<Triangle3> tris;
   collect(scene, scene->mRootNode, aiMatrix4x4(), &tris);
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".dae") {
-    std::string up = collada_up_axis(path);
-    for (Triangle3& t : tris) {
-      for (Point3& v : t) {
-        if (up == "Y_UP") v = {v[0], -v[2], v[1]};  // +y becomes +z
-        if (up == "X_UP") v = {v[1], v[2], v[0]};   // +x becomes +z
-      }
-    }
-  }
   for (const Triangle3& t : tris) {
     for (const Point3& v : t) {
       for (double c : v) {

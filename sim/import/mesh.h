@@ -20,8 +20,8 @@ using Point3 = std::array<double, 3>;      // x, y, z (m)
 using Triangle3 = std::array<Point3, 3>;  // counter-clockwise seen from outside
 
 // Triangles in the mesh's own frame, z up, in metres: node transforms
-// applied; for COLLADA also <unit> and <up_axis> (Y_UP, the default, is
-// turned to z up as Gazebo does). Throws InputError starting with `path`
+// applied; for COLLADA also <unit>, while <up_axis> is ignored as Gazebo
+// ignores it. Throws InputError starting with `path`
 // for a file that is absent, unreadable, corrupt or has no triangles.
 std::vector<Triangle3> read_mesh(const std::string& path);
 

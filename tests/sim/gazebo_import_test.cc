@@ -308,21 +308,23 @@ std::vector<Triangle3> box_triangles(double x0, double x1, double y0, double y1,
   return t;
 }
 
-TEST(GazeboMesh, ColladaUpAxisIsTurnedToZ) {
+TEST(GazeboMesh, ColladaUnitAppliesAndUpAxisIsIgnoredAsGazeboDoes) {
   fs::path d = temp_dir("up");
-  // Y_UP: the box's 1.5 m side along y is its height.
-  write(d / "y.dae", collada(box_triangles(0, 1, 0, 1.5, -0.5, 0.5), "Y_UP"));
-  write(d / "z.dae", collada(box_triangles(0, 1, 0, 1.5, 0, 0.5), "Z_UP"));
+  std::string y_up = collada(box_triangles(0, 1, 0, 1.5, 0, 0.5), "Y_UP");
+  write(d / "y.dae", y_up);
   std::vector<Primitive> y = mesh_footprint(read_mesh((d / "y.dae").string()), "y");
   ASSERT_EQ(y.size(), 1u);
   EXPECT_NEAR(y[0].z_min, 0.0, 1e-6);
-  EXPECT_NEAR(y[0].z_max, 1.5, 1e-6);
+  EXPECT_NEAR(y[0].z_max, 0.5, 1e-6);
   Box2 b = y[0].bounds();
-  EXPECT_NEAR(b.min_y, -0.5, kGrowth);  // z became -y
-  EXPECT_NEAR(b.max_y, 0.5, kGrowth);
-  std::vector<Primitive> z = mesh_footprint(read_mesh((d / "z.dae").string()), "z");
-  ASSERT_EQ(z.size(), 1u);
-  EXPECT_NEAR(z[0].z_max, 0.5, 1e-6);
+  EXPECT_NEAR(b.max_y, 1.5, kGrowth);
+  // In inches (0.0254 m), as SketchUp writes them.
+  std::string inches = y_up;
+  inches.replace(inches.find("<unit meter='1'/>"), 17, "<unit meter='0.0254'/>");
+  write(d / "in.dae", inches);
+  std::vector<Primitive> in = mesh_footprint(read_mesh((d / "in.dae").string()), "in");
+  ASSERT_FALSE(in.empty());
+  EXPECT_NEAR(in[0].z_max, 0.5 * 0.0254, 1e-6);
 }
 
 TEST(GazeboMesh, SheetsKeepAThicknessAndFlatOrSunkenMeshesVanish) {
