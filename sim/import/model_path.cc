@@ -64,6 +64,72 @@ std::optional<std::string> find_model_dir(const std::string& name, const std::ve
   return std::nullopt;
 }
 
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// The entry of `dir` named `name` up to case, or nothing.
+std::optional<fs::path> child_nocase(const fs::path& dir, const std::string& name) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return std::nullopt;
+  std::optional<fs::path> found;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::string n = e.path().filename().string();
+    if (n == name) return e.path();
+    if (!found && lower(n) == lower(name)) found = e.path();
+  }
+  return found;
+}
+
+}  // namespace
+
+std::optional<std::string> find_fuel_model(const std::string& uri, std::vector<std::string>* searched) {
+  // https://HOST/1.0/OWNER/models/NAME[/VERSION][/...]
+  size_t scheme = uri.find("://");
+  if (scheme == std::string::npos) return std::nullopt;
+  std::vector<std::string> parts;
+  std::stringstream ss(uri.substr(scheme + 3));
+  std::string part;
+  while (std::getline(ss, part, '/')) {
+    if (!part.empty()) parts.push_back(part);
+  }
+  if (parts.size() < 5 || lower(parts[3]) != "models") return std::nullopt;
+  const std::string host = parts[0], owner = parts[2], name = parts[4];
+  const std::string version = parts.size() > 5 ? parts[5] : "";
+  std::vector<fs::path> caches;
+  if (const char* c = std::getenv("GZ_FUEL_CACHE_PATH")) {
+    caches.push_back(c);
+  } else if (const char* home = std::getenv("HOME")) {
+    caches.push_back(fs::path(home) / ".gz/fuel");
+    caches.push_back(fs::path(home) / ".ignition/fuel");
+  }
+  for (const fs::path& cache : caches) {
+    if (searched != nullptr) searched->push_back(cache.string());
+    std::optional<fs::path> p = child_nocase(cache, host);
+    if (p) p = child_nocase(*p, owner);
+    if (p) p = child_nocase(*p, "models");
+    if (p) p = child_nocase(*p, name);
+    if (!p) continue;
+    if (!version.empty() && version != "tip") {
+      if (std::optional<fs::path> v = child_nocase(*p, version)) return v->string();
+      continue;
+    }
+    long best = -1;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(*p, ec)) {
+      std::string n = e.path().filename().string();
+      char* end = nullptr;
+      long v = std::strtol(n.c_str(), &end, 10);
+      if (!n.empty() && *end == '\0' && v > best && e.is_directory(ec)) best = v;
+    }
+    if (best >= 0) return (*p / std::to_string(best)).string();
+  }
+  return std::nullopt;
+}
+
 std::string model_sdf_file(const std::string& model_dir) {
   const fs::path dir(model_dir);
   const fs::path config = dir / "model.config";

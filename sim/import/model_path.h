@@ -36,6 +36,14 @@ std::optional<ModelUri> parse_model_uri(const std::string& uri);
 // The folder `dirs[i]/NAME` of the first folder holding one, or nothing.
 std::optional<std::string> find_model_dir(const std::string& name, const std::vector<std::string>& dirs);
 
+// The folder of a model-server URI
+// (https://fuel.gazebosim.org/1.0/OWNER/models/NAME[/VERSION]) in Gazebo's
+// download cache, if it was downloaded: GZ_FUEL_CACHE_PATH, else
+// ~/.gz/fuel, then ~/.ignition/fuel; inside, HOST/OWNER/models/NAME/VERSION
+// (names compared without case; the highest version without one). `searched`
+// gets the cache folders looked in.
+std::optional<std::string> find_fuel_model(const std::string& uri, std::vector<std::string>* searched);
+
 // The SDF file of a model folder: the entry of `model.config` with the
 // highest version not above 1.11, or `model.sdf` when the folder
 // has no model.config. Throws InputError naming model.config and its line

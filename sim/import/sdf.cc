@@ -349,15 +349,26 @@ class SceneLoader {
       std::string tail = uri;
       while (!tail.empty() && tail.back() == '/') tail.pop_back();
       model_name = tail.substr(tail.find_last_of('/') + 1);
-      if (std::optional<std::string> local = find_model_dir(model_name, dirs_)) {
+      // .../models/NAME/VERSION: the name is the part before the version.
+      size_t models = tail.find("/models/");
+      if (models != std::string::npos) {
+        std::string after = tail.substr(models + 8);
+        model_name = after.substr(0, after.find('/'));
+      }
+      std::vector<std::string> caches;
+      if (std::optional<std::string> cached = find_fuel_model(uri, &caches)) {
+        dir = *cached;
+      } else if (std::optional<std::string> local = find_model_dir(model_name, dirs_)) {
         dir = *local;
       } else if (is_known_empty_model(model_name)) {
         note(where + ": include '" + uri + "' holds no collision geometry; skipped");
         return;
       } else {
-        r.fail(inc, "include '" + uri + "': models are not fetched from a model server; download it into a "
-                    "folder named '" + model_name + "' on the model path (searched: " +
-                        describe_search_path(dirs_) + ")");
+        std::vector<std::string> all = caches;
+        all.insert(all.end(), dirs_.begin(), dirs_.end());
+        r.fail(inc, "include '" + uri + "': models are not fetched from a model server; download it (gz fuel "
+                    "download) or put it in a folder named '" + model_name + "' on the model path (searched: " +
+                        describe_search_path(all) + ")");
       }
     } else if (mu) {
       // model://NAME/SUB names the folder SUB inside NAME (a model kept

@@ -392,13 +392,15 @@ TEST(GazeboImport, ErrorsNameTheFileAndLineOrTheUriAndTheFolders) {
       {"model://cycle", "relative_to='a': the frames refer to each other in a cycle"},
       {"https://fuel.gazebosim.org/1.0/OpenRobotics/models/Cafe table",
        "w.world:3: <include>: include 'https://fuel.gazebosim.org/1.0/OpenRobotics/models/Cafe table': models are "
-       "not fetched from a model server; download it into a folder named 'Cafe table' on the model path (" + searched},
+       "not fetched from a model server; download it (gz fuel download) or put it in a folder named 'Cafe table' on "
+       "the model path (searched: " + (d / "fuel").string() + ", " + models.string()},
       {"", "w.world:3: <include>: <include> without a <uri>"},
       {"model://hill/nowhere", "w.world:3: <include>: include 'model://hill/nowhere': no model folder " +
                                    (models / "hill/nowhere").string()},
   };
   SdfOptions o;
   o.model_paths = {models.string()};
+  setenv("GZ_FUEL_CACHE_PATH", (d / "fuel").string().c_str(), 1);
   for (const Case& c : cases) {
     write(d / "w.world", "<sdf version='1.7'>\n<world name='w'>\n<include><uri>" + c.include +
                              "</uri></include>\n</world>\n</sdf>\n");
@@ -416,6 +418,20 @@ TEST(GazeboImport, ErrorsNameTheFileAndLineOrTheUriAndTheFolders) {
   ASSERT_EQ(post.primitives.size(), 1u);
   EXPECT_EQ(post.primitives[0].name, "post/l");
   EXPECT_NEAR(post.primitives[0].center.x, 1.0, 1e-12);  // the model's own pose, the include having none
+  // A model-server model found in Gazebo's download cache (names up to
+  // case, the newest version).
+  for (const char* v : {"1", "2"}) {
+    write(d / "fuel/fuel.gazebosim.org/openrobotics/models/cafe table" / v / "model.sdf",
+          std::string("<sdf version='1.7'><model name='cafe'><link name='l'><collision name='c'><geometry><box><size>") +
+              v + " 1 1</size></box></geometry></collision></link></model></sdf>");
+  }
+  write(d / "w.world", "<sdf version='1.7'>\n<world name='w'>\n<include><uri>"
+                       "https://fuel.gazebosim.org/1.0/OpenRobotics/models/Cafe table</uri><pose>3 0 0.5 0 0 0</pose>"
+                       "</include>\n</world>\n</sdf>\n");
+  World cafe = load_sdf((d / "w.world").string(), o);
+  ASSERT_EQ(cafe.primitives.size(), 1u);
+  EXPECT_NEAR(cafe.primitives[0].size.x, 2.0, 1e-12);
+  unsetenv("GZ_FUEL_CACHE_PATH");
   // The sun and ground plane of a Gazebo install, when not on the path.
   write(d / "w.world", "<sdf version='1.7'>\n<world name='w'>\n<include><uri>model://sun</uri></include>\n"
                        "</world>\n</sdf>\n");
