@@ -98,11 +98,35 @@ class SdfReader {
     return v;
   }
 
-  // The numbers of the <pose> child of e (zero without one), ignoring
-  // its frame.
+  // A <pose> element's own numbers: x y z roll pitch yaw in radians, in
+  // degrees with degrees='true', or x y z qx qy qz qw with
+  // rotation_format='quat_xyzw' (SDF 1.9); empty is the identity.
+  Pose3 read_pose(const XMLElement* p) const {
+    if (text_of(p).empty()) return {};
+    const char* format = p->Attribute("rotation_format");
+    std::string f = format != nullptr ? format : "euler_rpy";
+    if (f == "quat_xyzw") {
+      std::vector<double> v = numbers(p, 7);
+      Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+      if (q.norm() < 1e-9) fail(p, "the quaternion is zero");
+      Pose3 out;
+      out.t = {v[0], v[1], v[2]};
+      out.R = q.normalized().toRotationMatrix();
+      return out;
+    }
+    if (f != "euler_rpy") fail(p, "rotation_format='" + f + "' (euler_rpy or quat_xyzw)");
+    std::vector<double> v = numbers(p, 6);
+    const char* deg = p->Attribute("degrees");
+    if (deg != nullptr && (std::string(deg) == "true" || std::string(deg) == "1")) {
+      for (int k = 3; k < 6; ++k) v[k] *= M_PI / 180.0;
+    }
+    return pose_from(v);
+  }
+
+  // The <pose> child of e (zero without one), ignoring its frame.
   Pose3 plain_pose(const XMLElement* e) const {
     const XMLElement* p = e->FirstChildElement("pose");
-    return p == nullptr ? Pose3{} : pose_from(numbers(p, 6));
+    return p == nullptr ? Pose3{} : read_pose(p);
   }
 
   // <static> and the like: true, false, 1 or 0.
@@ -150,7 +174,7 @@ class Scope {
     const XMLElement* p = e->FirstChildElement("pose");
     std::string frame = default_frame;
     if (p != nullptr && p->Attribute("relative_to") != nullptr) frame = p->Attribute("relative_to");
-    Pose3 local = p != nullptr ? pose_from(r_.numbers(p, 6)) : Pose3{};
+    Pose3 local = p != nullptr ? r_.read_pose(p) : Pose3{};
     return compose(frame_pose(frame, p != nullptr ? p : e), local);
   }
 
@@ -302,6 +326,7 @@ class SceneLoader {
   void add_model(const SdfReader& r, const XMLElement* m, const Pose3& frame, const std::string& name,
                  const ModelState* ms, const double* scale) {
     if (is_camera_only(m)) return;
+    if (m->Attribute("placement_frame") != nullptr) r.fail(m, "placement_frame is not supported");
     r.flag(m, "static", false);  // checked; every model is a fixed obstacle here
     Scope scope(r, m);
     for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -340,6 +365,7 @@ class SceneLoader {
     const std::string uri = text_of(inc->FirstChildElement("uri"));
     if (uri.empty()) r.fail(inc, "<include> without a <uri>");
     r.flag(inc, "static", false);
+    if (const XMLElement* pf = inc->FirstChildElement("placement_frame")) r.fail(pf, "placement_frame is not supported");
     const std::string where = r.file() + ":" + std::to_string(inc->GetLineNum());
     std::string dir;
     std::optional<ModelUri> mu = parse_model_uri(uri);

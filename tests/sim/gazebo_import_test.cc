@@ -375,6 +375,8 @@ TEST(GazeboImport, ErrorsNameTheFileAndLineOrTheUriAndTheFolders) {
   model("cycle", "<frame name='a'><pose relative_to='b'>0 0 0 0 0 0</pose></frame>\n"
                  "<frame name='b'><pose relative_to='a'>0 0 0 0 0 0</pose></frame>\n"
                  "<link name='l'>\n<pose relative_to='a'>0 0 0 0 0 0</pose>\n</link>");
+  model("placed", "<include>\n<uri>model://hill</uri>\n<placement_frame>l</placement_frame>\n</include>");
+  model("quat", "<link name='l'>\n<pose rotation_format='quat'>0 0 0 0 0 0 1</pose>\n</link>");
   const std::string searched = "searched: " + models.string();
   struct Case {
     std::string include, expect;
@@ -390,6 +392,8 @@ TEST(GazeboImport, ErrorsNameTheFileAndLineOrTheUriAndTheFolders) {
       {"model://self", "self/model.sdf:3: <include>: include 'model://self' is circular"},
       {"model://badframe", "badframe/model.sdf:4: <pose>: relative_to='nowhere': no link, model, frame or joint"},
       {"model://cycle", "relative_to='a': the frames refer to each other in a cycle"},
+      {"model://placed", "placed/model.sdf:5: <placement_frame>: placement_frame is not supported"},
+      {"model://quat", "quat/model.sdf:4: <pose>: rotation_format='quat' (euler_rpy or quat_xyzw)"},
       {"https://fuel.gazebosim.org/1.0/OpenRobotics/models/Cafe table",
        "w.world:3: <include>: include 'https://fuel.gazebosim.org/1.0/OpenRobotics/models/Cafe table': models are "
        "not fetched from a model server; download it (gz fuel download) or put it in a folder named 'Cafe table' on "
@@ -418,6 +422,19 @@ TEST(GazeboImport, ErrorsNameTheFileAndLineOrTheUriAndTheFolders) {
   ASSERT_EQ(post.primitives.size(), 1u);
   EXPECT_EQ(post.primitives[0].name, "post/l");
   EXPECT_NEAR(post.primitives[0].center.x, 1.0, 1e-12);  // the model's own pose, the include having none
+  // Poses in degrees and as quaternions (SDF 1.9), and an empty pose.
+  write(models / "turned/model.sdf",
+        "<sdf version='1.9'><model name='turned'><pose degrees='true'>1 0 0 0 0 90</pose>"
+        "<link name='a'><pose rotation_format='quat_xyzw'>1 0 0 0 0 0.7071067811865476 0.7071067811865476</pose>"
+        "<collision name='c'><pose/><geometry><box><size>2 1 1</size></box></geometry></collision></link>"
+        "</model></sdf>");
+  write(d / "w.world", "<sdf version='1.7'>\n<world name='w'>\n<include><uri>model://turned</uri></include>\n"
+                       "</world>\n</sdf>\n");
+  World turned = load_sdf((d / "w.world").string(), o);
+  ASSERT_EQ(turned.primitives.size(), 1u);
+  EXPECT_NEAR(turned.primitives[0].center.x, 1.0, 1e-9);  // (1, 0) + Rz(90)(1, 0)
+  EXPECT_NEAR(turned.primitives[0].center.y, 1.0, 1e-9);
+  EXPECT_NEAR(std::fabs(std::remainder(turned.primitives[0].yaw, M_PI)), 0.0, 1e-9);  // 90 + 90 degrees
   // A model-server model found in Gazebo's download cache (names up to
   // case, the newest version).
   for (const char* v : {"1", "2"}) {
