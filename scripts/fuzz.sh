@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes every loader with libFuzzer (clang, ASan + UBSan) for a bounded time.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]   default: 60 s each, every target
-# Targets: world config batch regression map_yaml map_image sdf (tests/fuzz/).
+# Targets: world config batch regression map_yaml map_image sdf model_config mesh (tests/fuzz/).
 # Each starts from its committed seeds in tests/fuzz/corpus/<target>/ and
 # grows a working corpus in build-fuzz/corpus/<target>/. A crash, a leak, a
 # timeout or an out-of-memory is saved under build-fuzz/crashes/<target>/ and
@@ -12,7 +12,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(world config batch regression map_yaml map_image sdf)
+[ ${#targets[@]} -eq 0 ] && targets=(world config batch regression map_yaml map_image sdf model_config mesh)
 # shellcheck source=deps.sh
 source "$root/scripts/deps.sh"
 hphs_install_deps clang libclang-rt-14-dev
