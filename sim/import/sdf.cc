@@ -151,7 +151,7 @@ class SdfReader {
 // Poses come back in the scope's own frame (the model frame).
 class Scope {
  public:
-  Scope(const SdfReader& r, const XMLElement* el) : r_(r), el_(el) {
+  Scope(const SdfReader& r, const XMLElement* el) : r_(r) {
     if (el->Attribute("name") != nullptr) own_name_ = el->Attribute("name");
     for (const XMLElement* c = el->FirstChildElement(); c; c = c->NextSiblingElement()) {
       std::string kind = c->Name();
@@ -220,7 +220,6 @@ class Scope {
 
  private:
   const SdfReader& r_;
-  const XMLElement* el_;
   std::string own_name_;
   std::map<std::string, const XMLElement*> named_;
   std::map<std::string, Pose3> resolved_;
