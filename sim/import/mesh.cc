@@ -4,8 +4,10 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -34,6 +36,36 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], m, out);
+}
+
+// COLLADA's number lists checked before Assimp reads them: Assimp 5.2
+// loops, allocating until it runs out of memory, on an index list with a
+// stray byte in it (found by fuzz_mesh).
+void check_collada(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw InputError(path + ":" + std::to_string(doc.ErrorLineNum()) + ": cannot read mesh: malformed XML: " +
+                     doc.ErrorStr());
+  }
+  std::vector<const tinyxml2::XMLElement*> todo;
+  if (doc.RootElement() != nullptr) todo.push_back(doc.RootElement());
+  while (!todo.empty()) {
+    const tinyxml2::XMLElement* e = todo.back();
+    todo.pop_back();
+    const std::string name = e->Name();
+    if (name == "p" || name == "v" || name == "vcount" || name == "h" || name == "float_array" ||
+        name == "int_array") {
+      const char* text = e->GetText();
+      for (const char* c = text != nullptr ? text : ""; *c != '\0'; ++c) {
+        if (!std::isdigit(static_cast<unsigned char>(*c)) && !std::isspace(static_cast<unsigned char>(*c)) &&
+            std::string("+-.eE").find(*c) == std::string::npos && !(name == "float_array" && std::isalpha(static_cast<unsigned char>(*c)))) {
+          throw InputError(path + ":" + std::to_string(e->GetLineNum()) + ": <" + name +
+                           ">: cannot read mesh: not a list of numbers");
+        }
+      }
+    }
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+  }
 }
 
 // Where a triangle meets the plane z = h (h strictly inside its z range):
@@ -241,6 +273,9 @@ void add_polygons(const cv::Mat& band, const Raster& g, double z_lo, double z_hi
 std::vector<Triangle3> read_mesh(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such mesh file");
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".dae") check_collada(path);
   Assimp::Importer importer;
   // Gazebo reads COLLADA vertices with z up whatever <up_axis> says
   // (TurtleBot3's Y_UP hexagons stand upright there), so Assimp must not
