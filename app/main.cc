@@ -62,6 +62,10 @@ __attribute__((constructor(101))) void install_signal_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+constexpr const char* kModelPathHelp =
+    "folder of Gazebo models for model:// URIs (repeatable; searched before GZ_SIM_RESOURCE_PATH, "
+    "IGN_GAZEBO_RESOURCE_PATH, GAZEBO_MODEL_PATH)";
+
 int interrupted_code() { return g_signal == SIGINT ? exit_code(ExitCode::kSigint) : exit_code(ExitCode::kSigterm); }
 
 int exit_code_for(const std::string& status) {
@@ -103,6 +107,7 @@ CLI::Validator seed_text() {
 struct RunArgs {
   std::string world;
   std::string start;
+  std::vector<std::string> model_paths;
   std::string planner = "frontier";
   std::vector<std::string> configs;
   std::string seed = "1";
@@ -118,9 +123,10 @@ struct RunArgs {
 
 int cmd_run(const RunArgs& a) {
   const uint64_t seed = hphs::parse_seed(a.seed, "--seed");
-  std::optional<hphs::Pose2> start;
-  if (!a.start.empty()) start = hphs::parse_start(a.start, "--start");
-  hphs::World world = hphs::load_scene(a.world, start);
+  hphs::SceneOptions scene;
+  if (!a.start.empty()) scene.start = hphs::parse_start(a.start, "--start");
+  scene.model_paths = a.model_paths;
+  hphs::World world = hphs::load_scene(a.world, scene);
   hphs::RunConfig config;
   for (const std::string& c : a.configs) hphs::apply_config_file(c, &config);
   if (a.max_time_s > 0) config.sim.max_time_s = a.max_time_s;
@@ -260,6 +266,7 @@ int main(int argc, char** argv) {
   run_cmd->footer(hphs::kExitCodeHelp);
   run_cmd->add_option("--world", run.world, "scene: world YAML, map_server map.yaml or SDF .world")->required();
   run_cmd->add_option("--start", run.start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
+  run_cmd->add_option("--model-path", run.model_paths, kModelPathHelp)->allow_extra_args(false);
   std::string known;
   for (const std::string& n : hphs::planner_names()) known += (known.empty() ? "" : ", ") + n;
   run_cmd->add_option("--planner", run.planner, "planner: " + known);
@@ -306,11 +313,13 @@ int main(int argc, char** argv) {
   gen_cmd->add_option("--out", gen_out, "world file to write")->required();
   gen_cmd->add_flag("--overwrite", gen_overwrite, "replace an existing file");
   std::string conv_in, conv_out, conv_start;
+  std::vector<std::string> conv_model_paths;
   bool conv_overwrite = false;
   CLI::App* conv_cmd = app.add_subcommand("convert", "turn an SDF world or a map_server map into a world YAML");
   conv_cmd->add_option("in", conv_in, "SDF .world, map_server map.yaml or world YAML")->required();
   conv_cmd->add_option("out", conv_out, "world YAML to write")->required();
   conv_cmd->add_option("--start", conv_start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
+  conv_cmd->add_option("--model-path", conv_model_paths, kModelPathHelp)->allow_extra_args(false);
   conv_cmd->add_flag("--overwrite", conv_overwrite, "replace an existing file");
   try {
     app.parse(argc, argv);
@@ -346,11 +355,18 @@ int main(int argc, char** argv) {
       return exit_code(ExitCode::kComplete);
     }
     if (conv_cmd->parsed()) {
-      std::optional<hphs::Pose2> start;
-      if (!conv_start.empty()) start = hphs::parse_start(conv_start, "--start");
+      hphs::SceneOptions scene;
+      if (!conv_start.empty()) scene.start = hphs::parse_start(conv_start, "--start");
+      scene.model_paths = conv_model_paths;
       hphs::check_output_file("out", conv_out, conv_overwrite);
-      hphs::World world = hphs::load_scene(conv_in, start);
-      hphs::save_world(world, conv_out, "converted by: hphs-sim convert " + conv_in);  // atomic
+      std::vector<std::string> notes;
+      hphs::World world = hphs::load_scene(conv_in, scene, &notes);
+      std::string header = "converted by: hphs-sim convert " + conv_in;
+      for (const std::string& n : notes) {
+        std::fprintf(stderr, "hphs-sim: note: %s\n", n.c_str());
+        header += "\n# skipped: " + n;
+      }
+      hphs::save_world(world, conv_out, header);  // atomic
       std::printf("%s: %s, %zu primitives, start (%.3f, %.3f, %.3f)\n", conv_out.c_str(), world.name.c_str(),
                   world.primitives.size(), world.start.x, world.start.y, world.start.yaw);
       return exit_code(ExitCode::kComplete);

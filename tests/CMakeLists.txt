@@ -13,6 +13,7 @@ add_executable(hphs_tests
   sim/ground_truth_test.cc
   sim/generate_test.cc
   sim/import_test.cc
+  sim/gazebo_import_test.cc
   planner/grid_search_test.cc
   planner/frontier_planner_test.cc
   planner/hphs_test.cc
@@ -45,7 +46,7 @@ target_link_libraries(hphs_bench PRIVATE hphs_app benchmark::benchmark)
 # libFuzzer targets, one per loader (clang only): scripts/fuzz.sh builds
 # them with -DHPHS_FUZZ=ON in build-fuzz/ and runs each for a bounded time.
 if(HPHS_FUZZ)
-  foreach(target world config batch regression map_yaml map_image sdf out_path cli_number summary_json)
+  foreach(target world config batch regression map_yaml map_image sdf model_config mesh out_path cli_number summary_json)
     add_executable(fuzz_${target} fuzz/fuzz_main.cc fuzz/entries.cc)
     target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(fuzz_${target} PRIVATE HPHS_FUZZ_TARGET="${target}")
