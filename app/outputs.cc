@@ -51,6 +51,8 @@ std::string summary_json(const RunSummary& s) {
   j["t95_s"] = time_or_null(s.t95_s);
   j["t99_s"] = time_or_null(s.t99_s);
   j["collisions"] = s.collisions;
+  j["collisions_mapped"] = s.collisions_mapped;
+  j["collisions_unmapped"] = s.collisions_unmapped;
   j["planner_cycles"] = s.planner_cycles;
   return j.dump(2) + "\n";
 }

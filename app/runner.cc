@@ -44,6 +44,20 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& 
 
 namespace {
 
+// A contact episode is "mapped" when the robot's map held an occupied cell
+// at the contact point or next to it (one cell: the point lies on the
+// obstacle's surface, which the mapper puts in the cell the return fell in
+// or its neighbour) when the episode began.
+bool contact_mapped(const OccupancyGrid& map, Vec2 point) {
+  const CellIndex c = map.cell_of(point);
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (map.state({c.x + dx, c.y + dy}) == CellState::kOccupied) return true;
+    }
+  }
+  return false;
+}
+
 double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -188,6 +202,15 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
     Pose2 before = physics.pose();
     DriveCommand cmd = nav.update(before, t, &events);
     physics.step(cmd.v_mps, cmd.w_radps);
+    for (const Vec2& contact : physics.episodes_begun()) {
+      const bool mapped = contact_mapped(mapper.grid(), contact);
+      (mapped ? s.collisions_mapped : s.collisions_unmapped)++;
+      if (trace) {
+        std::fprintf(stderr, "t=%.2f contact %s at (%.2f, %.2f), robot (%.2f, %.2f) v %.2f\n", t,
+                     mapped ? "mapped" : "unmapped", contact.x, contact.y, physics.pose().x, physics.pose().y,
+                     physics.speed_mps());
+      }
+    }
     Pose2 after = physics.pose();
     distance_m += distance(before.position(), after.position());
   }

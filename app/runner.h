@@ -40,7 +40,9 @@ struct RunSummary {
   double sim_time_s = 0, distance_m = 0, explored_area_m2 = 0, gt_area_m2 = 0, completion = 0;
   double exploration_rate_m2_per_m = 0;
   double t90_s = -1, t95_s = -1, t99_s = -1;  // -1: never reached
-  int collisions = 0;
+  int collisions = 0;           // contact episodes (Physics::collisions())
+  int collisions_mapped = 0;    // ... that began where the map held an obstacle already
+  int collisions_unmapped = 0;  // ... at an obstacle the map did not show (a blind spot)
   int planner_cycles = 0;
 };
 

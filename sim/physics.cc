@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "sim/yaml_reader.h"
 
@@ -53,14 +54,47 @@ std::vector<std::array<Vec2, 3>> triangulate(std::vector<Vec2> poly) {
   return tris;
 }
 
+// Contact episodes (see Physics::collisions()). Box2D reports a begin and
+// an end per fixture pair; the robot touches a wall made of several
+// fixtures (a chain's segments, a triangulated polygon) with several at
+// once, and one scrape can begin and end a pair many times. Counting
+// episodes over all fixtures makes one brush one collision.
 class ContactCounter : public b2ContactListener {
  public:
-  void BeginContact(b2Contact* contact) override {
+  static bool robot_solid(b2Contact* contact) {
     uint16 a = contact->GetFixtureA()->GetFilterData().categoryBits;
     uint16 b = contact->GetFixtureB()->GetFilterData().categoryBits;
-    if ((a | b) == (kRobotBits | kSolidBits)) ++count;
+    return (a | b) == (kRobotBits | kSolidBits);
+  }
+  void BeginContact(b2Contact* contact) override {
+    if (!robot_solid(contact)) return;
+    if (touching++ > 0) return;
+    if (ended_step >= 0 && step - ended_step <= gap_steps) return;  // the last episode goes on
+    ++count;
+    b2WorldManifold wm;
+    contact->GetWorldManifold(&wm);
+    Vec2 p;
+    if (contact->GetManifold()->pointCount > 0) {
+      p = {wm.points[0].x, wm.points[0].y};
+    } else {  // no manifold point yet: the robot's surface towards the other body
+      const b2Fixture* robot = contact->GetFixtureA()->GetFilterData().categoryBits == kRobotBits
+                                   ? contact->GetFixtureA()
+                                   : contact->GetFixtureB();
+      const b2Vec2 c = robot->GetBody()->GetPosition();
+      p = {c.x, c.y};
+    }
+    begun.push_back(p);
+  }
+  void EndContact(b2Contact* contact) override {
+    if (!robot_solid(contact) || touching == 0) return;
+    if (--touching == 0) ended_step = step;
   }
   int count = 0;
+  int touching = 0;         // robot-obstacle fixture pairs in contact now
+  int64_t step = 0;         // the step being simulated
+  int64_t ended_step = -1;  // the step in which the last episode's contacts all ended
+  int64_t gap_steps = 0;
+  std::vector<Vec2> begun;  // episode points of the current step
 };
 
 }  // namespace
@@ -76,6 +110,7 @@ Physics::Physics(const World& world, const RobotOptions& robot, double dt_s)
     : impl_(std::make_unique<Impl>()), robot_(robot), dt_(dt_s) {
   impl_->primitives = world.primitives;
   impl_->world.SetContactListener(&impl_->contacts);
+  impl_->contacts.gap_steps = static_cast<int64_t>(std::llround(kContactGapS / dt_s));
   b2BodyDef ground_def;
   b2Body* ground = impl_->world.CreateBody(&ground_def);
   for (size_t i = 0; i < world.primitives.size(); ++i) {
@@ -187,6 +222,8 @@ void Physics::step(double v_cmd, double w_cmd) {
   body->SetLinearVelocity(b2Vec2(static_cast<float>(v_ * std::cos(yaw)),
                                  static_cast<float>(v_ * std::sin(yaw))));
   body->SetAngularVelocity(static_cast<float>(w_));
+  impl_->contacts.begun.clear();
+  ++impl_->contacts.step;
   impl_->world.Step(static_cast<float>(dt_), 8, 3);
   // A wall pushes back: report the speed the body actually achieved along
   // its heading, so the acceleration limit starts from reality.
@@ -201,6 +238,8 @@ Pose2 Physics::pose() const {
 }
 
 int Physics::collisions() const { return impl_->contacts.count; }
+
+const std::vector<Vec2>& Physics::episodes_begun() const { return impl_->contacts.begun; }
 
 namespace {
 

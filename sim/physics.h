@@ -45,8 +45,15 @@ class Physics {
   Pose2 pose() const;
   double speed_mps() const { return v_; }
   double yaw_rate_radps() const { return w_; }
-  // Begun contacts between the robot and obstacles so far.
+  // Contact episodes between the robot and obstacles so far: a contact
+  // that begins more than kContactGapS after the last one ended (with any
+  // obstacle fixture); touching several fixtures at once, or brushing the
+  // same wall again within the gap, is one episode.
   int collisions() const;
+  static constexpr double kContactGapS = 0.5;
+  // Where each episode that began during the last step() touched the
+  // obstacle (world frame), so the caller can look at its map there.
+  const std::vector<Vec2>& episodes_begun() const;
 
   // For each angle of a fan of planar rays from `origin`: every primitive
   // footprint the ray crosses within max_range_m, in no particular order.
