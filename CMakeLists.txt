@@ -67,6 +67,7 @@ add_library(hphs_planner STATIC
   planner/common/tour.cc
   planner/common/coverage.cc
   planner/common/dtw.cc
+  planner/common/frontier_rules.cc
   planner/hphs/sampling.cc
   planner/hphs/arrangement.cc
   planner/hphs/path_field.cc

@@ -89,6 +89,11 @@ void read_navigation(MapReader r, NavigationOptions* o) {
   r.get("max_recoveries", &o->max_recoveries, Range::closed(0, 100));
   r.get("progress_timeout_s", &o->progress_timeout_s, Range::positive());
   r.get("progress_distance_m", &o->progress_distance_m, Range::non_negative());
+  r.get("safety_margin_m", &o->safety_margin_m, Range::non_negative());
+  r.get("arc_check_s", &o->arc_check_s, Range::non_negative());
+  r.get("slow_clearance_m", &o->slow_clearance_m, Range::non_negative());
+  r.get("min_speed_mps", &o->min_speed_mps, Range::positive());
+  r.get("regulated_radius_m", &o->regulated_radius_m, Range::non_negative());
   r.finish();
 }
 
@@ -208,6 +213,9 @@ void read_hphs(MapReader r, HphsOptions* o) {
     f.get("recheck_min_unknown", &o->recheck_min_unknown, Range::closed(0, 100000));
     f.get("unreachable_radius_m", &o->unreachable_radius_m, Range::non_negative());
     f.get("revisit_radius_m", &o->revisit_radius_m, Range::non_negative());
+    f.get("fov_sensor_model", &o->fov_sensor_model);
+    f.get("fov_min_range_m", &o->fov_min_range_m, Range::non_negative());
+    f.get("drop_unreachable", &o->drop_unreachable);
     f.finish();
     if (o->min_unknown_fraction >= o->max_unknown_fraction) {
       f.fail("max_unknown_fraction", "must exceed min_unknown_fraction");
@@ -263,6 +271,15 @@ void apply_config_file(const std::string& path, RunConfig* c) {
   if (r.has("oracle")) read_oracle(r.child_map("oracle"), &c->oracle);
   if (r.has("tdle")) read_tdle(r.child_map("tdle"), &c->tdle);
   if (r.has("tare")) read_tare(r.child_map("tare"), &c->tare);
+  if (r.has("frontier_rules")) {
+    MapReader f = r.child_map("frontier_rules");
+    f.get("phantom", &c->phantom.enabled);
+    f.get("view_range_m", &c->phantom.view_range_m, Range::positive());
+    f.get("rays", &c->phantom.rays, Range::closed(8, 100000));
+    f.get("epoch_move_m", &c->phantom.epoch_move_m, Range::positive());
+    f.get("views", &c->phantom.views, Range::closed(1, 255));
+    f.finish();
+  }
   r.finish();
   validate_config(*c, path);
 }

@@ -37,6 +37,9 @@ struct RunConfig {
   OracleOptions oracle;
   TdleOptions tdle;
   TareOptions tare;
+  // The shared phantom-frontier rule (planner/common/frontier_rules.h),
+  // given to every planner.
+  PhantomOptions phantom;
 };
 
 // Applies the keys of a YAML config file on top of *config (absent keys keep

@@ -35,10 +35,27 @@ void check_planner_name(const std::string& name) {
 
 std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config, const GroundTruth& truth) {
   check_planner_name(name);
-  if (name == "frontier") return std::make_unique<FrontierPlanner>(config.frontier);
-  if (name == "hphs") return std::make_unique<HphsPlanner>(config.hphs);
-  if (name == "tdle") return std::make_unique<TdlePlanner>(config.tdle);
-  if (name == "tare") return std::make_unique<TarePlanner>(config.tare);
+  // Every planner applies the same phantom-frontier rule.
+  if (name == "frontier") {
+    FrontierOptions o = config.frontier;
+    o.phantom = config.phantom;
+    return std::make_unique<FrontierPlanner>(o);
+  }
+  if (name == "hphs") {
+    HphsOptions o = config.hphs;
+    o.phantom = config.phantom;
+    return std::make_unique<HphsPlanner>(o);
+  }
+  if (name == "tdle") {
+    TdleOptions o = config.tdle;
+    o.phantom = config.phantom;
+    return std::make_unique<TdlePlanner>(o);
+  }
+  if (name == "tare") {
+    TareOptions o = config.tare;
+    o.phantom = config.phantom;
+    return std::make_unique<TarePlanner>(o);
+  }
   return std::make_unique<OraclePlanner>(config.oracle, truth);
 }
 

@@ -47,10 +47,12 @@ navigation:
   costmap:
     lethal_radius_m: 0.35   # robot radius plus margin: the robot's centre never plans closer (m)
     soft_radius_m: 0.8      # beyond lethal, an extra cost decays to zero at this distance (m)
-    soft_cost: 4.0          # extra cost at the lethal edge (multiples of a cell step)
+    soft_cost: 4.0          # extra cost at the lethal edge (multiples of a cell step); it keeps rising
+                            #   linearly inside the lethal zone
     unknown_cost: 0.5       # extra cost of a step through unknown space (multiples of a cell step)
-    escape_radius_m: 1.0    # within this of the robot, searches may cross lethal cells the body still fits
-                            #   in, so a robot that grazed into a narrow spot can leave it (m)
+    escape_radius_m: 1.0    # within this of the robot, searches may enter lethal cells the body still fits
+                            #   in, so a robot that grazed into a narrow spot can leave it, but only on the
+                            #   way out: each step to a cell farther from every obstacle (m)
   lookahead_m: 1.5          # pure-pursuit waypoint along the path (published code: 15 poses at 0.1 m) (m)
   goal_tolerance_m: 0.5     # a goal this close counts as reached (m)
   goal_snap_radius_m: 1.0   # a goal inside the inflation moves to the nearest free cell within this (m)
@@ -63,6 +65,23 @@ navigation:
   max_recoveries: 2         # recoveries per goal before navigation reports it unreachable
   progress_timeout_s: 30.0  # a goal whose planned path has not got progress_distance_m shorter
   progress_distance_m: 0.5  #   in this long is reported unreachable (s, m; move_base's patience)
+  # Regulated pure pursuit with collision checking (in the spirit of Nav2's): every command's arc,
+  # over arc_check_s of travel plus the stopping distance, keeps the body safety_margin_m clear of
+  # every occupied map cell, or a nearer path point, a lower speed, at last a turn on the spot is taken.
+  safety_margin_m: 0.05     # clearance beyond robot.radius_m the commanded arc keeps from mapped obstacles (m)
+  arc_check_s: 0.5          # the arc is checked over this much travel time, plus the stopping distance (s)
+  slow_clearance_m: 0.5     # with the body closer than this to a mapped obstacle the speed falls ... (m)
+  min_speed_mps: 0.25       # ... linearly to this at contact (m/s)
+  regulated_radius_m: 1.0   # on arcs tighter than this radius the speed scales with radius / this (m)
+
+frontier_rules:             # the rule every planner applies (planner/common/frontier_rules.h): unknown space
+                            #   the robot looked at, in line of sight through free cells, from several places,
+                            #   without a change is no frontier (a solid obstacle's inside, a sliver in a wall)
+  phantom: true             # the rule on/off
+  view_range_m: 4.0         # looks count within this range (m)
+  rays: 720                 # rays cast through the map per planner cycle
+  epoch_move_m: 0.25        # the robot moved this far since the last counted look: a new look (m)
+  views: 4                  # looked at this many times and still unknown: not a frontier
 
 frontier:                   # --planner frontier (Orsulic et al. detection, Yamauchi goal choice)
   min_unknown_neighbours: 3 # a frontier cell is unknown with at least this many unknown ...

@@ -19,7 +19,10 @@ hphs:
     slice_half_height_m: 0.2    # the slice at height z: points within this of the sensor height (m) [code]
     min_range_m: 0.2            # planar range kept (m) [code]
     max_range_m: 10.0           # empty bins count as this range; open-sector points lie here (m) [code]
-    bins: 361                   # polar-angle bins over -180..180 deg, 1 deg each [code]
+    bins: 360                   # polar-angle bins of 1 deg over the full circle; the last neighbours the first,
+                                #   so the pair across -180 deg is compared too. The code's 361 bins over
+                                #   -180..180 with azimuths -180..179 leave bin 360 always at the maximum
+                                #   range (a closed 3 m circle gave a gap frontier at 179.5 deg) [ours; code 361]
     r_gap_m: 1.2                # r_gap, Eq. 1: range jump between neighbouring bins (m) [code]
     theta_inf_bins: 15          # theta_inf, Eq. 2: empty run length (bins = deg) [code]
     open_sector_half_fov_deg: 90.0  # open sectors only within +-this of the heading (deg) [code]
@@ -47,10 +50,17 @@ hphs:
     dedup_any_m: 1.5            # duplicate of any current frontier within this (m) [code]
     fov_radius_m: 2.5           # field-of-view test: dropped if a current frontier is in line of sight
                                 #   within this (m) [paper; radius ours]
-    visited_radius_m: 0.0       # visited: any frontier is removed when the robot comes this close (m);
-                                #   the code's 2.0 drops frontiers the robot only passed by and leaves
-                                #   their rooms for a long trip back at the end (indoor 2: 339 m mean
-                                #   over seeds 1-3 against 284 m with 0) [ours; code 2.0]
+    fov_sensor_model: true      # that sight line as the LiDAR sees: through free cells only (unknown hides as
+                                #   an obstacle does; the two points' own cells excepted); false: only
+                                #   occupied cells block, which let points behind unknown space shadow each
+                                #   other [paper; ours]
+    fov_min_range_m: 0.0        # nearer than this the sight test does not apply (the LiDAR's vertical field
+                                #   of view leaves no blind ring at the band's height: 0) (m) [ours]
+    visited_radius_m: 1.5       # visited: every frontier is removed when the robot comes this close, as the
+                                #   paper's filter "deletes frontier points that the robot has visited" (m);
+                                #   the code's 2.0 drops frontiers the robot only passed by (indoor 2: 339 m
+                                #   mean over seeds 1-3 against 284 m with 0, before the phantom rule);
+                                #   1.5 as the goal's radius [paper; code 2.0]
     visited_goal_radius_m: 1.5  # the current goal is removed this close: visited [paper, code 1.5 m]
     min_sample_distance_m: 2.0  # new points closer than this to the robot are not added: taken as goals
                                 #   they were visited at once and sampled again, flipping the target
@@ -60,6 +70,10 @@ hphs:
     recheck_min_unknown: 1      #   or at most this many unknown cells [code]
     unreachable_radius_m: 0.5   # unreachable (reported by navigation): removed, and nothing is sampled
                                 #   again this close (m) [paper; radius ours]
+    drop_unreachable: true      # paper: unreachable frontiers are deleted "in real time": each cycle, one
+                                #   the path field (expanded after it was sampled) does not reach, while some
+                                #   frontier is reachable, is removed; false: it sits the cycle out and
+                                #   navigation's failure on it as a goal removes it [paper]
     revisit_radius_m: 1.5       # the termination searches take no point this close to a goal already
                                 #   removed as visited: the robot stood by it and what is left there
                                 #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m); 0 = off (m) [ours]

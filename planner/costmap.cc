@@ -88,7 +88,9 @@ void Costmap::refresh_extra(int x0, int y0, int x1, int y1) {
       int i = y * w + x;
       float e = map.state_at(i) == CellState::kUnknown ? static_cast<float>(options_.unknown_cost) : 0.0f;
       int d2 = dist2_[i];
-      if (d2 > lethal2_ && d2 < s * s) {
+      // Linear in the distance from soft_radius_m inwards, and on through
+      // the lethal zone: the nearer an obstacle, the dearer the step.
+      if (d2 < s * s) {
         double d = std::sqrt(static_cast<double>(d2));
         e += static_cast<float>(options_.soft_cost * (1.0 - (d - lethal) / span));
       }

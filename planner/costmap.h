@@ -17,12 +17,18 @@ namespace hphs {
 struct CostmapOptions {
   double lethal_radius_m = 0.35;  // robot radius plus a safety margin
   double soft_radius_m = 0.8;     // beyond lethal, cost decays to zero here
-  double soft_cost = 4.0;         // extra cost (in cells of travel) at the lethal edge
+  double soft_cost = 4.0;         // extra cost (in cells of travel) at the lethal edge; it keeps
+                                  // rising inside the lethal zone (escape paths leave it quickly)
   double unknown_cost = 0.5;      // extra cost factor per step through unknown
   // Around the robot, searches may also enter cells that are lethal but
   // physically clear (farther than the body radius from any obstacle): the
   // robot stands there, so it can leave the way it came. Without it a
   // robot that grazed into a narrow spot is boxed in by its own margin.
+  // Only to leave: a search steps from a lethal cell only to one farther
+  // from every obstacle (GridSearch), so no path travels along inside
+  // the lethal zone. (Rejected: the old rule, any clear cell within the
+  // radius at no soft cost; paths hugged corners for the first metre of
+  // every re-plan.)
   double body_radius_m = 0.3;
   double escape_radius_m = 1.0;
 };
@@ -48,6 +54,9 @@ class Costmap {
   bool traversable_at(int i) const { return !lethal_at(i); }
   // Physically clear of obstacles (the body fits), even if lethal.
   bool clear_at(int i) const { return dist2_[i] > body2_; }
+  // Squared distance (in cells) from cell i to the nearest occupied cell,
+  // capped just beyond soft_radius_m.
+  int dist2_at(int i) const { return dist2_[i]; }
 
  private:
   CostmapOptions options_;

@@ -95,7 +95,7 @@ bool FrontierPlanner::goal_still_frontier(const OccupancyGrid& map) const {
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
       CellIndex q{c.x + dx, c.y + dy};
-      if (map.contains(q) && flags_[map.index(q)]) return true;
+      if (map.contains(q) && live_[map.index(q)]) return true;
     }
   }
   return false;
@@ -105,6 +105,11 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   // Incremental detection: only around what changed.
   update_frontier_cells(in, options_, &generation_, &flags_);
+  phantom_.update(map, in.pose.position());
+  live_ = flags_;
+  for (size_t i = 0; i < live_.size(); ++i) {
+    if (live_[i] && phantom_.phantom_at(static_cast<int>(i))) live_[i] = 0;
+  }
 
   for (const NavEvent& e : in.events) {
     if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
@@ -124,10 +129,10 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   // Group the frontier cells.
   const int w = map.width(), h = map.height();
   std::vector<int> sizes;
-  group_frontier_cells(flags_, w, h, options_.group_radius_cells, &group_of_, &sizes);
+  group_frontier_cells(live_, w, h, options_.group_radius_cells, &group_of_, &sizes);
   debug_.frontiers.clear();
   for (int i = 0; i < w * h; ++i) {
-    if (flags_[i]) debug_.frontiers.push_back(map.center_of(map.cell_at(i)));
+    if (live_[i]) debug_.frontiers.push_back(map.center_of(map.cell_at(i)));
   }
 
   // The nearest admissible frontier cell by path distance.
@@ -144,7 +149,7 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
     ++settled;
     int i = map.index(c);
-    if (!flags_[i] || sizes[group_of_[i]] < options_.min_group_cells) return true;
+    if (!live_[i] || sizes[group_of_[i]] < options_.min_group_cells) return true;
     Vec2 p = map.center_of(c);
     if (blacklisted(p)) return true;
     goal = p;
@@ -157,8 +162,8 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
     // nearest frontier cell in a straight line and let navigation's
     // recovery free the robot; blacklisting ends this if it cannot.
     double best = 1e18;
-    for (size_t i = 0; i < flags_.size(); ++i) {
-      if (!flags_[i] || sizes[group_of_[i]] < options_.min_group_cells) continue;
+    for (size_t i = 0; i < live_.size(); ++i) {
+      if (!live_[i] || sizes[group_of_[i]] < options_.min_group_cells) continue;
       Vec2 p = map.center_of(map.cell_at(static_cast<int>(i)));
       if (blacklisted(p)) continue;
       double d = distance(p, in.pose.position());

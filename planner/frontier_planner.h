@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "planner/common/frontier_rules.h"
 #include "planner/grid_search.h"
 #include "planner/planner.h"
 
@@ -31,6 +32,7 @@ struct FrontierOptions {
   double goal_check_radius_m = 0.5; // the goal stays valid while a frontier cell lies this close
   int boxed_in_cells = 400;         // a path search settling fewer cells means the robot is wedged
   int done_confirm_cycles = 10;     // done only after this many cycles in a row without a goal
+  PhantomOptions phantom;           // the shared rule: no frontier where repeated looks saw nothing
 };
 
 // Marks frontier cells of `map` inside [lo, hi] (global, inclusive) into
@@ -57,12 +59,14 @@ class FrontierPlanner : public Planner {
   PlannerDecision plan(const PlannerInput& input) override;
   PlannerDebug debug() const override { return debug_; }
 
-  // The current frontier flags (for tests and rendering).
-  const std::vector<uint8_t>& frontier_flags() const { return flags_; }
+  // The current frontier flags, phantoms removed (for tests and rendering).
+  const std::vector<uint8_t>& frontier_flags() const { return live_; }
 
  private:
   FrontierOptions options_;
-  std::vector<uint8_t> flags_;
+  std::vector<uint8_t> flags_;  // the dense predicate, kept incrementally
+  std::vector<uint8_t> live_;   // ... without phantoms (PhantomFrontiers), each cycle
+  PhantomFrontiers phantom_{options_.phantom};
   int generation_ = -1;  // the map window's, when flags_ was last sized
   std::vector<Vec2> blacklist_;
   bool has_goal_ = false;

@@ -13,8 +13,9 @@ constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 constexpr float kStep[8] = {1.f, 1.f, 1.f, 1.f, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
 
 // Where a search from cell `start` may go: traversable cells, and near the
-// start also lethal ones the body still fits in (the robot can leave the
-// way it came; see CostmapOptions::escape_radius_m).
+// start also lethal ones the body still fits in, but only on the way out:
+// from a lethal cell to one strictly farther from every obstacle (the
+// robot can leave the way it came; see CostmapOptions::escape_radius_m).
 struct Passable {
   Passable(const Costmap& cm, int start)
       : cm(cm),
@@ -22,10 +23,14 @@ struct Passable {
         sx(start % w),
         sy(start / w),
         escape(static_cast<int>(cm.options().escape_radius_m / cm.map().resolution())) {}
-  bool operator()(int j) const {
+  // The start cell itself.
+  bool operator()(int j) const { return cm.traversable_at(j) || cm.clear_at(j); }
+  // A step from cell i to its neighbour j.
+  bool operator()(int i, int j) const {
     if (cm.traversable_at(j)) return true;
     int x = j % w, y = j / w;
-    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape && cm.clear_at(j);
+    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape && cm.clear_at(j) && !cm.traversable_at(i) &&
+           cm.dist2_at(j) > cm.dist2_at(i);
   }
   const Costmap& cm;
   int w, sx, sy, escape;
@@ -79,7 +84,7 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
       int nx = x + kDx[k], ny = y + kDy[k];
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       int j = ny * w + nx;
-      if (stamp_[j] == closed || !passable(j)) continue;
+      if (stamp_[j] == closed || !passable(i, j)) continue;
       float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
       if (stamp_[j] == open && ng >= g_[j]) continue;
       stamp_[j] = open;
@@ -124,7 +129,7 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
       int nx = x + kDx[k], ny = y + kDy[k];
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       int j = ny * w + nx;
-      if (stamp_[j] == closed || !passable(j)) continue;
+      if (stamp_[j] == closed || !passable(i, j)) continue;
       if (known_free_only && map.state_at(j) != CellState::kFree) continue;
       float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
       if (ng > limit) continue;

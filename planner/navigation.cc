@@ -105,6 +105,17 @@ void Navigation::fail(std::vector<NavEvent>* events) {
 }
 
 DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEvent>* events) {
+  DriveCommand cmd = command(pose, t, events);
+  // The speed the robot will have: the command within the acceleration
+  // limit (the arc check's stopping distance starts from it).
+  const double dt = last_t_ < 0 ? 0.0 : std::max(0.0, t - last_t_);
+  last_t_ = t;
+  const double dv = options_.max_accel_mps2 * dt;
+  v_est_ = std::clamp(cmd.v_mps, v_est_ - dv, v_est_ + dv);
+  return cmd;
+}
+
+DriveCommand Navigation::command(const Pose2& pose, double t, std::vector<NavEvent>* events) {
   if (!active_) return {};
   const Vec2 p = pose.position();
   last_pos_ = p;
@@ -118,7 +129,8 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
   const double w_max = deg_to_rad(options_.max_yaw_rate_dps);
 
   if (mode_ == Mode::kBackOff) {
-    if (t < mode_until_s_) return {-0.3, 0.0};
+    // Backing off blindly could press the back into a mapped wall.
+    if (t < mode_until_s_ && arc_safe(pose, -0.3, 0.0, clearance(p, 1.0))) return {-0.3, 0.0};
     mode_ = Mode::kTurn;
     mode_until_s_ = t + options_.recovery_turn_s;
   }
@@ -183,6 +195,95 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
     }
   }
 
+  return follow(pose);
+}
+
+double Navigation::clearance(Vec2 p, double cap) const {
+  const OccupancyGrid& map = *map_;
+  const double res = map.resolution();
+  const CellIndex c = map.cell_of(p);
+  // The costmap's centre-to-centre distance bounds the answer from below
+  // (p lies anywhere in its cell, the obstacle anywhere in its own): most
+  // points are decided without looking at the map.
+  if (map.contains(c)) {
+    const double centre = std::sqrt(static_cast<double>(costmap_.dist2_at(map.index(c)))) * res;
+    if (centre - std::sqrt(2.0) * res >= cap) return cap;
+  }
+  const int r = static_cast<int>(std::ceil(cap / res)) + 1;
+  double best2 = cap * cap;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const CellIndex q{c.x + dx, c.y + dy};
+      if (map.state(q) != CellState::kOccupied) continue;
+      const double x0 = q.x * res, y0 = q.y * res;
+      const double ex = std::max({x0 - p.x, 0.0, p.x - (x0 + res)});
+      const double ey = std::max({y0 - p.y, 0.0, p.y - (y0 + res)});
+      best2 = std::min(best2, ex * ex + ey * ey);
+    }
+  }
+  return std::sqrt(best2);
+}
+
+bool Navigation::arc_safe(const Pose2& pose, double v, double w, double start_clearance) const {
+  const double need = options_.costmap.body_radius_m + options_.safety_margin_m;
+  // A robot already inside the margin may hold its clearance or gain some.
+  const double floor_m = std::min(need, start_clearance - 0.005);
+  const double a = std::max(0.1, options_.max_accel_mps2);
+  const double speed = std::max(std::fabs(v), v_est_);
+  const double length = std::fabs(v) * options_.arc_check_s + speed * speed / (2.0 * a) + 0.1;
+  const double step = 0.5 * map_->resolution();
+  const double sign = v < 0 ? -1.0 : 1.0;
+  const double kappa = std::fabs(v) > 1e-6 ? w / std::fabs(v) : 0.0;
+  for (double s = step; s <= length + 1e-9; s += step) {
+    Vec2 q;
+    if (std::fabs(kappa) < 1e-6) {
+      q = {pose.x + sign * s * std::cos(pose.yaw), pose.y + sign * s * std::sin(pose.yaw)};
+    } else {
+      const double yaw = pose.yaw + kappa * s;
+      q = {pose.x + sign * (std::sin(yaw) - std::sin(pose.yaw)) / kappa,
+           pose.y - sign * (std::cos(yaw) - std::cos(pose.yaw)) / kappa};
+    }
+    if (clearance(q, need) < floor_m) return false;
+  }
+  return true;
+}
+
+// Regulated pure pursuit towards `target`: the command, or a turn on the
+// spot (*rotate) when the heading error is too large to drive an arc.
+DriveCommand Navigation::track(const Pose2& pose, Vec2 target, double clearance_m, bool* rotate) const {
+  const double w_max = deg_to_rad(options_.max_yaw_rate_dps);
+  const Vec2 p = pose.position();
+  Vec2 d = target - p;
+  double dist = std::max(norm(d), 1e-6);
+  double alpha = wrap_angle(std::atan2(d.y, d.x) - pose.yaw);
+  *rotate = std::fabs(alpha) > deg_to_rad(options_.rotate_in_place_deg);
+  if (*rotate) return {0.0, alpha > 0 ? w_max : -w_max};
+  double kappa = 2.0 * std::sin(alpha) / dist;
+  double v = options_.max_speed_mps * std::max(0.2, std::cos(alpha));
+  // Curvature regulation: slow on tight arcs, where the robot's yaw
+  // acceleration lags the command and the body swings wide.
+  const double radius = std::fabs(kappa) > 1e-9 ? 1.0 / std::fabs(kappa) : 1e9;
+  if (radius < options_.regulated_radius_m) v *= radius / options_.regulated_radius_m;
+  // Proximity regulation: slow near whatever the map shows.
+  const double body = options_.costmap.body_radius_m;
+  if (clearance_m < options_.slow_clearance_m) {
+    const double f = std::clamp((clearance_m - body) / std::max(1e-6, options_.slow_clearance_m - body), 0.0, 1.0);
+    v = std::min(v, options_.min_speed_mps + f * (options_.max_speed_mps - options_.min_speed_mps));
+  }
+  // Stop at the end of the path without overshooting.
+  double remaining = distance(p, path_.empty() ? goal_ : path_.back());
+  v = std::min(v, std::sqrt(2.0 * 0.8 * options_.max_accel_mps2 * remaining) + 0.1);
+  v = std::max(v, std::min(options_.min_speed_mps, options_.max_speed_mps));
+  double w = v * kappa;
+  if (std::fabs(w) > w_max) {
+    v = w_max / std::fabs(kappa);
+    w = w > 0 ? w_max : -w_max;
+  }
+  return {v, w};
+}
+
+DriveCommand Navigation::follow(const Pose2& pose) {
+  const Vec2 p = pose.position();
   // Pure pursuit towards a look-ahead point on the path.
   size_t best = path_index_;
   double best_d = 1e18;
@@ -201,24 +302,48 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
   while (j + 1 < path_.size() && distance(p, path_[j + 1]) < options_.lookahead_m && segment_clear(p, path_[j + 1])) {
     ++j;
   }
-  Vec2 target = path_.empty() ? goal_ : path_[j];
-  Vec2 d = target - p;
-  double dist = std::max(norm(d), 1e-6);
-  double alpha = wrap_angle(std::atan2(d.y, d.x) - pose.yaw);
-  if (std::fabs(alpha) > deg_to_rad(options_.rotate_in_place_deg)) {
-    return {0.0, alpha > 0 ? w_max : -w_max};
+  const double c0 = clearance(p, std::max(options_.slow_clearance_m, options_.costmap.body_radius_m +
+                                                                         options_.safety_margin_m));
+  // Candidates from the look-ahead point back towards the robot, each at
+  // full and at reduced speed: the first whose arc keeps clear is driven.
+  // A nearer point follows the planned path (which keeps off the walls)
+  // more tightly than the chord that cuts the corner.
+  DriveCommand cmd;
+  bool found = false;
+  std::vector<size_t> candidates;
+  if (!path_.empty()) {
+    const size_t nearest = std::min(path_index_ + 1, path_.size() - 1);
+    for (size_t k = std::max(j, nearest); k > nearest; k = k >= 2 ? k - 2 : 0) candidates.push_back(k);
+    candidates.push_back(nearest);
   }
-  double kappa = 2.0 * std::sin(alpha) / dist;
-  double v = options_.max_speed_mps * std::max(0.2, std::cos(alpha));
-  // Stop at the end of the path without overshooting.
-  double remaining = distance(p, path_.empty() ? goal_ : path_.back());
-  v = std::min(v, std::sqrt(2.0 * 0.8 * options_.max_accel_mps2 * remaining) + 0.1);
-  double w = v * kappa;
-  if (std::fabs(w) > w_max) {
-    v = w_max / std::fabs(kappa);
-    w = w > 0 ? w_max : -w_max;
+  for (size_t n = 0; n < std::max<size_t>(1, candidates.size()) && !found; ++n) {
+    const Vec2 target = path_.empty() ? goal_ : path_[candidates[n]];
+    bool rotate = false;
+    DriveCommand c = track(pose, target, c0, &rotate);
+    if (rotate) {
+      cmd = c;
+      found = true;
+      break;
+    }
+    for (double scale : {1.0, 0.35}) {
+      DriveCommand sc{c.v_mps * scale, c.w_radps * scale};
+      if (arc_safe(pose, sc.v_mps, sc.w_radps, c0)) {
+        cmd = sc;
+        found = true;
+        break;
+      }
+    }
   }
-  return {v, w};
+  if (!found) {
+    // No arc keeps clear: turn on the spot towards the path just ahead, and
+    // let the stuck watchdog act if that does not free it.
+    const Vec2 target = path_.empty() ? goal_ : path_[std::min(path_index_ + 1, path_.size() - 1)];
+    const Vec2 d = target - p;
+    const double alpha = wrap_angle(std::atan2(d.y, d.x) - pose.yaw);
+    const double w_max = deg_to_rad(options_.max_yaw_rate_dps);
+    cmd = {0.0, std::fabs(alpha) > 0.05 ? std::clamp(3.0 * alpha, -w_max, w_max) : 0.0};
+  }
+  return cmd;
 }
 
 }  // namespace hphs

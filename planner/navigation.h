@@ -1,7 +1,9 @@
 // Goal-to-wheels navigation shared by every planner: A* on the costmap, a
-// look-ahead waypoint along the path, pure pursuit within the robot's
-// limits, re-planning when the map blocks the path, stuck recovery and a
-// progress watchdog.
+// look-ahead waypoint along the path, regulated pure pursuit within the
+// robot's limits (in the spirit of Nav2's: slower on tight curves and near
+// obstacles, and every command's arc checked against the map before it is
+// given), re-planning when the map blocks the path, stuck recovery and a
+// progress watchdog. The robot does not touch what its map shows.
 // A goal it cannot reach is reported back as a NavEvent so the planner can
 // drop it.
 #pragma once
@@ -38,6 +40,22 @@ struct NavigationOptions {
   // catches a robot that moves but gets nowhere (oscillating at a gap).
   double progress_timeout_s = 30.0;
   double progress_distance_m = 0.5;
+  // Regulated pure pursuit with collision checking. Every command's arc,
+  // over arc_check_s of travel plus the stopping distance, must keep the
+  // body (CostmapOptions::body_radius_m) this far from every occupied map
+  // cell (the cell's square, not its centre); otherwise a nearer path point
+  // or a slower speed is tried, and at last the robot turns on the spot
+  // (a circle turning cannot touch anything). A robot already closer may
+  // only move so that it does not get closer.
+  double safety_margin_m = 0.05;
+  double arc_check_s = 0.5;
+  // Proximity regulation: with the body's clearance below slow_clearance_m
+  // the speed falls linearly, to min_speed_mps at contact.
+  double slow_clearance_m = 0.5;
+  double min_speed_mps = 0.25;
+  // Curvature regulation: on an arc tighter than this radius the speed
+  // scales with radius / regulated_radius_m.
+  double regulated_radius_m = 1.0;
 };
 
 struct DriveCommand {
@@ -89,7 +107,18 @@ class Navigation {
   double best_since_s_ = 0.0;      // when it last became progress_distance_m shorter
   bool progress_started_ = false;
 
+  double last_t_ = -1.0;
+  double v_est_ = 0.0;  // the robot's speed, from the commands and its acceleration limit
+
   bool plan(const Pose2& pose);
+  // Distance (m) from p to the nearest occupied cell's square, or `cap` if
+  // none lies closer.
+  double clearance(Vec2 p, double cap) const;
+  // The arc driven with (v, w) from pose keeps the required clearance.
+  bool arc_safe(const Pose2& pose, double v, double w, double start_clearance) const;
+  DriveCommand command(const Pose2& pose, double t, std::vector<NavEvent>* events);
+  DriveCommand follow(const Pose2& pose);
+  DriveCommand track(const Pose2& pose, Vec2 target, double clearance, bool* rotate) const;
   bool path_blocked() const;
   bool segment_clear(Vec2 a, Vec2 b) const;
   bool start_boxed_ = false;  // the last plan started inside the inflation

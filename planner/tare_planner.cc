@@ -35,6 +35,7 @@ bool line_of_sight(const OccupancyGrid& map, CellIndex a, CellIndex b) {
 void TarePlanner::observe(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   update_frontier_cells(in, FrontierOptions{}, &generation_, &frontier_);
+  phantom_.update(map, in.pose.position());
   // Surface seen from within the coverage range: the scan's band returns
   // (with their neighbours: the mapper marks a hit half a cell deeper).
   if (in.scan == nullptr) return;
@@ -58,7 +59,7 @@ std::vector<CellIndex> TarePlanner::targets(const OccupancyGrid& map) const {
     for (int x = 1; x < w - 1; ++x) {
       int i = y * w + x;
       CellIndex c = map.cell_at(i);
-      bool t = frontier_[i] != 0;
+      bool t = live_frontier(i);
       if (!t && map.state_at(i) == CellState::kOccupied) {
         bool borders_free = map.state_at(i - 1) == CellState::kFree || map.state_at(i + 1) == CellState::kFree ||
                             map.state_at(i - w) == CellState::kFree || map.state_at(i + w) == CellState::kFree;
@@ -88,7 +89,7 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
     std::vector<CellIndex> remaining = goal_targets_;
     for (const CellIndex& c : remaining) {
       if (!map.contains(c)) continue;
-      bool still = frontier_[map.index(c)] ||
+      bool still = live_frontier(map.index(c)) ||
                    (map.state(c) == CellState::kOccupied && !covered_.count(key(c)));
       if (still && e.kind == NavEvent::Kind::kReached) abandoned_.insert(key(c));
     }
@@ -101,7 +102,7 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
     bool left = goal_targets_.empty();
     for (const CellIndex& c : goal_targets_) {
       if (!map.contains(c)) continue;
-      left = left || frontier_[map.index(c)] ||
+      left = left || live_frontier(map.index(c)) ||
              (map.state(c) == CellState::kOccupied && !covered_.count(key(c)) && !abandoned_.count(key(c)));
     }
     if (left || in.time_s - last_plan_s_ < options_.replan_period_s) return PlannerDecision::keep();

@@ -27,6 +27,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "planner/common/frontier_rules.h"
 #include "planner/grid_search.h"
 #include "planner/planner.h"
 
@@ -44,6 +45,7 @@ struct TareOptions {
   double replan_period_s = 1.0;
   double blacklist_radius_m = 0.5;  // targets this close to an unreachable goal are dropped
   uint64_t seed = 1;
+  PhantomOptions phantom;  // the shared rule (set from frontier_rules)
 };
 
 enum class SubspaceState : uint8_t { kUnseen, kExploring, kCovered };
@@ -59,6 +61,8 @@ class TarePlanner : public Planner {
   std::mt19937_64 rng_;
   int generation_ = -1;
   std::vector<uint8_t> frontier_;           // per map cell: the dense frontier predicate
+  PhantomFrontiers phantom_{options_.phantom};  // the shared rule: no frontier where repeated looks saw nothing
+  bool live_frontier(int i) const { return frontier_[i] && !phantom_.phantom_at(i); }
   std::unordered_set<uint64_t> covered_;      // global cells of surface observed from close by
   std::unordered_set<uint64_t> abandoned_;    // targets no reachable viewpoint covers
   std::vector<CellIndex> goal_targets_;      // what the pursued viewpoint should cover

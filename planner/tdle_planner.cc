@@ -153,6 +153,8 @@ bool TdlePlanner::keep_point(const OccupancyGrid& map, const Costmap& costmap, V
     if (costmap.lethal_at(i)) return false;  // next to an obstacle, known or not
     if (costmap.extra_cost_at(i) > options_.max_extra_cost) return false;
   }
+  // The shared rule: nothing repeated looks could see into.
+  if (phantom_.phantom_point(map, p, 0.3)) return false;
   // Information check: enough unknown cells among the samples around it.
   const int k = options_.info_samples / 2, step = options_.info_spacing_cells;
   int unknown = 0;
@@ -173,6 +175,7 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
     local_tree_.reset(robot);
     last_time_ = last_found_s_ = in.time_s;
   }
+  phantom_.update(map, robot);
   if (!known_.update(in)) return PlannerDecision::keep();
   const double res = map.resolution();
   const CellIndex lo = known_.lo(), hi = known_.hi();

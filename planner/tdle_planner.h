@@ -35,6 +35,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planner/common/frontier_rules.h"
 #include "planner/known_bounds.h"
 #include "planner/planner.h"
 
@@ -58,6 +59,7 @@ struct TdleOptions {
   double blacklist_radius_m = 0.5;  // points this close to an unreachable goal are dropped
   double idle_done_s = 20.0;
   uint64_t seed = 1;              // the trees' sampling
+  PhantomOptions phantom;         // the shared rule (set from frontier_rules)
 };
 
 struct TdleRegionOrderInput {
@@ -95,6 +97,7 @@ class TdlePlanner : public Planner {
   };
   Tree global_tree_, local_tree_;
   std::vector<Vec2> points_;  // frontier points, oldest first
+  PhantomFrontiers phantom_{options_.phantom};  // the shared rule: no frontier where repeated looks saw nothing
   std::vector<Vec2> blacklist_;
   std::vector<Vec2> reached_;  // goals reached while still frontier points
   std::vector<Vec2> previous_order_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "planner/frontier_planner.h"
@@ -51,9 +52,19 @@ bool HphsPlanner::settled(const OccupancyGrid& map, Vec2 p) const {
 }
 
 bool HphsPlanner::line_of_sight(const OccupancyGrid& map, Vec2 a, Vec2 b) const {
+  // Frontier points lie on the known/unknown edge: their own cells (and
+  // the cells next to them) may be unknown; the sight line between them
+  // must cross free space only (fov_sensor_model), or not hit an obstacle.
+  const CellIndex ca = map.cell_of(a), cb = map.cell_of(b);
+  auto near_end = [&](CellIndex c) {
+    return (std::abs(c.x - ca.x) <= 1 && std::abs(c.y - ca.y) <= 1) ||
+           (std::abs(c.x - cb.x) <= 1 && std::abs(c.y - cb.y) <= 1);
+  };
   bool clear = true;
-  walk_line(map.cell_of(a), map.cell_of(b), [&](CellIndex c) {
-    clear = map.state(c) != CellState::kOccupied;
+  walk_line(ca, cb, [&](CellIndex c) {
+    const CellState st = map.state(c);
+    clear = st != CellState::kOccupied &&
+            (!options_.fov_sensor_model || st == CellState::kFree || near_end(c));
     return clear;
   });
   return clear;
@@ -71,6 +82,7 @@ void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const O
     // A point the per-cycle recheck would drop at once is not added either:
     // it would only shadow a better one through the duplicate tests.
     if (skip || !valid_on_map(map, s.p) || settled(map, s.p)) continue;
+    if (phantom_.phantom_point(map, s.p, options_.window_half_m)) continue;
     // Published code: against its own kind's memory, and every current one.
     // The termination search looks afresh, without the memory.
     for (const Vec2& m : global ? std::vector<Vec2>{} : memory_[kind]) {
@@ -83,13 +95,14 @@ void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const O
     for (const Frontier& f : frontiers_) {
       double d = distance(f.p, s.p);
       // Paper: dropped if a frontier already lies within its field of view.
-      if (d < options_.dedup_any_m || (d < options_.fov_radius_m && line_of_sight(map, s.p, f.p))) {
+      if (d < options_.dedup_any_m ||
+          (d < options_.fov_radius_m && d >= options_.fov_min_range_m && line_of_sight(map, s.p, f.p))) {
         skip = true;
         break;
       }
     }
     if (skip) continue;
-    frontiers_.push_back({s.p, s.kind, global});
+    frontiers_.push_back({s.p, s.kind, global, false, now_s_});
     memory_[kind].push_back(s.p);
   }
 }
@@ -100,9 +113,10 @@ void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
     bool is_goal = has_goal_ && distance(f.p, goal_) < 1e-9;
     double visited = is_goal ? options_.visited_goal_radius_m : options_.visited_radius_m;
     if (!f.global && distance(f.p, robot) < visited) {
-      if (is_goal) visited_.push_back(f.p);
+      visited_.push_back(f.p);  // the termination searches do not send the robot back
       return true;
     }
+    if (phantom_.phantom_point(map, f.p, options_.window_half_m)) return true;
     if (f.dense) return count_window(map, f.p, options_.recheck_half_m).unknown <= options_.recheck_min_unknown;
     return settled(map, f.p);
   };
@@ -190,7 +204,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   double best = std::numeric_limits<double>::infinity(), best_line = best;
   Vec2 pick, pick_line;
   for (int i = 0; i < w * h; ++i) {
-    if (!flags[i] || sizes[group_of[i]] < options_.dense_check_min_cells) continue;
+    if (!flags[i] || sizes[group_of[i]] < options_.dense_check_min_cells || phantom_.phantom_at(i)) continue;
     Vec2 p = map.center_of(map.cell_at(i));
     bool dead = near_visited(p);
     for (const Vec2& u : unreachable_) dead = dead || distance(u, p) < options_.unreachable_radius_m;
@@ -207,7 +221,8 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
     }
   }
   if (!std::isfinite(best_line)) return;  // no group at all
-  frontiers_.push_back({std::isfinite(best) ? pick : pick_line, FrontierKind::kImage, /*global=*/true, /*dense=*/true});
+  frontiers_.push_back(
+      {std::isfinite(best) ? pick : pick_line, FrontierKind::kImage, /*global=*/true, /*dense=*/true, now_s_});
 }
 
 PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
@@ -229,6 +244,8 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
     }
     has_goal_ = false;
   }
+  now_s_ = in.time_s;
+  phantom_.update(map, pose.position());
   if (map.state(map.cell_of(pose.position())) != CellState::kFree) return PlannerDecision::keep();
 
   // Hybrid sampling, filter.
@@ -300,6 +317,22 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
           --subregions_[region_of[i]].frontiers;
           region_of[i] = -1;
         }
+      }
+      if (options_.drop_unreachable) {
+        // Paper, Sec. III-B: unreachable frontiers are deleted in real time.
+        // Dense-check points stay: the coarse field closes narrow doors,
+        // and navigation's finer search decides those.
+        size_t k = 0;
+        for (size_t i = 0; i < frontiers_.size(); ++i) {
+          if (region_of[i] < 0 && !frontiers_[i].dense && frontiers_[i].added_s < field_time_s_) continue;
+          frontiers_[k] = frontiers_[i];
+          region_of[k] = region_of[i];
+          travel[k] = travel[i];
+          ++k;
+        }
+        frontiers_.resize(k);
+        region_of.resize(k);
+        travel.resize(k);
       }
     } else {
       travel.clear();

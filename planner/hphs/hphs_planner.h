@@ -11,6 +11,7 @@
 #include <array>
 #include <vector>
 
+#include "planner/common/frontier_rules.h"
 #include "planner/hphs/path_field.h"
 #include "planner/hphs/arrangement.h"
 #include "planner/hphs/sampling.h"
@@ -34,7 +35,14 @@ struct HphsOptions {
   std::array<double, 3> dedup_radius_m = {0.3, 2.0, 0.5};  // against its own kind: gap, open, image
   double dedup_any_m = 1.5;            // against every current frontier
   double fov_radius_m = 2.5;           // paper: dropped if a frontier lies in its field of view (line of sight within this)
-  double visited_radius_m = 0.0;       // removed when the robot comes this close (0: only the goal)
+  // The field-of-view test as the sensor sees: the sight line must pass
+  // through free cells only (unknown hides as an obstacle does) and lie
+  // within the LiDAR's vertical field of view's reach on the floor plan
+  // (fov_min_range_m: nearer, the lowest beam passes over the point).
+  // false: the old test, where only occupied cells block.
+  bool fov_sensor_model = true;
+  double fov_min_range_m = 0.0;
+  double visited_radius_m = 1.5;       // every frontier this close to the robot is removed as visited (paper)
   double min_sample_distance_m = 2.0;  // new points closer than this to the robot are not added
   double visited_goal_radius_m = 1.5;  // ... or this close for the current goal
   // Ours: the termination searches (global and dense) take no point this
@@ -45,6 +53,11 @@ struct HphsOptions {
   int recheck_max_occupied = 5;        //   at least this many occupied cells
   int recheck_min_unknown = 1;         //   or at most this many unknown cells
   double unreachable_radius_m = 0.5;   // nothing is sampled again this close to an unreachable goal
+  // Paper: unreachable frontiers are deleted "in real time": each cycle,
+  // a frontier the path field does not reach (while some frontier is
+  // reachable) is removed. false: it only sits the cycle out.
+  bool drop_unreachable = true;
+  PhantomOptions phantom;              // the shared rule: no frontier where repeated looks saw nothing
   ArrangementOptions arrangement;
   // Path distances (ours, as the published code's notes suggest): one
   // Dijkstra per cycle through the known free space gives the robot's
@@ -91,6 +104,7 @@ struct Frontier {
   // Added by the dense check at termination: kept until reached or until
   // no unknown is left around it (the obstacle count does not drop it).
   bool dense = false;
+  double added_s = 0.0;  // when it was sampled (the unreachable test waits for a newer path field)
 };
 
 class HphsPlanner : public Planner {
@@ -133,8 +147,10 @@ class HphsPlanner : public Planner {
   PlannerDebug debug_;
   PathField field_;
   double field_time_s_ = -1e9;
+  double now_s_ = 0.0;  // the current cycle's time
   int field_generation_ = -1;
   KnownBounds known_;
+  PhantomFrontiers phantom_{options_.phantom};
   std::vector<double> path_distances(const PlannerInput& in);
   void add_dense_frontier(const PlannerInput& in);
 

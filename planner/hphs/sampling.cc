@@ -9,7 +9,11 @@ namespace hphs {
 
 std::vector<double> bin_slice(const Scan& scan, const LidarSamplingOptions& o) {
   std::vector<double> r(o.bins, o.max_range_m);
-  const double per_bin = 360.0 / (o.bins - 1);
+  // The bins cover the full circle once: bin i is centred on -180 + i * 360 / bins
+  // degrees, and the last neighbours the first. (The published code's 361 bins
+  // over -180..180 leave the last bin empty, so it always read the maximum
+  // range, and never compare the pair across -180.)
+  const double per_bin = 360.0 / o.bins;
   const double z_sensor = scan.mount_height_m;
   for (int c = 0; c < scan.channels(); ++c) {
     const double se = std::sin(scan.elevation_rad[c]), ce = std::cos(scan.elevation_rad[c]);
@@ -20,8 +24,9 @@ std::vector<double> bin_slice(const Scan& scan, const LidarSamplingOptions& o) {
       if (std::fabs(z - z_sensor) > o.slice_half_height_m) continue;
       double planar = range * ce;
       if (planar < o.min_range_m || planar > o.max_range_m) continue;
-      int bin = static_cast<int>(std::lround((rad_to_deg(scan.azimuth_rad[k]) + 180.0) / per_bin));
-      bin = std::clamp(bin, 0, o.bins - 1);
+      const double deg = wrap_angle(scan.azimuth_rad[k]) * 180.0 / kPi;
+      int bin = static_cast<int>(std::lround((deg + 180.0) / per_bin)) % o.bins;
+      if (bin < 0) bin += o.bins;
       r[bin] = std::min(r[bin], planar);
     }
   }
@@ -32,7 +37,7 @@ std::vector<FrontierPoint> sample_binned(const std::vector<double>& r, const Pos
                                          const LidarSamplingOptions& o) {
   std::vector<FrontierPoint> out;
   const int n = static_cast<int>(r.size());
-  const double per_bin = 360.0 / (n - 1);
+  const double per_bin = 360.0 / n;  // the bins wrap around (see bin_slice)
   auto angle_of = [&](double bin) { return deg_to_rad(-180.0 + bin * per_bin); };
   auto point = [&](double range, double rel) {
     double a = pose.yaw + rel;
@@ -42,11 +47,13 @@ std::vector<FrontierPoint> sample_binned(const std::vector<double>& r, const Pos
   // surface: the near return, its other neighbour and the far return are
   // collinear. A wall seen at a few degrees of incidence makes range jumps
   // of metres between 1-degree bins without hiding anything.
+  auto wrap = [n](int i) { return ((i % n) + n) % n; };
   auto one_surface = [&](int i) {
     if (o.surface_tolerance_m <= 0.0) return false;
-    const int near = r[i] < r[i + 1] ? i : i + 1, far = near == i ? i + 1 : i;
-    const int before = near == i ? i - 1 : i + 2;  // the near surface's other neighbour
-    if (before < 0 || before >= n || r[far] >= o.max_range_m || r[before] >= o.max_range_m) return false;
+    const int i1 = wrap(i + 1);
+    const int near = r[i] < r[i1] ? i : i1, far = near == i ? i1 : i;
+    const int before = near == i ? wrap(i - 1) : wrap(i + 2);  // the near surface's other neighbour
+    if (r[far] >= o.max_range_m || r[before] >= o.max_range_m) return false;
     const Vec2 a = point(r[before], angle_of(before)), b = point(r[near], angle_of(near));
     const Vec2 c = point(r[far], angle_of(far));
     const Vec2 ab = b - a;
@@ -55,10 +62,12 @@ std::vector<FrontierPoint> sample_binned(const std::vector<double>& r, const Pos
     const double off = std::fabs(ab.x * (c.y - a.y) - ab.y * (c.x - a.x)) / len;
     return off < o.surface_tolerance_m;
   };
-  // Eq. 1: a range jump between neighbouring bins (an occlusion edge).
-  for (int i = 0; i + 1 < n; ++i) {
-    if (std::fabs(r[i + 1] - r[i]) >= o.r_gap_m && !one_surface(i)) {
-      out.push_back({point(0.5 * (r[i] + r[i + 1]), angle_of(i + 0.5)), FrontierKind::kGap});
+  // Eq. 1: a range jump between neighbouring bins (an occlusion edge),
+  // the last and the first bin included.
+  for (int i = 0; i < n; ++i) {
+    const int i1 = wrap(i + 1);
+    if (std::fabs(r[i1] - r[i]) >= o.r_gap_m && !one_surface(i)) {
+      out.push_back({point(0.5 * (r[i] + r[i1]), angle_of(i + 0.5)), FrontierKind::kGap});
     }
   }
   // Eq. 2: a run of empty bins (no return up to the maximum range) spanning

@@ -29,7 +29,7 @@ struct LidarSamplingOptions {
   double slice_half_height_m = 0.2;  // slice: points within this of the sensor height (published code)
   double min_range_m = 0.2;          // planar range kept (published code)
   double max_range_m = 10.0;         // empty bins count as this range (published code)
-  int bins = 361;                    // 1 degree bins over -180..180 (published code)
+  int bins = 360;                    // 1 degree bins over the full circle, wrapping (code: 361 over -180..180)
   double r_gap_m = 1.2;              // Eq. 1: r_gap
   int theta_inf_bins = 15;           // Eq. 2: theta_inf, in bins (15 deg)
   double open_sector_half_fov_deg = 90.0;  // open sectors only in front (published code)
@@ -40,7 +40,8 @@ struct LidarSamplingOptions {
 };
 
 // The binned slice: planar range per bin (max_range_m where empty), bin i
-// at relative angle -180 + i * 360 / (bins - 1) degrees. Exposed for tests.
+// at relative angle -180 + i * 360 / bins degrees; bin bins - 1 neighbours
+// bin 0. Exposed for tests.
 std::vector<double> bin_slice(const Scan& scan, const LidarSamplingOptions& o);
 
 // Frontier points in the world frame from the scan (Eq. 1, 2).

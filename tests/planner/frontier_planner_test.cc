@@ -79,6 +79,47 @@ TEST(FrontierPlanner, GoesToTheGroupNearestByPathNotByStraightLine) {
   EXPECT_LT(d.goal.y, 0.3);
 }
 
+TEST(FrontierRules, ASolidBlocksOutlineYieldsNoFrontier) {
+  // A 12 m x 6 m hall; a 2 m block whose inside was never seen, its outline
+  // mapped with 3-cell holes (grazing views) on the left and the top, so
+  // the unknown inside borders free cells there. Unknown also lies beyond
+  // x = 11 m: a true frontier, farther than the rule's view range.
+  std::vector<std::string> rows(60, std::string(120, '.'));
+  auto set = [&](int x, int y, char c) { rows[59 - y][x] = c; };
+  for (int y = 20; y < 40; ++y) {
+    for (int x = 30; x < 50; ++x) {
+      bool edge = x == 30 || x == 49 || y == 20 || y == 39;
+      set(x, y, edge ? '#' : '?');
+    }
+    for (int x = 110; x < 120; ++x) set(x, y, '?');
+  }
+  for (int k = 29; k <= 31; ++k) set(30, k, '.');
+  for (int k = 39; k <= 41; ++k) set(k, 39, '.');
+  OccupancyGrid g = test::grid_from_ascii(rows);
+  const std::vector<uint8_t> dense = detect(g);
+  auto count_in = [&](const std::vector<uint8_t>& f, int x0, int x1) {
+    int n = 0;
+    for (int y = 0; y < g.height(); ++y) {
+      for (int x = x0; x < x1; ++x) n += f[y * g.width() + x] != 0;
+    }
+    return n;
+  };
+  ASSERT_GT(count_in(dense, 30, 50), 0) << "the dense predicate flags the block's holes";
+  ASSERT_GT(count_in(dense, 100, 120), 0);
+  Costmap cm = test::bare_costmap(g);
+  FrontierPlanner p{FrontierOptions{}};
+  const Pose2 views[] = {{1.5, 3.0, 0}, {1.8, 2.5, 0}, {1.8, 3.5, 0}, {1.2, 2.2, 0}, {1.2, 3.8, 0},
+                         {4.0, 5.5, 0}, {3.5, 5.4, 0}, {4.5, 5.4, 0}, {4.0, 5.0, 0}, {3.2, 5.0, 0}};
+  double t = 0.0;
+  for (const Pose2& v : views) {
+    PlannerInput in = input_for(g, cm, v);
+    in.time_s = t += 0.1;
+    p.plan(in);
+  }
+  EXPECT_EQ(count_in(p.frontier_flags(), 30, 50), 0) << "the block's inside is a phantom";
+  EXPECT_EQ(count_in(p.frontier_flags(), 100, 120), count_in(dense, 100, 120)) << "the far frontier stays";
+}
+
 TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
   OccupancyGrid closed = test::grid_from_ascii({
       "##########",

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/navigation.h"
@@ -176,6 +177,74 @@ TEST(Navigation, AWedgedRobotIsReportedEvenWhenTheGoalKeepsChanging) {
   }
   ASSERT_GE(reported_at, 0.0) << "the wedged robot was never reported";
   EXPECT_LE(reported_at, (o.max_recoveries + 2) * (o.stuck_window_s + o.recovery_backoff_s + o.recovery_turn_s));
+}
+
+// Drives nav with the robot's limits (speed, yaw rate, accelerations, as
+// sim/physics.cc applies them) until it reports; returns the smallest
+// distance from the robot's centre to an occupied cell's square.
+double drive(Navigation* nav, const OccupancyGrid& g, Pose2* pose, std::vector<NavEvent>* events, int steps) {
+  const double dt = 0.02, a = 2.5, wa = deg_to_rad(360.0), w_max = deg_to_rad(90.0);
+  double v = 0.0, w = 0.0, closest = 1e9;
+  for (int i = 0; i < steps && events->empty(); ++i) {
+    DriveCommand c = nav->update(*pose, i * dt, events);
+    v = std::clamp(std::clamp(c.v_mps, -2.0, 2.0), v - a * dt, v + a * dt);
+    w = std::clamp(std::clamp(c.w_radps, -w_max, w_max), w - wa * dt, w + wa * dt);
+    pose->x += v * std::cos(pose->yaw) * dt;
+    pose->y += v * std::sin(pose->yaw) * dt;
+    pose->yaw = wrap_angle(pose->yaw + w * dt);
+    const CellIndex c0 = g.cell_of(pose->position());
+    for (int dy = -8; dy <= 8; ++dy) {
+      for (int dx = -8; dx <= 8; ++dx) {
+        const CellIndex q{c0.x + dx, c0.y + dy};
+        if (g.state(q) != CellState::kOccupied) continue;
+        const double x0 = q.x * 0.1, y0 = q.y * 0.1;
+        const double ex = std::max({x0 - pose->x, 0.0, pose->x - x0 - 0.1});
+        const double ey = std::max({y0 - pose->y, 0.0, pose->y - y0 - 0.1});
+        closest = std::min(closest, std::hypot(ex, ey));
+      }
+    }
+  }
+  return closest;
+}
+
+TEST(Navigation, DoesNotTouchAMappedCorner) {
+  // A 2 m x 3 m block rises from the bottom edge; the goal lies behind it,
+  // so the path turns around its top corner at (4, 3).
+  std::vector<std::string> rows(60, std::string(80, '.'));
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 20; x < 40; ++x) rows[59 - y][x] = '#';
+  }
+  OccupancyGrid g = test::grid_from_ascii(rows);
+  for (double start_y : {1.0, 2.5}) {
+    Navigation nav(NavigationOptions{});
+    nav.map_updated(g, {0, 0}, {79, 59});
+    nav.set_goal({5.5, 1.0});
+    Pose2 pose{1.0, start_y, 0.0};
+    std::vector<NavEvent> events;
+    double closest = drive(&nav, g, &pose, &events, 5000);
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+    EXPECT_GT(closest, 0.3) << "the body (0.3 m) touched the block, start y " << start_y;
+  }
+}
+
+TEST(Navigation, PassesACorridorAsWideAsTheRobotPlusTwentyCentimetres) {
+  // A corridor 0.8 m wide (the robot's 0.6 m plus 0.2 m), 4 m long.
+  std::vector<std::string> rows(30, std::string(60, '.'));
+  for (int y = 0; y < 30; ++y) {
+    if (y >= 11 && y < 19) continue;
+    for (int x = 10; x < 50; ++x) rows[29 - y][x] = '#';
+  }
+  OccupancyGrid g = test::grid_from_ascii(rows);
+  Navigation nav(NavigationOptions{});
+  nav.map_updated(g, {0, 0}, {59, 29});
+  nav.set_goal({5.5, 1.5});
+  Pose2 pose{0.5, 1.5, 0.3};
+  std::vector<NavEvent> events;
+  double closest = drive(&nav, g, &pose, &events, 5000);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+  EXPECT_GT(closest, 0.3);
 }
 
 }  // namespace

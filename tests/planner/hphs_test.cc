@@ -13,19 +13,22 @@ namespace {
 
 LidarSamplingOptions lidar_options() { return LidarSamplingOptions{}; }
 
-double bin_angle_deg(double bin) { return -180.0 + bin; }  // 361 bins of 1 degree
+double bin_angle_deg(double bin) { return -180.0 + bin; }  // 360 bins of 1 degree, wrapping
 
 TEST(LidarSampling, RangeJumpGivesAGapFrontierBetweenTheReturns) {
-  std::vector<double> r(361, 3.0);
-  for (int i = 200; i < 361; ++i) r[i] = 5.0;  // a 2 m jump between bins 199 and 200
+  std::vector<double> r(360, 3.0);
+  for (int i = 200; i < 360; ++i) r[i] = 5.0;  // a 2 m jump between bins 199 and 200 ...
   std::vector<FrontierPoint> f = sample_binned(r, {0, 0, 0}, lidar_options());
-  ASSERT_EQ(f.size(), 1u);
+  ASSERT_EQ(f.size(), 2u);  // ... and one across the wrap, between bins 359 and 0
   EXPECT_EQ(f[0].kind, FrontierKind::kGap);
   double a = deg_to_rad(bin_angle_deg(199.5));
   EXPECT_NEAR(f[0].p.x, 4.0 * std::cos(a), 1e-9);
   EXPECT_NEAR(f[0].p.y, 4.0 * std::sin(a), 1e-9);
+  a = deg_to_rad(bin_angle_deg(359.5));
+  EXPECT_NEAR(f[1].p.x, 4.0 * std::cos(a), 1e-9);
+  EXPECT_NEAR(f[1].p.y, 4.0 * std::sin(a), 1e-9);
   // Below r_gap (1.2 m): nothing.
-  for (int i = 200; i < 361; ++i) r[i] = 4.0;
+  for (int i = 200; i < 360; ++i) r[i] = 4.0;
   EXPECT_TRUE(sample_binned(r, {0, 0, 0}, lidar_options()).empty());
 }
 
@@ -33,7 +36,7 @@ TEST(LidarSampling, AWallSeenAtAGrazingAngleGivesNoGapFrontier) {
   // A straight wall 0.5 m to the robot's left: towards its far end the
   // 1-degree bins meet it metres apart, jumps above r_gap that hide
   // nothing. Behind the robot, a 3 m circle.
-  std::vector<double> r(361, 3.0);
+  std::vector<double> r(360, 3.0);
   for (int i = 181; i < 360; ++i) {
     double range = 0.5 / std::sin(deg_to_rad(bin_angle_deg(i)));
     r[i] = std::min(range, 10.0);
@@ -54,7 +57,7 @@ TEST(LidarSampling, AWallSeenAtAGrazingAngleGivesNoGapFrontier) {
 
 TEST(LidarSampling, EmptySectorGivesAnOpenSectorFrontierOnItsMiddleAngle) {
   LidarSamplingOptions o = lidar_options();
-  std::vector<double> r(361, 3.0);
+  std::vector<double> r(360, 3.0);
   for (int i = 170; i < 190; ++i) r[i] = o.max_range_m;  // 20 deg without returns, ahead
   std::vector<FrontierPoint> f = sample_binned(r, {1.0, 2.0, kPi / 2}, o);
   std::vector<FrontierPoint> open;
@@ -69,6 +72,23 @@ TEST(LidarSampling, EmptySectorGivesAnOpenSectorFrontierOnItsMiddleAngle) {
   std::fill(r.begin(), r.end(), 3.0);
   for (int i = 170; i < 180; ++i) r[i] = o.max_range_m;
   for (const auto& p : sample_binned(r, {0, 0, 0}, o)) EXPECT_NE(p.kind, FrontierKind::kOpenSector);
+}
+
+TEST(LidarSampling, AClosedCircleFillsEveryBinAndGivesNoFrontier) {
+  // A 3 m circle around the sensor, seen by one level beam over azimuths
+  // -180..179 deg: every bin holds 3 m, the one at 179.5 deg included.
+  Scan scan;
+  scan.pose = {0, 0, 0};
+  scan.elevation_rad = {0.0f};
+  for (int k = 0; k < 360; ++k) {
+    scan.azimuth_rad.push_back(static_cast<float>(deg_to_rad(-180.0 + k)));
+    scan.range_m.push_back(3.0f);
+  }
+  scan.band_range_m = scan.range_m;
+  std::vector<double> r = bin_slice(scan, lidar_options());
+  ASSERT_EQ(r.size(), 360u);
+  for (double v : r) EXPECT_NEAR(v, 3.0, 1e-6);
+  EXPECT_TRUE(sample_lidar_frontiers(scan, lidar_options()).empty());
 }
 
 TEST(Dtw, IdenticalSequencesAreZeroAndShiftsCost) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/generate.h"
+#include "sim/physics.h"
 #include "sim/ground_truth.h"
 #include "sim/yaml_reader.h"
 #include "test_util.h"
@@ -41,6 +42,33 @@ const char* kGood =
     "  - {type: box, center_m: [3, 0], size_m: [0.2, 4], z_min_m: 0, z_max_m: 2}\n"
     "  - {type: cylinder, center_m: [-3, 0], radius_m: 0.5, z_min_m: 0, z_max_m: 1}\n"
     "  - {type: polygon, vertices_m: [[0, 2], [2, 2], [2, 3], [1, 2.5], [0, 3]], z_min_m: 0, z_max_m: 1}\n";
+
+TEST(Physics, ContactsCountAsEpisodesWithTheirPoint) {
+  // Two boxes side by side make one wall of two fixtures at x = 2.
+  World w;
+  w.name = "episodes";
+  w.primitives = {test::box(2.0, -1.0, 3.0, 0.0), test::box(2.0, 0.0, 3.0, 1.0)};
+  Physics physics(w, RobotOptions{}, 0.02);
+  std::vector<Vec2> points;
+  auto run = [&](int steps, double v) {
+    for (int i = 0; i < steps; ++i) {
+      physics.step(v, 0.0);
+      for (const Vec2& p : physics.episodes_begun()) points.push_back(p);
+    }
+  };
+  run(200, 1.0);  // into the wall where the boxes meet, and pressing on
+  EXPECT_EQ(physics.collisions(), 1);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_NEAR(points[0].x, 2.0, 0.05);
+  EXPECT_NEAR(points[0].y, 0.0, 0.35);
+  run(5, -1.0);  // a short step back (0.1 s) and in again: the same episode
+  run(50, 1.0);
+  EXPECT_EQ(physics.collisions(), 1);
+  run(50, -1.0);  // away for a second, then back: a new one
+  run(100, 1.0);
+  EXPECT_EQ(physics.collisions(), 2);
+  EXPECT_EQ(points.size(), 2u);
+}
 
 TEST(World, LoadsAllThreePrimitiveKinds) {
   World w = load_world(write_temp("good", kGood));
