@@ -53,14 +53,17 @@ hphs:
     fov_sensor_model: true      # that sight line as the LiDAR sees: through free cells only (unknown hides as
                                 #   an obstacle does; the two points' own cells excepted); false: only
                                 #   occupied cells block, which let points behind unknown space shadow each
-                                #   other [paper; ours]
+                                #   other. Seeds 1-3 (with drop_unreachable on): indoor 1 348.4 m against
+                                #   305.9 m with false, indoor 2 300.3 against 289.4 m; kept as the paper's
+                                #   test, the spread between seeds is larger [paper; ours]
     fov_min_range_m: 0.0        # nearer than this the sight test does not apply (the LiDAR's vertical field
                                 #   of view leaves no blind ring at the band's height: 0) (m) [ours]
     visited_radius_m: 1.5       # visited: every frontier is removed when the robot comes this close, as the
                                 #   paper's filter "deletes frontier points that the robot has visited" (m);
                                 #   the code's 2.0 drops frontiers the robot only passed by (indoor 2: 339 m
                                 #   mean over seeds 1-3 against 284 m with 0, before the phantom rule);
-                                #   1.5 as the goal's radius [paper; code 2.0]
+                                #   1.5 as the goal's radius. Seeds 1-3: indoor 1 348.4 m against 359.3 m
+                                #   with 0, indoor 2 300.3 against 319.8 m [paper; code 2.0]
     visited_goal_radius_m: 1.5  # the current goal is removed this close: visited [paper, code 1.5 m]
     min_sample_distance_m: 2.0  # new points closer than this to the robot are not added: taken as goals
                                 #   they were visited at once and sampled again, flipping the target
@@ -70,10 +73,13 @@ hphs:
     recheck_min_unknown: 1      #   or at most this many unknown cells [code]
     unreachable_radius_m: 0.5   # unreachable (reported by navigation): removed, and nothing is sampled
                                 #   again this close (m) [paper; radius ours]
-    drop_unreachable: true      # paper: unreachable frontiers are deleted "in real time": each cycle, one
-                                #   the path field (expanded after it was sampled) does not reach, while some
-                                #   frontier is reachable, is removed; false: it sits the cycle out and
-                                #   navigation's failure on it as a goal removes it [paper]
+    drop_unreachable: false     # paper: unreachable frontiers are deleted "in real time": true removes, each
+                                #   cycle, one the path field (expanded after it was sampled) does not reach
+                                #   while some frontier is reachable. Off: it sits the cycle out, and
+                                #   navigation's failure on it as a goal removes it. The coarse field does not
+                                #   reach gap points behind occlusions (their very purpose) nor narrow doors:
+                                #   seeds 1-3, indoor 1 348.4 m with it against 266.3 m without, indoor 2
+                                #   300.3 against 321.5 m [ours; paper true]
     revisit_radius_m: 1.5       # the termination searches take no point this close to a goal already
                                 #   removed as visited: the robot stood by it and what is left there
                                 #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m); 0 = off (m) [ours]

@@ -321,7 +321,9 @@ DriveCommand Navigation::follow(const Pose2& pose) {
     bool rotate = false;
     DriveCommand c = track(pose, target, c0, &rotate);
     if (rotate) {
-      cmd = c;
+      // A turn on the spot touches nothing, but a robot still rolling
+      // brakes first, along the arc it was on (the one last checked).
+      cmd = v_est_ > 0.1 ? DriveCommand{0.0, last_kappa_ * v_est_} : c;
       found = true;
       break;
     }
@@ -334,6 +336,8 @@ DriveCommand Navigation::follow(const Pose2& pose) {
       }
     }
   }
+  if (found && std::fabs(cmd.v_mps) > 1e-6) last_kappa_ = cmd.w_radps / cmd.v_mps;
+  if (!found && v_est_ > 0.1) return {0.0, last_kappa_ * v_est_};  // brake along the last arc first
   if (!found) {
     // No arc keeps clear: turn on the spot towards the path just ahead, and
     // let the stuck watchdog act if that does not free it.

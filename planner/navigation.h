@@ -109,6 +109,7 @@ class Navigation {
 
   double last_t_ = -1.0;
   double v_est_ = 0.0;  // the robot's speed, from the commands and its acceleration limit
+  double last_kappa_ = 0.0;  // the curvature of the last arc driven (checked)
 
   bool plan(const Pose2& pose);
   // Distance (m) from p to the nearest occupied cell's square, or `cap` if

@@ -55,8 +55,9 @@ struct HphsOptions {
   double unreachable_radius_m = 0.5;   // nothing is sampled again this close to an unreachable goal
   // Paper: unreachable frontiers are deleted "in real time": each cycle,
   // a frontier the path field does not reach (while some frontier is
-  // reachable) is removed. false: it only sits the cycle out.
-  bool drop_unreachable = true;
+  // reachable) is removed. false (default, measured in configs/hphs.yaml):
+  // it only sits the cycle out.
+  bool drop_unreachable = false;
   PhantomOptions phantom;              // the shared rule: no frontier where repeated looks saw nothing
   ArrangementOptions arrangement;
   // Path distances (ours, as the published code's notes suggest): one
