@@ -20,6 +20,7 @@ void read_sim(MapReader r, SimOptions* o) {
   r.get("max_time_s", &o->max_time_s, kTimeRange);
   r.get("stuck_timeout_s", &o->stuck_timeout_s, kTimeRange);
   r.get("coverage_period_s", &o->coverage_period_s, Range{0.0, 3600.0, true});
+  r.get("allow_open", &o->allow_open);
   r.finish();
 }
 

@@ -25,6 +25,10 @@ struct SimOptions {
   // this long ends the run with status "stuck". Planners never see it.
   double stuck_timeout_s = 240.0;
   double coverage_period_s = 0.5;  // completion sampling for coverage.csv and t90..t99
+  // A scene whose free space reaches the edge of its raster (no enclosing
+  // walls) is refused, naming the gap, unless this is set (--allow-open):
+  // its completion would be measured against an unbounded area.
+  bool allow_open = false;
 };
 
 struct RunConfig {

@@ -119,6 +119,7 @@ struct RunArgs {
   double debug_every_s = 5.0;
   bool quiet = false;
   bool no_render = false;
+  bool allow_open = false;
 };
 
 int cmd_run(const RunArgs& a) {
@@ -130,6 +131,7 @@ int cmd_run(const RunArgs& a) {
   hphs::RunConfig config;
   for (const std::string& c : a.configs) hphs::apply_config_file(c, &config);
   if (a.max_time_s > 0) config.sim.max_time_s = a.max_time_s;
+  if (a.allow_open) config.sim.allow_open = true;
   hphs::validate_config(config, "command line");
   hphs::validate_scene(world, config, a.world);
   hphs::check_planner_name(a.planner);  // before the run
@@ -285,6 +287,8 @@ int main(int argc, char** argv) {
       ->check(number_in({0.0, 86400.0, true}))
       ->needs(debug_dir);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line and no result line");
+  run_cmd->add_flag("--allow-open", run.allow_open,
+                    "run a scene without enclosing walls (its completion is then against an open area)");
   run_cmd->add_flag("--no-render", run.no_render, "leave map.png out of --out (sweeps where nobody looks at the maps)");
   BatchArgs batch;
   CLI::App* batch_cmd = app.add_subcommand("batch", "run every scene x planner x seed of a batch file");

@@ -9,6 +9,8 @@ sim:
   max_time_s: 1800          # simulated-time limit (s): the run ends "timeout"
   stuck_timeout_s: 240      # no new explorable area known for this long (s): the run ends "stuck"
   coverage_period_s: 0.5    # completion sampling period for coverage.csv and t90/t95/t99 (s)
+  allow_open: false         # a scene whose free space reaches its edge (no enclosing walls) is an error
+                            #   naming the gap; true runs it anyway (also: run --allow-open)
 
 robot:
   radius_m: 0.3             # body circle (m); the costmap's robot radius in the published code
