@@ -213,7 +213,8 @@ std::string table_markdown(const std::vector<RunRecord>& runs) {
   md << "# Exploration results\n\n"
      << "Mean over the runs of each scene and method (n runs; std is the sample standard deviation). "
         "Paper: Table 1 and 2 of the HPHS paper. Ratios: distance / HPHS distance and distance / oracle "
-        "distance on the same scene (the oracle knows the map: a short viewpoint tour of the ground truth).\n\n"
+        "distance on the same scene (the oracle knows the map: a short viewpoint tour of the ground truth; the "
+        "ratio is marked invalid on a scene where an oracle run did not end complete).\n\n"
      << "## Table 1\n\n"
      << "| scene | method | n | distance avg (m) | std | exploration rate (m²/m) | time avg (s) | std | "
         "paper distance | paper rate | paper time | distance / HPHS | distance / oracle |\n"
@@ -226,6 +227,11 @@ std::string table_markdown(const std::vector<RunRecord>& runs) {
       return stats(d).mean;
     };
     const double hphs_dist = mean_distance("hphs"), oracle_dist = mean_distance("oracle");
+    // A ratio against an oracle that did not finish is no ratio at all.
+    bool oracle_valid = g[sc].count("oracle") > 0;
+    if (oracle_valid) {
+      for (const RunRecord* r : g[sc]["oracle"]) oracle_valid = oracle_valid && r->status == "complete";
+    }
     for (const std::string& pl : planners) {
       if (!g[sc].count(pl)) continue;
       std::vector<double> d, t, rate;
@@ -247,7 +253,10 @@ std::string table_markdown(const std::vector<RunRecord>& runs) {
         md << "- | - | - | ";
       }
       md << (hphs_dist > 0 ? fmt("%.2f", sd.mean / hphs_dist) : std::string("-")) << " | "
-         << (oracle_dist > 0 ? fmt("%.2f", sd.mean / oracle_dist) : std::string("-")) << " |\n";
+         << (!g[sc].count("oracle") || oracle_dist <= 0 ? std::string("-")
+                                                         : oracle_valid ? fmt("%.2f", sd.mean / oracle_dist)
+                                                                        : std::string("invalid (oracle incomplete)"))
+         << " |\n";
     }
   }
   md << "\n## Table 2: average completion\n\n| method |";

@@ -258,3 +258,24 @@ TEST(Regression, LimitsAreCheckedPerSceneAndPlanner) {
 
 }  // namespace
 }  // namespace hphs
+
+namespace hphs {
+namespace {
+
+TEST(Table, TheOracleRatioIsInvalidWhereTheOracleDidNotFinish) {
+  std::vector<RunRecord> runs(2);
+  runs[0].scene = runs[1].scene = "maze";
+  runs[0].planner = "hphs";
+  runs[1].planner = "oracle";
+  runs[0].status = runs[1].status = "complete";
+  runs[0].distance_m = 100;
+  runs[1].distance_m = 80;
+  EXPECT_NE(table_markdown(runs).find("| 1.25 |"), std::string::npos);
+  runs[1].status = "timeout";
+  const std::string t = table_markdown(runs);
+  EXPECT_EQ(t.find("| 1.25 |"), std::string::npos);
+  EXPECT_NE(t.find("invalid (oracle incomplete)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hphs
