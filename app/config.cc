@@ -115,6 +115,9 @@ void read_oracle(MapReader r, OracleOptions* o) {
   r.get("cover_fraction", &o->cover_fraction, {0.0, 1.0, true});
   r.get("path_cell_m", &o->path_cell_m, Range::positive());
   r.get("skip_unknown_fraction", &o->skip_unknown_fraction, Range::closed(0.0, 1.0));
+  r.get("min_gain_cells", &o->min_gain_cells, Range::closed(1, 100000));
+  r.get("finish_completion", &o->finish_completion, Range::closed(0.0, 1.0));
+  r.get("max_unreachable", &o->max_unreachable, Range::closed(1, 100));
   r.finish();
 }
 

@@ -46,6 +46,8 @@ std::string summary_json(const RunSummary& s) {
   j["explored_area_m2"] = round_to(s.explored_area_m2, 2);
   j["gt_area_m2"] = round_to(s.gt_area_m2, 2);
   j["completion"] = round_to(s.completion, 5);
+  j["free_area_m2"] = round_to(s.free_area_m2, 2);
+  j["completion_free"] = round_to(s.completion_free, 5);
   j["exploration_rate_m2_per_m"] = round_to(s.exploration_rate_m2_per_m, 4);
   j["t90_s"] = time_or_null(s.t90_s);
   j["t95_s"] = time_or_null(s.t95_s);

@@ -39,7 +39,11 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& 
   if (name == "hphs") return std::make_unique<HphsPlanner>(config.hphs);
   if (name == "tdle") return std::make_unique<TdlePlanner>(config.tdle);
   if (name == "tare") return std::make_unique<TarePlanner>(config.tare);
-  return std::make_unique<OraclePlanner>(config.oracle, truth);
+  // The oracle plans with the sensor's ranges and navigation's inflation.
+  OracleOptions oracle = config.oracle;
+  oracle.free_range_m = oracle.sensor_range_m = std::min(config.mapper.mapping_range_m, config.lidar.max_range_m);
+  oracle.lethal_radius_m = config.navigation.costmap.lethal_radius_m;
+  return std::make_unique<OraclePlanner>(oracle, truth);
 }
 
 namespace {
@@ -74,7 +78,29 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   nav_options.max_accel_mps2 = config.robot.max_accel_mps2;
   nav_options.costmap.body_radius_m = config.robot.radius_m;
   Navigation nav(nav_options);
-  GroundTruth truth(world, config.mapper.resolution_m, config.lidar.band_min_m, config.lidar.band_max_m);
+  GroundTruthOptions gt_options;
+  gt_options.resolution_m = config.mapper.resolution_m;
+  gt_options.band_lo_m = config.lidar.band_min_m;
+  gt_options.band_hi_m = config.lidar.band_max_m;
+  // The robot's centre gets no closer to an obstacle than navigation lets
+  // it (the costmap's lethal radius, the body's radius plus a margin):
+  // cells seen only from closer count for no planner.
+  gt_options.robot_radius_m = std::max(config.robot.radius_m, config.navigation.costmap.lethal_radius_m);
+  gt_options.body_lo_m = config.robot.ground_clearance_m;
+  gt_options.body_hi_m = config.robot.height_m;
+  gt_options.mapping_range_m = std::min(config.mapper.mapping_range_m, config.lidar.max_range_m);
+  GroundTruth truth(world, gt_options);
+  // A robot that cannot move its own width has nothing to explore: say so
+  // rather than report a ratio of nothing.
+  const double reach_m2 = truth.reachable_cells() * gt_options.resolution_m * gt_options.resolution_m;
+  if (reach_m2 < kPi * gt_options.robot_radius_m * gt_options.robot_radius_m || truth.region().empty()) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: the robot (kept %.2f m from obstacles) is wedged at the start (%.2f, %.2f): it can reach "
+                  "%.2f m^2, less than its own footprint",
+                  world.name.c_str(), gt_options.robot_radius_m, world.start.x, world.start.y, reach_m2);
+    throw InputError(buf);
+  }
   std::unique_ptr<Planner> planner = make_planner(planner_name, config, truth);
 
   RunResult result;
@@ -83,6 +109,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   s.planner = planner_name;
   s.seed = seed;
   s.gt_area_m2 = truth.region_area_m2();
+  s.free_area_m2 = truth.free_area_m2();
   const double cell_area = config.mapper.resolution_m * config.mapper.resolution_m;
 
   // HPHS_TRACE=1 prints the planner's goals and navigation's reports.
@@ -198,6 +225,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   double completion = record_coverage(tick);
   s.distance_m = distance_m;
   s.completion = completion;
+  s.completion_free = truth.completion_free(mapper.grid());
   s.explored_area_m2 = known * cell_area;
   s.exploration_rate_m2_per_m = distance_m > 0 ? s.explored_area_m2 / distance_m : 0.0;
   s.collisions = physics.collisions();

@@ -37,7 +37,12 @@ struct CoverageRow {
 struct RunSummary {
   std::string scene, planner, status;  // status: complete, timeout or stuck
   uint64_t seed = 0;
+  // gt_area_m2 and completion: against the observable region (what a robot
+  // of this size and sensor could ever map, sim/ground_truth.h);
+  // free_area_m2 and completion_free: against all free space connected to
+  // the start (the old reference).
   double sim_time_s = 0, distance_m = 0, explored_area_m2 = 0, gt_area_m2 = 0, completion = 0;
+  double free_area_m2 = 0, completion_free = 0;
   double exploration_rate_m2_per_m = 0;
   double t90_s = -1, t95_s = -1, t99_s = -1;  // -1: never reached
   int collisions = 0;

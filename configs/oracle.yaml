@@ -1,19 +1,23 @@
 # --planner oracle: the omniscient reference tour. It reads the ground truth
-# (no other planner does), chooses viewpoints that together see the whole
-# explorable region, and drives a short tour of them with the shared
-# navigation. Its distance is the yardstick of the tables' "distance / oracle"
-# column: how far each planner is from knowing the map in advance. All
-# values are ours. Use with:  hphs-sim run --planner oracle --config configs/oracle.yaml
+# (no other planner does), chooses viewpoints that together see the
+# observable region (what a robot of this size and sensor could ever map),
+# and drives a short tour of them with the shared navigation, re-planning its
+# cover from the robot's map every time it reaches, skips or loses a
+# viewpoint. Its distance is the yardstick of the tables' "distance /
+# oracle" column: how far each planner is from knowing the map in advance.
+# All values are ours. Its ranges come from the sensor (mapper.mapping_range_m,
+# capped by lidar.max_range_m) and its clearance from navigation's costmap
+# (navigation.costmap.lethal_radius_m). Use with:
+#   hphs-sim run --planner oracle --config configs/oracle.yaml
 
 oracle:
-  viewpoint_spacing_m: 1.0      # lattice of candidate viewpoints on the true free space (m)
-  clearance_m: 0.4              # candidates this far from true obstacles (m; the costmap's lethal 0.35 m)
-  sensor_range_m: 30.0          # walls count as seen this far: the LiDAR's range (m)
-  free_range_m: 10.0            # free space counts as seen this far: the mapper's trace range (m)
+  viewpoint_spacing_m: 1.0      # one candidate viewpoint per block of this side (m)
   rays: 360                     # rays per candidate for line of sight
-  target_stride_cells: 2        # coverage elements: every n-th region cell in x and y
-  cover_fraction: 0.99          # greedy set cover until this share of the coverable elements
+  cover_fraction: 0.95          # each greedy cover stops at this share of the coverable unknown cells (what it sees on the way does the rest)
   path_cell_m: 0.3              # grid cell of the tour's path distances (m)
   skip_unknown_fraction: 0.02   # a viewpoint is skipped once the map knows all but this share of its cells
-# The tour: nearest neighbour from the start, then 2-opt and Or-opt until
+  min_gain_cells: 20            # a viewpoint must see this many unknown cells to be chosen
+  finish_completion: 0.99       # done only when the map knows this share of the observable region
+  max_unreachable: 2            # navigation's unreachable reports before a viewpoint is dropped
+# The tour: nearest neighbour from the robot, then 2-opt and Or-opt until
 # neither shortens it (planner/common/tour.h).

@@ -1,18 +1,26 @@
 // The omniscient reference: a planner that knows the ground truth and
-// drives a short tour of viewpoints that together see the whole explorable
-// region. Its distance is the yardstick for how far each planner is from
-// omniscience ("distance / oracle" in the tables).
+// drives a short tour of viewpoints that together see the observable region
+// (sim/ground_truth.h). Its distance is the yardstick for how far each
+// planner is from omniscience ("distance / oracle" in the tables).
 //
-// At the first cycle: candidate viewpoints on a lattice over the region's
-// free cells with clearance; each covers the region cells (sampled every
-// target_stride cells) in line of sight on the true raster, free cells
-// within the mapper's free-space range and walls within the LiDAR's, on the true
-// raster; greedy set cover picks viewpoints until cover_fraction of what
-// any viewpoint can see is covered; path distances on a coarse clearance
-// grid; an open tour from the start by nearest neighbour, 2-opt and Or-opt
-// (planner/common/tour.h). Then it drives the tour with the shared
-// navigation, skipping a viewpoint once the map knows nearly all it would
-// see, and is done at the end of the tour.
+// At the first cycle: candidate viewpoints on a lattice over the reachable
+// free cells that navigation's costmap would not call lethal on the true
+// raster (the same inflation, lethal_radius_m); each sees the observable
+// cells in line of sight on the true band raster within the mapper's range.
+// Path distances on a coarse grid of those cells.
+//
+// Then, every time a viewpoint is reached, skipped or found unreachable, it
+// re-plans from the robot's map: a greedy set cover of the observable cells
+// the map still does not know (what it saw while driving no longer counts),
+// and an open tour from the robot by nearest neighbour, 2-opt and Or-opt
+// (planner/common/tour.h). A viewpoint outside the map's window (navigation
+// cannot plan there) is approached through an intermediate goal: the
+// farthest point of the true shortest path that lies inside the window and
+// is not lethal on the robot's costmap. A viewpoint navigation reports
+// unreachable max_unreachable times is dropped. It is done only when no
+// viewpoint adds min_gain_cells and the map knows finish_completion of the
+// observable region; if it cannot get there it keeps trying and the run
+// ends stuck or timed out, never "complete".
 #pragma once
 
 #include <cstdint>
@@ -25,14 +33,21 @@ namespace hphs {
 
 struct OracleOptions {
   double viewpoint_spacing_m = 1.0;  // lattice of candidate viewpoints
-  double clearance_m = 0.4;          // candidates this far from true obstacles (costmap lethal 0.35 m)
-  double sensor_range_m = 30.0;      // walls are seen (and mapped) this far: the LiDAR's range
-  double free_range_m = 10.0;        // free space is mapped this far: the mapper's ray-trace cap
+  double clearance_m = 0.4;          // unused: candidates use lethal_radius_m (kept for old configs)
+  // Ranges: the runner sets both from the sensor (mapper.mapping_range_m,
+  // capped by the LiDAR's max range): the mapper records nothing beyond.
+  double sensor_range_m = 10.0;
+  double free_range_m = 10.0;
   int rays = 360;                    // rays per viewpoint for line of sight
-  int target_stride_cells = 2;       // coverage elements: every n-th region cell in x and y
-  double cover_fraction = 0.99;      // stop the cover at this share of the coverable elements
+  int target_stride_cells = 2;       // unused since the cover re-plans on every unknown cell
+  double cover_fraction = 0.95;      // each cover stops at this share of the coverable unknown cells
   double path_cell_m = 0.3;          // cell of the grid for tour distances
   double skip_unknown_fraction = 0.02;  // skip a viewpoint once the map knows all but this of its cells
+  int min_gain_cells = 20;           // a viewpoint must see this many unknown cells to be chosen
+  double finish_completion = 0.99;   // done only at this completion of the observable region
+  int max_unreachable = 2;           // unreachable reports before a viewpoint is dropped
+  // Set by the runner: navigation's lethal inflation (m).
+  double lethal_radius_m = 0.35;
 };
 
 class OraclePlanner : public Planner {
@@ -41,24 +56,45 @@ class OraclePlanner : public Planner {
   PlannerDecision plan(const PlannerInput& input) override;
   PlannerDebug debug() const override { return debug_; }
 
-  // The planned tour (viewpoints in visiting order) and its length by the
-  // planner's own path distances, after the first cycle.
+  // The current tour (viewpoints in visiting order, the next first) and the
+  // length of the first planned tour by the planner's own path distances.
   const std::vector<Vec2>& tour() const { return tour_; }
   double tour_length_m() const { return tour_length_m_; }
+  int replans() const { return replans_; }
 
  private:
   OracleOptions options_;
   const GroundTruth& truth_;
-  bool planned_ = false;
+  bool prepared_ = false;
+  // Candidates (raster cells), what each sees (raster indices of observable
+  // cells), and per candidate a cached coarse distance field.
+  std::vector<int> cand_;
+  std::vector<std::vector<int>> sees_;
+  std::vector<std::vector<float>> field_;
+  std::vector<int> fails_;
+  std::vector<uint8_t> pass_;  // coarse grid
+  int factor_ = 1, cw_ = 0, ch_ = 0;
+
+  std::vector<int> order_;  // candidate ids of the tour
   std::vector<Vec2> tour_;
-  std::vector<std::vector<int>> tour_targets_;  // per viewpoint: the raster cells it covers
-  double tour_length_m_ = 0.0;
-  size_t next_ = 0;
-  bool sent_ = false;
+  double tour_length_m_ = -1.0;
+  int replans_ = 0;
+  int idle_cycles_ = 0;
+  bool need_plan_ = true;
+  bool has_goal_ = false;
+  Vec2 goal_;
   PlannerDebug debug_;
 
-  void make_tour(Vec2 start);
-  bool nothing_left(const OccupancyGrid& map, size_t k) const;
+  void prepare();
+  void pop_front();
+  void replan(Vec2 robot, const OccupancyGrid& map);
+  bool nothing_left(const OccupancyGrid& map, int cand) const;
+  bool unknown(const OccupancyGrid& map, int raster_index) const;
+  const std::vector<float>& field(int cand);
+  std::vector<float> dijkstra(int coarse_source) const;
+  int coarse_of(Vec2 p) const;
+  Vec2 raster_center(int i) const;
+  Vec2 goal_toward(int cand, const PlannerInput& in);
 };
 
 }  // namespace hphs

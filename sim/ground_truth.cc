@@ -5,36 +5,40 @@
 
 namespace hphs {
 
-GroundTruth::GroundTruth(const World& world, double res, double band_lo, double band_hi)
-    : resolution_(res) {
+namespace {
+
+void set_bounds(const World& world, double res, CellIndex* lo, int* w, int* h) {
   Box2 b = world.bounds();
   const double margin = 1.0;
-  lo_ = {static_cast<int>(std::floor((b.min_x - margin) / res)),
-         static_cast<int>(std::floor((b.min_y - margin) / res))};
+  *lo = {static_cast<int>(std::floor((b.min_x - margin) / res)), static_cast<int>(std::floor((b.min_y - margin) / res))};
   CellIndex hi{static_cast<int>(std::floor((b.max_x + margin) / res)),
                static_cast<int>(std::floor((b.max_y + margin) / res))};
-  width_ = hi.x - lo_.x + 1;
-  height_ = hi.y - lo_.y + 1;
-  occ_.assign(static_cast<size_t>(width_) * height_, 0);
-  region_mask_.assign(occ_.size(), 0);
+  *w = hi.x - lo->x + 1;
+  *h = hi.y - lo->y + 1;
+}
 
-  const double half = 0.5 * res;
-  // Marks the cells whose centre lies within half a cell of the footprint.
+}  // namespace
+
+void GroundTruth::rasterise(const World& world, double lo_m, double hi_m, double within_m,
+                            std::vector<uint8_t>* out) const {
+  const double res = resolution_;
+  out->assign(static_cast<size_t>(width_) * height_, 0);
+  // Marks the cells whose centre lies within `within_m` of the footprint.
   auto mark = [&](const Primitive& p) {
     Box2 pb = p.bounds();
-    int x0 = std::max(static_cast<int>(std::floor((pb.min_x - half) / res)) - lo_.x, 0);
-    int y0 = std::max(static_cast<int>(std::floor((pb.min_y - half) / res)) - lo_.y, 0);
-    int x1 = std::min(static_cast<int>(std::floor((pb.max_x + half) / res)) - lo_.x, width_ - 1);
-    int y1 = std::min(static_cast<int>(std::floor((pb.max_y + half) / res)) - lo_.y, height_ - 1);
+    int x0 = std::max(static_cast<int>(std::floor((pb.min_x - within_m) / res)) - lo_.x, 0);
+    int y0 = std::max(static_cast<int>(std::floor((pb.min_y - within_m) / res)) - lo_.y, 0);
+    int x1 = std::min(static_cast<int>(std::floor((pb.max_x + within_m) / res)) - lo_.x, width_ - 1);
+    int y1 = std::min(static_cast<int>(std::floor((pb.max_y + within_m) / res)) - lo_.y, height_ - 1);
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         Vec2 c{(lo_.x + x + 0.5) * res, (lo_.y + y + 0.5) * res};
-        if (p.distance_to(c) <= half) occ_[static_cast<size_t>(y) * width_ + x] = 1;
+        if (p.distance_to(c) <= within_m) (*out)[static_cast<size_t>(y) * width_ + x] = 1;
       }
     }
   };
   for (const Primitive& p : world.primitives) {
-    if (!p.overlaps_height(band_lo, band_hi)) continue;
+    if (!p.overlaps_height(lo_m, hi_m)) continue;
     if (p.type != PrimitiveType::kChain) {
       mark(p);
       continue;
@@ -47,7 +51,31 @@ GroundTruth::GroundTruth(const World& world, double res, double band_lo, double 
       mark(seg);
     }
   }
+}
 
+GroundTruth::GroundTruth(const World& world, double res, double band_lo, double band_hi) : resolution_(res) {
+  set_bounds(world, res, &lo_, &width_, &height_);
+  rasterise(world, band_lo, band_hi, 0.5 * res, &occ_);
+  flood_free(world);
+  region_mask_ = free_mask_;
+  region_ = free_region_;
+}
+
+GroundTruth::GroundTruth(const World& world, const GroundTruthOptions& o) : resolution_(o.resolution_m) {
+  set_bounds(world, resolution_, &lo_, &width_, &height_);
+  rasterise(world, o.band_lo_m, o.band_hi_m, 0.5 * resolution_, &occ_);
+  flood_free(world);
+  if (o.robot_radius_m <= 0.0) {
+    region_mask_ = free_mask_;
+    region_ = free_region_;
+    return;
+  }
+  sweep(world, o);
+}
+
+void GroundTruth::flood_free(const World& world) {
+  const double res = resolution_;
+  free_mask_.assign(occ_.size(), 0);
   // 4-connected flood fill of the free space from the start.
   CellIndex s{static_cast<int>(std::floor(world.start.x / res)) - lo_.x,
               static_cast<int>(std::floor(world.start.y / res)) - lo_.y};
@@ -62,7 +90,10 @@ GroundTruth::GroundTruth(const World& world, double res, double band_lo, double 
     int i = stack.back();
     stack.pop_back();
     int x = i % width_, y = i / width_;
-    if (x == 0 || y == 0 || x == width_ - 1 || y == height_ - 1) leaks_ = true;
+    if (!leaks_ && (x == 0 || y == 0 || x == width_ - 1 || y == height_ - 1)) {
+      leaks_ = true;
+      leak_point_ = {(lo_.x + x + 0.5) * res, (lo_.y + y + 0.5) * res};
+    }
     const int nx[4] = {x + 1, x - 1, x, x};
     const int ny[4] = {y, y, y + 1, y - 1};
     for (int k = 0; k < 4; ++k) {
@@ -81,8 +112,118 @@ GroundTruth::GroundTruth(const World& world, double res, double band_lo, double 
         for (int dy = -1; dy <= 1 && !in; ++dy) {
           for (int dx = -1; dx <= 1 && !in; ++dx) {
             int xx = x + dx, yy = y + dy;
-            if (xx >= 0 && yy >= 0 && xx < width_ && yy < height_ && reached[yy * width_ + xx]) {
-              in = true;
+            if (xx >= 0 && yy >= 0 && xx < width_ && yy < height_ && reached[yy * width_ + xx]) in = true;
+          }
+        }
+      }
+      if (in) {
+        free_mask_[i] = 1;
+        free_region_.push_back({lo_.x + x, lo_.y + y});
+      }
+    }
+  }
+}
+
+void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
+  const double res = resolution_;
+  const size_t n = occ_.size();
+  // 1. Configuration space: centres farther than the radius from the body's
+  // obstacles, 4-connected to the start (the robot stands there).
+  std::vector<uint8_t> body;
+  rasterise(world, o.body_lo_m, o.body_hi_m, o.robot_radius_m, &body);
+  reach_mask_.assign(n, 0);
+  CellIndex s{static_cast<int>(std::floor(world.start.x / res)) - lo_.x,
+              static_cast<int>(std::floor(world.start.y / res)) - lo_.y};
+  std::vector<int> stack;
+  const int si = s.y * width_ + s.x;
+  if (!body[si]) {
+    stack.push_back(si);
+    reach_mask_[si] = 1;
+  }
+  while (!stack.empty()) {
+    int i = stack.back();
+    stack.pop_back();
+    ++reachable_cells_;
+    int x = i % width_, y = i / width_;
+    const int nx[4] = {x + 1, x - 1, x, x};
+    const int ny[4] = {y, y, y + 1, y - 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nx[k] < 0 || ny[k] < 0 || nx[k] >= width_ || ny[k] >= height_) continue;
+      int j = ny[k] * width_ + nx[k];
+      if (reach_mask_[j] || body[j]) continue;
+      reach_mask_[j] = 1;
+      stack.push_back(j);
+    }
+  }
+
+  // 2. Viewpoints: a lattice of reachable cells and the boundary of the
+  // reachable region (where the robot gets closest to gaps and corners).
+  const int step = std::max(1, static_cast<int>(std::lround(o.sweep_spacing_m / res)));
+  std::vector<int> views;
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      int i = y * width_ + x;
+      if (!reach_mask_[i]) continue;
+      bool lattice = x % step == 0 && y % step == 0;
+      bool boundary = false;
+      if (x % 2 == 0 || y % 2 == 0) {
+        boundary = x == 0 || y == 0 || x == width_ - 1 || y == height_ - 1 || !reach_mask_[i - 1] ||
+                   !reach_mask_[i + 1] || !reach_mask_[i - width_] || !reach_mask_[i + width_];
+      }
+      if (lattice || boundary || i == si) views.push_back(i);
+    }
+  }
+  // Rays by exact cell traversal (Amanatides-Woo) from the cell centre, so no
+  // cell along a ray is skipped and none behind a corner is counted.
+  std::vector<uint8_t> seen(n, 0);
+  const double range = o.mapping_range_m / res;
+  const int rays = std::max(8, o.sweep_rays);
+  std::vector<double> ca(rays), sa(rays);
+  for (int k = 0; k < rays; ++k) {
+    ca[k] = std::cos(2.0 * M_PI * (k + 0.5) / rays);
+    sa[k] = std::sin(2.0 * M_PI * (k + 0.5) / rays);
+  }
+  for (int v : views) {
+    const int vx = v % width_, vy = v / width_;
+    seen[v] = 1;
+    for (int k = 0; k < rays; ++k) {
+      const double dx = ca[k], dy = sa[k];
+      int x = vx, y = vy;
+      const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+      const double tdx = std::abs(1.0 / dx), tdy = std::abs(1.0 / dy);
+      double tx = 0.5 * tdx, ty = 0.5 * tdy;  // from the centre to the first x / y boundary
+      for (;;) {
+        double t;
+        if (tx < ty) {
+          t = tx;
+          tx += tdx;
+          x += sx;
+        } else {
+          t = ty;
+          ty += tdy;
+          y += sy;
+        }
+        if (t > range || x < 0 || y < 0 || x >= width_ || y >= height_) break;
+        const int i = y * width_ + x;
+        seen[i] = 1;
+        if (occ_[i]) break;
+      }
+    }
+  }
+
+  // 3. Seen cells, plus occupied cells bordering seen free cells.
+  region_mask_.assign(n, 0);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const int i = y * width_ + x;
+      bool in = seen[i] != 0;
+      if (!in && occ_[i]) {
+        for (int dy = -1; dy <= 1 && !in; ++dy) {
+          for (int dx = -1; dx <= 1 && !in; ++dx) {
+            int xx = x + dx, yy = y + dy;
+            if (xx >= 0 && yy >= 0 && xx < width_ && yy < height_) {
+              const int j = yy * width_ + xx;
+              in = seen[j] && !occ_[j];
             }
           }
         }
@@ -95,21 +236,13 @@ GroundTruth::GroundTruth(const World& world, double res, double band_lo, double 
   }
 }
 
-bool GroundTruth::occupied(CellIndex c) const {
-  int x = c.x - lo_.x, y = c.y - lo_.y;
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) return false;
-  return occ_[static_cast<size_t>(y) * width_ + x] != 0;
-}
+bool GroundTruth::occupied(CellIndex c) const { return mask_at(occ_, c); }
 
-bool GroundTruth::in_region(CellIndex c) const {
-  int x = c.x - lo_.x, y = c.y - lo_.y;
-  if (x < 0 || y < 0 || x >= width_ || y >= height_) return false;
-  return region_mask_[static_cast<size_t>(y) * width_ + x] != 0;
-}
+bool GroundTruth::in_region(CellIndex c) const { return mask_at(region_mask_, c); }
 
-int GroundTruth::known_cells(const OccupancyGrid& map) const {
+int GroundTruth::count_known(const OccupancyGrid& map, const std::vector<CellIndex>& cells) {
   int n = 0;
-  for (const CellIndex& c : region_) {
+  for (const CellIndex& c : cells) {
     if (map.contains(c) && map.state_at(map.index(c)) != CellState::kUnknown) ++n;
   }
   return n;

@@ -39,6 +39,8 @@ struct Scan {
   Pose2 pose;     // sensor pose in the world at the time of the scan
   double mount_height_m = 0.75;
   double max_range_m = 30.0;
+  double band_min_m = 0.1;  // the mapping band the LiDAR was set to
+  double band_max_m = 0.8;
   std::vector<float> elevation_rad;  // per channel
   std::vector<float> azimuth_rad;    // per column, relative to the heading, in [-pi, pi)
   std::vector<float> range_m;        // [channel * columns + column]

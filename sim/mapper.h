@@ -1,9 +1,16 @@
-// Log-odds occupancy mapping from the LiDAR's height-band slice.
+// Log-odds occupancy mapping from the LiDAR's height band, height-aware: the
+// 2-D projection of a voxel map over the band, without the voxels.
 //
-// Inverse sensor model per column: cells from the sensor to the in-band
-// return get a miss, the return's cell a hit; a column without an in-band
-// return within mapping_range_m is traced free up to mapping_range_m (the
-// published implementation caps rays at 10 m). Within one scan a cell is
+// Inverse sensor model per beam (channel x column): a return whose height
+// lies in the band [scan.band_min_m, band_max_m] within mapping_range_m is a
+// hit in its cell; free evidence is added only along the part of a beam that
+// runs inside the band (z(d) = mount + d * tan(elevation)), up to its return
+// or mapping_range_m (the published implementation caps rays at 10 m). Each
+// cell remembers the heights at which it was hit; a beam crossing a cell
+// clears it only if it crossed at those heights, so a ray that passed over or
+// under an obstacle (a low cart seen from afar, then overflown by every beam
+// close by) leaves it occupied, as a voxel projection would. A cell never hit
+// is cleared by any in-band crossing. Within one scan a cell is
 // updated once, and a hit wins over a miss; a hit is placed half a cell
 // behind the measured surface (inside the obstacle), and hits weigh more
 // than misses. Together these keep rays that graze a wall from punching
@@ -57,7 +64,21 @@ class Mapper {
   CellIndex last_lo_, last_hi_;
   std::vector<CellIndex> ends_;
   std::vector<CellChange> changes_;
-  std::vector<uint8_t> end_hit_;
+  // Per cell of the window: the band heights (m) of the hits seen there
+  // (lo > hi: never hit), and the window they were laid out for.
+  std::vector<float> hit_lo_, hit_hi_;
+  int hz_ox_ = 0, hz_oy_ = 0, hz_w_ = 0, hz_h_ = 0;
+  struct Hit {
+    CellIndex cell;
+    float z;
+  };
+  std::vector<Hit> hits_;
+  struct Segment {
+    float lo, hi, tan_elev;
+  };
+  std::vector<Segment> segs_;      // per column x channel, in-band planar intervals
+  std::vector<float> seg_end_;     // per column: the farthest segment end
+  void remap_heights();
 };
 
 }  // namespace hphs

@@ -96,6 +96,19 @@ void BM_MapperInsert(benchmark::State& st) {
 }
 BENCHMARK(BM_MapperInsert)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
+// The observable-area reference, once per run (sim/ground_truth.h).
+void BM_GroundTruthObservable(benchmark::State& st) {
+  World w = scene(static_cast<int>(st.range(0)));
+  GroundTruthOptions o;
+  o.robot_radius_m = 0.3;
+  for (auto _ : st) {
+    GroundTruth gt(w, o);
+    benchmark::DoNotOptimize(gt.region_area_m2());
+  }
+  st.SetLabel(kScenes[st.range(0)]);
+}
+BENCHMARK(BM_GroundTruthObservable)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
 void BM_GridGrowth(benchmark::State& st) {
   for (auto _ : st) {
     OccupancyGrid g(0.1);

@@ -136,6 +136,51 @@ TEST(Oracle, ExploresASmallSceneAndTravelsLessThanFrontierOnTheMaze) {
   EXPECT_LT(o.summary.distance_m, f.summary.distance_m);
 }
 
+// A 50 m hall: most viewpoints lie beyond the map's first window (the
+// robot maps 10 m, the window pads 6.4 m), and at its far end a corridor
+// 0.9 m wide (0.3 m wider than the robot) leads to a room. The oracle must
+// get there through intermediate goals and finish at >= 0.99.
+TEST(Oracle, ReachesViewpointsOutsideTheMapWindowAndThroughANarrowCorridor) {
+  World w;
+  w.name = "long_hall";
+  w.start = {0.0, 0.0, 0.0};
+  w.primitives = {test::box(-1.2, -2.2, 50.2, -2.0), test::box(-1.2, 2.0, 44.55, 2.2),
+                  test::box(45.45, 2.0, 50.2, 2.2), test::box(-1.2, -2.0, -1.0, 2.0),
+                  test::box(50.0, -2.0, 50.2, 2.0),
+                  // the corridor and the room at its end
+                  test::box(44.35, 2.2, 44.55, 8.0), test::box(45.45, 2.2, 45.65, 8.0),
+                  test::box(42.8, 7.8, 44.55, 8.0), test::box(45.45, 7.8, 47.2, 8.0),
+                  test::box(42.8, 12.0, 47.2, 12.2), test::box(42.8, 8.0, 43.0, 12.0),
+                  test::box(47.0, 8.0, 47.2, 12.0)};
+  RunConfig config;
+  config.sim.max_time_s = 600;
+  RunResult r = run_exploration(w, config, "oracle", 1);
+  EXPECT_EQ(r.summary.status, "complete");
+  EXPECT_GE(r.summary.completion, 0.99);
+  // The room behind the corridor was mapped.
+  EXPECT_EQ(r.map.state(r.map.cell_of({45.0, 10.0})), CellState::kFree);
+}
+
+TEST(Oracle, NeverClaimsDoneBelowItsFinishCompletion) {
+  // A room beyond a gap narrower than the robot: unreachable, seen only
+  // through the gap. The observable region excludes what no pose sees; the
+  // edges of the view cone are seen only from poses closer to the gap than
+  // navigation's goal tolerance brings the robot, so the oracle may fall
+  // short: then it must not say "complete".
+  World w = test::square_room(4.0);
+  w.start = {0.0, -2.0, 0.0};
+  w.primitives.push_back(test::box(-4.0, 0.9, -0.25, 1.1));
+  w.primitives.push_back(test::box(0.25, 0.9, 4.0, 1.1));
+  RunConfig config;
+  config.sim.max_time_s = 300;
+  config.sim.stuck_timeout_s = 20;
+  RunResult r = run_exploration(w, config, "oracle", 1);
+  EXPECT_EQ(r.summary.status == "complete", r.summary.completion >= 0.99) << r.summary.status;
+  EXPECT_GE(r.summary.completion, 0.95);
+  EXPECT_LT(r.summary.gt_area_m2, r.summary.free_area_m2 - 5.0);
+  EXPECT_LT(r.summary.completion_free, r.summary.completion - 0.1);
+}
+
 TEST(Tdle, RrtEdgeIsRejectedByObstaclesAndEndsAtUnknown) {
   // Row 0 at the top; cells of 0.1 m, so x = col * 0.1 + 0.05.
   OccupancyGrid g = test::grid_from_ascii({"..........",

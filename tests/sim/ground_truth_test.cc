@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "test_util.h"
 
 namespace hphs {
@@ -67,6 +69,102 @@ TEST(GroundTruth, CompletionCountsKnownRegionCells) {
     for (int x = -15; x <= 15; ++x) map.data()[map.index({x, y})] = 2.0f;
   }
   EXPECT_DOUBLE_EQ(gt.completion(map), 1.0);
+}
+
+CellIndex at(double x, double y) {
+  return {static_cast<int>(std::floor(x / 0.1)), static_cast<int>(std::floor(y / 0.1))};
+}
+
+GroundTruthOptions robot_options() {
+  GroundTruthOptions o;
+  o.robot_radius_m = 0.3;  // 0.6 m wide
+  o.body_lo_m = 0.1;
+  o.body_hi_m = 1.2;       // taller than the window's lintel
+  o.mapping_range_m = 10.0;
+  return o;
+}
+
+// An 8 x 8 m room. Wall A (y = 0.9 .. 1.1) has a 0.5 m gap: the robot
+// cannot pass it, the LiDAR sees through. Wall B (x = 1.9 .. 2.1, below A)
+// has a 0.4 m window at band height under a lintel at 0.9 .. 2.5 m: the band
+// is open, the robot's 1.2 m body is not.
+World gap_and_window_room() {
+  World w = test::square_room(4.0);
+  w.start = {-2.0, -2.0, 0.0};
+  w.primitives.push_back(test::box(-4.0, 0.9, -0.25, 1.1));
+  w.primitives.push_back(test::box(0.25, 0.9, 4.0, 1.1));
+  w.primitives.push_back(test::box(1.9, -4.0, 2.1, -2.2));
+  w.primitives.push_back(test::box(1.9, -1.8, 2.1, 0.9));
+  w.primitives.push_back(test::box(1.9, -2.2, 2.1, -1.8, 0.9, 2.5));  // the lintel
+  return w;
+}
+
+TEST(GroundTruth, ObservableIsWhatTheRobotCanSeeFromWhereItFits) {
+  World w = gap_and_window_room();
+  GroundTruth gt(w, robot_options());
+  // Reachable: the start's room only.
+  EXPECT_TRUE(gt.reachable(at(-2.0, -2.0)));
+  EXPECT_TRUE(gt.reachable(at(1.0, -2.0)));
+  EXPECT_FALSE(gt.reachable(at(0.0, 1.0)));   // in the gap
+  EXPECT_FALSE(gt.reachable(at(0.0, 3.0)));   // behind it
+  EXPECT_FALSE(gt.reachable(at(3.0, -2.0)));  // behind the window
+  // Seen through the gap and through the window.
+  EXPECT_TRUE(gt.in_region(at(0.0, 3.0)));
+  EXPECT_TRUE(gt.in_region(at(0.05, 3.95)));  // the far wall's inner face row
+  EXPECT_TRUE(gt.in_region(at(3.0, -2.0)));
+  // Free, connected to the start, but never in line of sight.
+  EXPECT_TRUE(gt.in_free_region(at(3.5, 1.5)));
+  EXPECT_FALSE(gt.in_region(at(3.5, 1.5)));
+  EXPECT_TRUE(gt.in_free_region(at(2.3, 0.5)));
+  EXPECT_FALSE(gt.in_region(at(2.3, 0.5)));
+  // The reachable room and its walls are all observable.
+  for (const CellIndex& c : gt.free_region()) {
+    if (gt.reachable(c)) {
+      EXPECT_TRUE(gt.in_region(c)) << c.x << "," << c.y;
+    }
+  }
+  CellIndex wall = at(-2.0, -2.0);
+  while (!gt.occupied(wall)) --wall.x;
+  EXPECT_TRUE(gt.in_region(wall));  // a wall cell bounding it
+  EXPECT_LT(gt.region_area_m2(), gt.free_area_m2() - 5.0);
+  EXPECT_GT(gt.region_area_m2(), 0.4 * 64.0);
+  // A map that knows the whole observable region is complete; the old ratio is not.
+  OccupancyGrid map(0.1);
+  map.ensure_contains(gt.lo(), {gt.lo().x + gt.width() - 1, gt.lo().y + gt.height() - 1}, 0);
+  for (const CellIndex& c : gt.region()) map.data()[map.index(c)] = -2.0f;
+  EXPECT_DOUBLE_EQ(gt.completion(map), 1.0);
+  EXPECT_LT(gt.completion_free(map), 0.95);
+}
+
+TEST(GroundTruth, ARangeLimitsWhatIsObservable) {
+  World w = test::square_room(8.0);  // 16 x 16 m, start in the middle
+  w.primitives.push_back(test::box(-7.0, -0.5, 7.0, 0.5));  // a 14 m block...
+  w.primitives.push_back(test::box(-0.5, -7.0, 0.5, 7.0));  // ...crossed: four bays around the start
+  w.start = {-4.0, -4.0, 0.0};
+  GroundTruthOptions o = robot_options();
+  o.mapping_range_m = 3.0;
+  GroundTruth gt(w, o);
+  // Everything is reachable around the cross; a 3 m range still sees it all.
+  EXPECT_TRUE(gt.reachable(at(4.0, 4.0)));
+  EXPECT_TRUE(gt.in_region(at(4.0, 4.0)));
+  EXPECT_NEAR(gt.region_area_m2(), gt.free_area_m2(), 0.02 * gt.free_area_m2());
+}
+
+TEST(GroundTruth, AWedgedStartReachesNothingAndTheOpenSceneSaysWhere) {
+  World w = test::square_room(2.0);
+  // The start in a 0.4 m slot between two blocks: the 0.6 m robot fits nowhere.
+  w.primitives.push_back(test::box(-2.0, -2.0, -0.2, 2.0));
+  w.primitives.push_back(test::box(0.2, -2.0, 2.0, 2.0));
+  GroundTruth gt(w, robot_options());
+  EXPECT_EQ(gt.reachable_cells(), 0);
+  EXPECT_FALSE(gt.leaks());
+
+  World open;
+  open.name = "open";
+  open.primitives = {test::box(2.0, -1.0, 2.2, 1.0)};
+  GroundTruth o(open, robot_options());
+  EXPECT_TRUE(o.leaks());
+  EXPECT_GT(std::abs(o.leak_point().x) + std::abs(o.leak_point().y), 0.5);
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include "sim/physics.h"
+#include "test_util.h"
+
 namespace hphs {
 namespace {
 
@@ -67,6 +70,62 @@ TEST(Mapper, GridGrowsWithTheRobotAndKeepsWhatItKnew) {
   EXPECT_EQ(m.grid().state(near), CellState::kFree);
   EXPECT_EQ(m.grid().state(m.grid().cell_of({41.0, 0.05})), CellState::kFree);
   EXPECT_EQ(m.grid().state(m.grid().cell_of({20.0, 0.05})), CellState::kUnknown);
+}
+
+// A 0.2 m cart 3 m ahead, a wall 6 m ahead; the robot drives at it
+// head-on and stops 0.45 m short. Seen by the low beams from afar, the cart
+// is overflown by every beam once the robot is within about 2 m, and the
+// band's nearest return is then the wall behind it: the cart must stay.
+TEST(Mapper, ALowCartApproachedHeadOnIsNeverCleared) {
+  World w;
+  w.name = "cart";
+  w.start = {-5.0, 0.0, 0.0};
+  w.primitives = {test::box(2.8, -0.3, 3.4, 0.3, 0.0, 0.2), test::box(6.0, -5.0, 6.2, 5.0)};
+  Physics physics(w, RobotOptions{}, 0.02);
+  LidarOptions lo;
+  lo.noise_sigma_m = 0.0;
+  Lidar lidar(lo, 1);
+  Mapper m(MapperOptions{});
+  Scan s;
+  const CellIndex front = m.grid().cell_of({2.85, 0.05});
+  bool seen = false;
+  for (double x = -1.0; x <= 2.35; x += 0.05) {
+    lidar.scan(physics, {x, 0.0, 0.0}, &s);
+    m.insert(s);
+    seen = seen || m.grid().state(front) == CellState::kOccupied;
+    if (seen) {
+      EXPECT_EQ(m.grid().state(front), CellState::kOccupied) << "robot at x = " << x;
+    }
+  }
+  EXPECT_TRUE(seen);
+  // The band return the old mapper traced through: the wall behind.
+  int k = s.columns() / 2;
+  EXPECT_GT(s.band_range_m[k], 3.0f);
+  // The floor between robot and cart, and the space above the cart up to
+  // the wall, are still mapped as usual.
+  EXPECT_EQ(m.grid().state(m.grid().cell_of({2.6, 0.05})), CellState::kFree);
+  EXPECT_EQ(m.grid().state(m.grid().cell_of({5.0, 0.05})), CellState::kFree);
+  EXPECT_EQ(m.grid().state(m.grid().cell_of({6.05, 0.05})), CellState::kOccupied);
+}
+
+// A shelf above the band (0.9 .. 2 m) is not an obstacle of the 2-D map:
+// the beams under it clear its footprint.
+TEST(Mapper, BeamsUnderAnOverheadShelfClearItsFootprint) {
+  World w;
+  w.name = "shelf";
+  w.start = {-5.0, 0.0, 0.0};
+  w.primitives = {test::box(2.0, -0.5, 3.0, 0.5, 0.9, 2.0), test::box(6.0, -5.0, 6.2, 5.0)};
+  Physics physics(w, RobotOptions{}, 0.02);
+  LidarOptions lo;
+  lo.noise_sigma_m = 0.0;
+  Lidar lidar(lo, 1);
+  Mapper m(MapperOptions{});
+  Scan s;
+  for (int i = 0; i < 3; ++i) {
+    lidar.scan(physics, {0.0, 0.0, 0.0}, &s);
+    m.insert(s);
+  }
+  EXPECT_EQ(m.grid().state(m.grid().cell_of({2.5, 0.05})), CellState::kFree);
 }
 
 }  // namespace
