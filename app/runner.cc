@@ -230,6 +230,9 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   s.exploration_rate_m2_per_m = distance_m > 0 ? s.explored_area_m2 / distance_m : 0.0;
   s.collisions = physics.collisions();
   result.map = mapper.grid();
+  for (const CellIndex& c : truth.free_region()) {
+    if (!truth.occupied(c) && !truth.in_region(c)) result.never_observable.push_back(c);
+  }
   result.last_debug = planner->debug();
 
   RunTiming& tm = result.timing;

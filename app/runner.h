@@ -63,6 +63,9 @@ struct RunResult {
   std::vector<CoverageRow> coverage;
   OccupancyGrid map;
   PlannerDebug last_debug;
+  // Free cells connected to the start outside the observable region (no
+  // pose of the robot maps them); map.png shades them.
+  std::vector<CellIndex> never_observable;
 };
 
 struct Progress {

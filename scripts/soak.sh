@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Soak: HPHS and the frontier baseline on N generated worlds (mazes and
-# rooms of varying size), each run under a wall-clock watchdog. Every run
+# Soak: HPHS and the frontier baseline on N generated worlds (mazes, rooms
+# and hazards of varying size), each run under a wall-clock watchdog. Every run
 # must end with a status (complete, timeout or stuck), no crash, no hang,
 # no NaN in its outputs. Prints the completion distribution.
 #   scripts/soak.sh N [OUT_DIR]     (N = 200 for the full soak)
@@ -14,7 +14,7 @@ watchdog_s=300
 rm -rf "$out"
 mkdir -p "$out/worlds"
 for i in $(seq 1 "$n"); do
-  kind=$([ $((i % 2)) -eq 0 ] && echo rooms || echo maze)
+  kind=$(case $((i % 3)) in 0) echo hazards ;; 1) echo maze ;; *) echo rooms ;; esac)
   w=$((15 + (i * 7) % 26))
   h=$((12 + (i * 5) % 19))
   "$exe" generate --kind "$kind" --seed "$i" --size "${w}x${h}" --out "$out/worlds/w$i.yaml" >/dev/null

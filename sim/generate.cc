@@ -189,6 +189,131 @@ World generate_rooms(const GenerateOptions& o, int cols, int rows, double room) 
   return w;
 }
 
+// Hazards: the cases that break naive references and mappers. A hall (the
+// left 60 %) with solid blocks, pillars, free-standing thin walls close to
+// the outer wall (shadow pockets behind them, some too narrow for the
+// robot) and low obstacles (0.1 to 0.3 m, under the LiDAR's upper beams);
+// a partition with a door onto a corridor 0.2 to 0.4 m wider than the
+// robot (0.6 m) that leads to a room, and a slit narrower than the robot
+// (0.3 to 0.5 m) into a second room the robot can only look into.
+World generate_hazards(const GenerateOptions& o) {
+  Rng rng(o.seed);
+  const double W = o.width_m, H = o.height_m, t = o.wall_m, hgt = o.wall_height_m;
+  World w;
+  w.name = "hazards_" + std::to_string(o.seed);
+  w.start = {1.0, 1.0, 0.0};
+  int n = 0;
+  auto add_wall = [&](Vec2 a, Vec2 b, double thick, const std::string& what) {
+    w.primitives.push_back(wall(a, b, thick, hgt, what + "_" + std::to_string(n++)));
+  };
+  // Outer walls.
+  add_wall({0, 0}, {W, 0}, t, "wall");
+  add_wall({W, 0}, {W, H}, t, "wall");
+  add_wall({W, H}, {0, H}, t, "wall");
+  add_wall({0, H}, {0, 0}, t, "wall");
+  // The partition at xp, split around a door at y_door (the corridor's
+  // mouth) and a slit at y_slit; a wall at y = H / 2 on the right splits the
+  // corridor's room from the slit's room.
+  const double xp = std::round(0.6 * W * 10.0) / 10.0;
+  const double corridor = 0.6 + rng.uniform(0.2, 0.4);
+  const double slit = rng.uniform(0.3, 0.5);
+  const double y_door = rng.uniform(1.5, 0.5 * H - 1.5);
+  const double y_slit = rng.uniform(0.5 * H + 1.0, H - 1.0);
+  add_wall({xp, 0}, {xp, y_door - 0.5 * corridor}, t, "partition");
+  add_wall({xp, y_door + 0.5 * corridor}, {xp, y_slit - 0.5 * slit}, t, "partition");
+  add_wall({xp, y_slit + 0.5 * slit}, {xp, H}, t, "partition");
+  add_wall({xp, 0.5 * H}, {W, 0.5 * H}, t, "partition");
+  // The corridor: two walls from the door into the lower room, 3 m long
+  // (shorter if the room is narrow).
+  const double len = std::min(3.0, W - xp - 1.5);
+  add_wall({xp, y_door - 0.5 * corridor - 0.5 * t}, {xp + len, y_door - 0.5 * corridor - 0.5 * t}, t, "corridor");
+  add_wall({xp, y_door + 0.5 * corridor + 0.5 * t}, {xp + len, y_door + 0.5 * corridor + 0.5 * t}, t, "corridor");
+
+  // The hall's furniture, each with a keep-out box so that the robot can
+  // pass between any two (1.2 m) and the start stays clear.
+  std::vector<Box2> taken = {{0.0, 0.0, 2.2, 2.2}};
+  auto fits = [&](Box2 b, double margin) {
+    if (b.min_x < 0.3 || b.min_y < 0.3 || b.max_x > xp - 0.3 || b.max_y > H - 0.3) return false;
+    for (const Box2& q : taken) {
+      if (b.min_x - margin < q.max_x && b.max_x + margin > q.min_x && b.min_y - margin < q.max_y &&
+          b.max_y + margin > q.min_y) {
+        return false;
+      }
+    }
+    return true;
+  };
+  auto place = [&](double sx, double sy, double margin, Vec2* c) {
+    for (int tries = 0; tries < 60; ++tries) {
+      Vec2 p{rng.uniform(0.5 * sx + 0.3, xp - 0.5 * sx - 0.3), rng.uniform(0.5 * sy + 0.3, H - 0.5 * sy - 0.3)};
+      Box2 b{p.x - 0.5 * sx, p.y - 0.5 * sy, p.x + 0.5 * sx, p.y + 0.5 * sy};
+      if (!fits(b, margin)) continue;
+      taken.push_back(b);
+      *c = p;
+      return true;
+    }
+    return false;
+  };
+  const double area = xp * H;
+  // Thin walls along the outer walls (0.4 to 1.0 m from them): pockets.
+  const int thin = std::max(1, static_cast<int>(area / 150.0));
+  for (int i = 0; i < thin; ++i) {
+    const double gap = rng.uniform(0.4, 1.0), l = rng.uniform(2.0, 3.5), th = rng.uniform(0.05, 0.1);
+    const bool bottom = rng.below(2) == 0;
+    for (int tries = 0; tries < 30; ++tries) {
+      const double x = rng.uniform(2.5, std::max(2.6, xp - l - 0.5));
+      const double y = bottom ? gap + 0.5 * th : H - gap - 0.5 * th;
+      Box2 b{x, y - 0.5 * th - gap, x + l, y + 0.5 * th + gap};
+      if (!bottom) b = {x, y - 0.5 * th - gap, x + l, H};
+      if (b.max_x > xp - 0.3 || !fits({b.min_x, std::max(b.min_y, 0.31), b.max_x, std::min(b.max_y, H - 0.31)}, 1.0)) {
+        continue;
+      }
+      taken.push_back(b);
+      add_wall({x, y}, {x + l, y}, th, "thin");
+      break;
+    }
+  }
+  const int blocks = std::max(1, static_cast<int>(area / 80.0));
+  for (int i = 0; i < blocks; ++i) {
+    const double sx = rng.uniform(1.0, 2.0), sy = rng.uniform(1.0, 2.0);
+    Vec2 c;
+    if (!place(sx, sy, 1.2, &c)) continue;
+    Primitive p;
+    p.type = PrimitiveType::kBox;
+    p.name = "block_" + std::to_string(n++);
+    p.center = c;
+    p.size = {sx, sy};
+    p.z_max = hgt;
+    w.primitives.push_back(p);
+  }
+  const int pillars = std::max(2, static_cast<int>(area / 40.0));
+  for (int i = 0; i < pillars; ++i) {
+    const double r = rng.uniform(0.15, 0.3);
+    Vec2 c;
+    if (!place(2 * r, 2 * r, 1.2, &c)) continue;
+    Primitive p;
+    p.type = PrimitiveType::kCylinder;
+    p.name = "pillar_" + std::to_string(n++);
+    p.center = c;
+    p.radius = r;
+    p.z_max = hgt;
+    w.primitives.push_back(p);
+  }
+  const int low = std::max(2, static_cast<int>(area / 40.0));
+  for (int i = 0; i < low; ++i) {
+    const double sx = rng.uniform(0.4, 0.8), sy = rng.uniform(0.4, 0.8);
+    Vec2 c;
+    if (!place(sx, sy, 1.2, &c)) continue;
+    Primitive p;
+    p.type = PrimitiveType::kBox;
+    p.name = "low_" + std::to_string(n++);
+    p.center = c;
+    p.size = {sx, sy};
+    p.z_max = rng.uniform(0.1, 0.3);
+    w.primitives.push_back(p);
+  }
+  return w;
+}
+
 std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.10g", v);
@@ -198,8 +323,16 @@ std::string num(double v) {
 }  // namespace
 
 World generate_world(const GenerateOptions& o) {
-  if (o.kind != "maze" && o.kind != "rooms") {
-    throw InputError("--kind: unknown world kind '" + o.kind + "' (maze or rooms)");
+  if (o.kind != "maze" && o.kind != "rooms" && o.kind != "hazards") {
+    throw InputError("--kind: unknown world kind '" + o.kind + "' (maze, rooms or hazards)");
+  }
+  if (o.kind == "hazards") {
+    if (o.width_m < 12.0 || o.height_m < 8.0) {
+      throw InputError("--size: " + num(o.width_m) + "x" + num(o.height_m) + " m is smaller than 12x8 m (hazards)");
+    }
+    World w = generate_hazards(o);
+    validate_world(w, "generated world");
+    return w;
   }
   const double cell = o.kind == "maze" ? o.cell_m : 2.0 * o.cell_m;
   const int cols = static_cast<int>(std::floor(o.width_m / cell));

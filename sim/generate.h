@@ -4,6 +4,10 @@
 //   rooms: a grid of rooms joined by doors (a spanning tree of doors plus
 //          a few extra), with furniture of several heights (low boxes,
 //          tables, pillars) so the 2.5-D LiDAR has something to tell apart
+//   hazards: a hall with solid blocks, pillars, thin walls with shadow
+//          pockets behind them and low obstacles (0.1-0.3 m); a corridor
+//          0.2-0.4 m wider than the robot to one room and a slit narrower
+//          than the robot into another (at least 12 x 8 m)
 // The same options give the same world, on every platform.
 #pragma once
 
@@ -15,7 +19,7 @@
 namespace hphs {
 
 struct GenerateOptions {
-  std::string kind = "maze";  // maze | rooms
+  std::string kind = "maze";  // maze | rooms | hazards
   uint64_t seed = 1;
   double width_m = 30.0;
   double height_m = 20.0;

@@ -17,6 +17,9 @@ constexpr int kTitleHeight = 28;
 constexpr Rgb kFree{255, 255, 255};
 constexpr Rgb kOccupied{0, 0, 0};
 constexpr Rgb kUnknown{190, 190, 190};
+// Free space connected to the start that no pose of the robot can map (the
+// ground truth's free region minus its observable region), while unknown.
+constexpr Rgb kNeverObservable{222, 196, 150};
 constexpr Rgb kOutline{170, 200, 235};
 constexpr Rgb kFrontier{245, 200, 0};
 // Frontiers by kind, when the planner labels them (HPHS: gap, open sector, image).
@@ -54,16 +57,31 @@ Box2 view_of(const World& w) {
   return {b.min_x - m, b.min_y - m, b.max_x + m, b.max_y + m};
 }
 
-void draw_map(Canvas& c, const OccupancyGrid& map, Box2 view) {
+// Returns whether any never-observable cell was drawn.
+bool draw_map(Canvas& c, const OccupancyGrid& map, Box2 view, const std::vector<CellIndex>* never) {
   // Only the part of the grid inside the view.
   CellIndex lo = map.cell_of({view.min_x, view.min_y}), hi = map.cell_of({view.max_x, view.max_y});
   const int w = hi.x - lo.x + 1, h = hi.y - lo.y + 1;
+  std::vector<uint8_t> never_mask;
+  if (never != nullptr && !never->empty()) {
+    never_mask.assign(static_cast<size_t>(w) * h, 0);
+    for (const CellIndex& n : *never) {
+      if (n.x >= lo.x && n.y >= lo.y && n.x <= hi.x && n.y <= hi.y) {
+        never_mask[static_cast<size_t>(hi.y - n.y) * w + (n.x - lo.x)] = 1;
+      }
+    }
+  }
+  bool drawn = false;
   std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
   for (int row = 0; row < h; ++row) {
     int gy = hi.y - row;
     for (int x = 0; x < w; ++x) {
       CellState st = map.state({lo.x + x, gy});
       Rgb v = st == CellState::kFree ? kFree : (st == CellState::kOccupied ? kOccupied : kUnknown);
+      if (st == CellState::kUnknown && !never_mask.empty() && never_mask[static_cast<size_t>(row) * w + x]) {
+        v = kNeverObservable;
+        drawn = true;
+      }
       uint8_t* p = &rgb[(static_cast<size_t>(row) * w + x) * 3];
       p[0] = v.r;
       p[1] = v.g;
@@ -72,6 +90,7 @@ void draw_map(Canvas& c, const OccupancyGrid& map, Box2 view) {
   }
   const double res = map.resolution();
   c.raster(rgb, w, h, {lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res});
+  return drawn;
 }
 
 std::vector<Vec2> box_corners(const Box2& b) {
@@ -96,7 +115,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
   const int h = static_cast<int>(std::ceil((view.max_y - view.min_y) * o.pixels_per_m));
   Canvas c(w, h, view, o.supersample);
   c.clear(kUnknown);
-  if (f.map != nullptr) draw_map(c, *f.map, view);
+  const bool never_drawn = f.map != nullptr && draw_map(c, *f.map, view, f.never_observable);
   // Thin enough that a mapped wall stays black between its two outlines.
   for (const Primitive& p : f.world->primitives) {
     if (p.type == PrimitiveType::kCylinder) {
@@ -169,6 +188,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
     Rgb colour;
   };
   std::vector<Entry> legend = {{"trajectory start", rainbow(0.0)}, {"trajectory end", rainbow(1.0)}};
+  if (never_drawn) legend.push_back({"never observable", kNeverObservable});
   if (d != nullptr && !d->frontiers.empty()) {
     if (d->kind_names.empty()) {
       legend.push_back({"frontier", kFrontier});
@@ -236,6 +256,7 @@ void render_map_png(const RunResult& r, const World& world, const std::string& p
   f.map = &r.map;
   f.trajectory = &r.trajectory;
   f.debug = &r.last_debug;
+  f.never_observable = &r.never_observable;
   f.title = run_title(r.summary);
   write_png(render_frame(f, o), path);
 }

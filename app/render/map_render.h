@@ -23,6 +23,8 @@ struct FrameContent {
   const OccupancyGrid* map = nullptr;
   const std::vector<TrajectoryRow>* trajectory = nullptr;
   const PlannerDebug* debug = nullptr;
+  // Free cells no pose can map, drawn in their own shade while unknown.
+  const std::vector<CellIndex>* never_observable = nullptr;
   std::string title;
   // Video frames: the robot and its LiDAR slice (world points).
   bool has_robot = false;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "app/runner.h"
@@ -68,6 +69,49 @@ TEST(Generate, HphsExploresAGeneratedRoomsWorld) {
   RunResult r = run_exploration(generate_world(o), c, "hphs", 1);
   EXPECT_EQ(r.summary.status, "complete");
   EXPECT_GE(r.summary.completion, 0.95);
+}
+
+TEST(Generate, HazardsHoldEveryCaseAndAreClosedAndReproducible) {
+  GenerateOptions o;
+  o.kind = "hazards";
+  o.width_m = 24;
+  o.height_m = 14;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    o.seed = seed;
+    World w = generate_world(o), again = generate_world(o);
+    ASSERT_EQ(w.primitives.size(), again.primitives.size());
+    int low = 0, pillars = 0, blocks = 0, thin = 0;
+    for (size_t i = 0; i < w.primitives.size(); ++i) {
+      const Primitive& p = w.primitives[i];
+      EXPECT_EQ(p.center.x, again.primitives[i].center.x);
+      if (p.name.rfind("low_", 0) == 0) {
+        ++low;
+        EXPECT_GE(p.z_max, 0.1);
+        EXPECT_LE(p.z_max, 0.3);
+      }
+      pillars += p.type == PrimitiveType::kCylinder;
+      blocks += p.name.rfind("block_", 0) == 0;
+      if (p.name.rfind("thin_", 0) == 0) {
+        ++thin;
+        EXPECT_LE(p.size.y, 0.1);
+      }
+    }
+    EXPECT_GE(low, 2) << seed;
+    EXPECT_GE(pillars, 2) << seed;
+    EXPECT_GE(blocks, 1) << seed;
+    EXPECT_GE(thin, 1) << seed;
+    // Closed; the slit room is free space the 0.6 m robot never enters.
+    GroundTruthOptions g;
+    g.robot_radius_m = 0.35;
+    GroundTruth gt(w, g);
+    EXPECT_FALSE(gt.leaks()) << seed;
+    EXPECT_LT(gt.region_area_m2(), gt.free_area_m2()) << seed;
+    EXPECT_GT(gt.region_area_m2(), 0.4 * 24 * 14) << seed;
+    const double xp = std::round(0.6 * 24 * 10.0) / 10.0;
+    EXPECT_FALSE(gt.reachable({static_cast<int>(std::floor((xp + 3.0) / 0.1)), static_cast<int>(std::floor(11.0 / 0.1))}));
+  }
+  o.width_m = 10;
+  EXPECT_THROW(generate_world(o), InputError);
 }
 
 }  // namespace
