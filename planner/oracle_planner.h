@@ -3,24 +3,30 @@
 // (sim/ground_truth.h). Its distance is the yardstick for how far each
 // planner is from omniscience ("distance / oracle" in the tables).
 //
-// At the first cycle: candidate viewpoints on a lattice over the reachable
-// free cells that navigation's costmap would not call lethal on the true
-// raster (the same inflation, lethal_radius_m); each sees the observable
-// cells in line of sight on the true band raster within the mapper's range.
-// Path distances on a coarse grid of those cells.
+// At the first cycle: candidate viewpoints among the cells where the robot
+// fits (the ground truth's configuration space) and navigation's costmap,
+// drawn on the true raster, is not lethal (the same inflation,
+// lethal_radius_m): per block of viewpoint_spacing_m the cell nearest its
+// centre, and per 0.3 m block of the clear region's boundary one more (the
+// poses closest to gaps and corners). Each sees the observable cells in line
+// of sight on the true band raster within the mapper's range. A greedy set
+// cover (lazy, the same picks as greedy_cover) of the cells the map does not
+// know, to cover_fraction of them, and an open tour from the robot by
+// nearest neighbour, 2-opt and Or-opt (planner/common/tour.h) on path
+// distances of a coarse grid.
 //
-// Then, every time a viewpoint is reached, skipped or found unreachable, it
-// re-plans from the robot's map: a greedy set cover of the observable cells
-// the map still does not know (what it saw while driving no longer counts),
-// and an open tour from the robot by nearest neighbour, 2-opt and Or-opt
-// (planner/common/tour.h). A viewpoint outside the map's window (navigation
-// cannot plan there) is approached through an intermediate goal: the
-// farthest point of the true shortest path that lies inside the window and
-// is not lethal on the robot's costmap. A viewpoint navigation reports
-// unreachable max_unreachable times is dropped. It is done only when no
-// viewpoint adds min_gain_cells and the map knows finish_completion of the
-// observable region; if it cannot get there it keeps trying and the run
-// ends stuck or timed out, never "complete".
+// Then it drives the tour with the shared navigation, skipping a viewpoint
+// once the map knows nearly all it would see (what it saw on the way counts).
+// A viewpoint outside the map's window (navigation cannot plan there) is
+// approached through intermediate goals: the farthest point of the true
+// shortest path that lies inside the window and off the robot costmap's
+// lethal cells. A viewpoint navigation reports unreachable (or whose
+// intermediate goal is where the robot already is) counts a failure and is
+// left; after max_unreachable failures it is never chosen again. When the
+// tour is used up below finish_completion, the cover is re-planned from the
+// robot's map. It is done once the map knows finish_completion of the
+// observable region, never before: if it cannot get there it keeps
+// re-trying and the run ends stuck or timed out, never "complete".
 #pragma once
 
 #include <cstdint>
