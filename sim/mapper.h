@@ -9,7 +9,9 @@
 // cell remembers the heights at which it was hit; a beam crossing a cell
 // clears it only if it crossed at those heights, so a ray that passed over or
 // under an obstacle (a low cart seen from afar, then overflown by every beam
-// close by) leaves it occupied, as a voxel projection would. A cell never hit
+// close by) leaves it occupied, as a voxel projection would (the published
+// implementation projects a 3-D voxel map onto its 2-D grid; this keeps the
+// 2-D format and only the voxels' verdicts). A cell never hit
 // is cleared by any in-band crossing. Within one scan a cell is
 // updated once, and a hit wins over a miss; a hit is placed half a cell
 // behind the measured surface (inside the obstacle), and hits weigh more

@@ -13,6 +13,8 @@
 #include "sim/generate.h"
 #include "sim/import/scene.h"
 #include "sim/world.h"
+#include "sim/yaml_reader.h"
+#include "test_util.h"
 
 namespace hphs {
 namespace {
@@ -209,6 +211,22 @@ TEST(Cli, ConvertWritesAWorldThatLoadsAndRefusesBadInput) {
   EXPECT_EQ(run_cli("convert tests/data/missing.yaml " + out.string()), 2);
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+}
+
+// A start where the robot has less than its own footprint to move in has
+// nothing to measure against: a clear error, not a 0/0 completion.
+TEST(Run, AWedgedStartIsAnErrorNotARatioOfNothing) {
+  World w = test::square_room(2.0);
+  w.name = "wedged";
+  w.primitives.push_back(test::box(-2.0, -2.0, -0.25, 2.0));
+  w.primitives.push_back(test::box(0.25, -2.0, 2.0, 2.0));
+  RunConfig config;
+  try {
+    run_exploration(w, config, "frontier", 1);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wedged"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
