@@ -89,6 +89,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   gt_options.body_lo_m = config.robot.ground_clearance_m;
   gt_options.body_hi_m = config.robot.height_m;
   gt_options.mapping_range_m = std::min(config.mapper.mapping_range_m, config.lidar.max_range_m);
+  gt_options.sweep_rays = config.lidar.columns;
   GroundTruth truth(world, gt_options);
   // A robot that cannot move its own width has nothing to explore: say so
   // rather than report a ratio of nothing.

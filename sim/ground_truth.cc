@@ -156,8 +156,8 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
     }
   }
 
-  // 2. Viewpoints: a lattice of reachable cells and the boundary of the
-  // reachable region (where the robot gets closest to gaps and corners).
+  // 2. Viewpoints: a lattice of reachable cells (and optionally the boundary
+  // of the reachable region, where the robot gets closest to gaps and corners).
   const int step = std::max(1, static_cast<int>(std::lround(o.sweep_spacing_m / res)));
   std::vector<int> views;
   for (int y = 0; y < height_; ++y) {
@@ -166,7 +166,7 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
       if (!reach_mask_[i]) continue;
       bool lattice = x % step == 0 && y % step == 0;
       bool boundary = false;
-      if (x % 2 == 0 || y % 2 == 0) {
+      if (o.sweep_boundary && (x % 2 == 0 || y % 2 == 0)) {
         boundary = x == 0 || y == 0 || x == width_ - 1 || y == height_ - 1 || !reach_mask_[i - 1] ||
                    !reach_mask_[i + 1] || !reach_mask_[i - width_] || !reach_mask_[i + width_];
       }

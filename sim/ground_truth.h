@@ -25,11 +25,16 @@ struct GroundTruthOptions {
   double body_lo_m = 0.1;
   double body_hi_m = 0.75;
   double mapping_range_m = 10.0;  // the mapper's range (free space and returns)
-  // Viewpoints of the sweep: reachable cells on a lattice of this spacing,
-  // plus every reachable cell on the boundary of the reachable region on a
-  // lattice of half of it; rays per viewpoint.
+  // Viewpoints of the sweep: reachable cells on a lattice of this spacing;
+  // rays per viewpoint (the runner passes the LiDAR's columns per turn, so
+  // that the reference does not resolve what the sensor cannot). With
+  // sweep_boundary, every other cell of the reachable region's boundary too:
+  // poses that graze obstacles, which navigation's goal tolerance never
+  // brings the robot to (on the hazards worlds that made the reference see
+  // 1 to 2 % more through slits than any planner could map, so it is off).
   double sweep_spacing_m = 0.3;
-  int sweep_rays = 720;
+  int sweep_rays = 360;
+  bool sweep_boundary = false;
 };
 
 class GroundTruth {
@@ -45,7 +50,7 @@ class GroundTruth {
   //  1. the reachable configuration space: cells whose centre is farther than
   //     robot_radius_m from every primitive that crosses the body's height
   //     range, 4-connected to the start's cell;
-  //  2. from viewpoints among the reachable cells (lattice + boundary, see
+  //  2. from viewpoints among the reachable cells (a lattice, see
   //     GroundTruthOptions), rays on the band raster up to mapping_range_m:
   //     every cell a ray crosses, up to and including the first occupied
   //     one, is observable;
