@@ -285,6 +285,10 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
       ++fails_[c];
       need_plan_ = true;
     } else if (at_viewpoint) {
+      // Visited: what it still has not mapped from here it will not map
+      // from here later either (cells between the LiDAR's columns, or seen
+      // only from its exact centre), so it is never chosen again.
+      fails_[c] = std::max(fails_[c], options_.max_unreachable);
       pop_front();
     }
   }
