@@ -15,7 +15,7 @@ oracle:
   rays: 360                     # rays per candidate for line of sight
   cover_fraction: 0.95          # each greedy cover stops at this share of the coverable unknown cells (what it sees on the way does the rest)
   path_cell_m: 0.3              # grid cell of the tour's path distances (m)
-  skip_unknown_fraction: 0.02   # a viewpoint is skipped once the map knows all but this share of its cells
+  skip_unknown_fraction: 0.02   # unused: a viewpoint is skipped once it sees fewer than min_gain_cells unknown cells
   min_gain_cells: 20            # a viewpoint must see this many unknown cells to be chosen
   finish_completion: 0.99       # done only when the map knows this share of the observable region
   max_unreachable: 2            # navigation's unreachable reports before a viewpoint is dropped

@@ -155,7 +155,10 @@ bool OraclePlanner::unknown(const OccupancyGrid& map, int i) const {
 bool OraclePlanner::nothing_left(const OccupancyGrid& map, int c) const {
   size_t n = 0;
   for (int i : sees_[c]) n += unknown(map, i);
-  return n <= std::max<double>(options_.skip_unknown_fraction * sees_[c].size(), options_.min_gain_cells - 1);
+  // The same bar as the cover's: a viewpoint the cover would not choose now
+  // is skipped, one it would choose is not (else the tour empties and is
+  // re-planned every cycle).
+  return static_cast<int>(n) < min_gain_now_;
 }
 
 void OraclePlanner::replan(Vec2 robot, const OccupancyGrid& map) {
@@ -184,6 +187,7 @@ void OraclePlanner::replan(Vec2 robot, const OccupancyGrid& map) {
   }
   const int target = static_cast<int>(std::ceil(options_.cover_fraction * n_coverable));
   const int min_gain = std::max(1, options_.min_gain_cells);
+  min_gain_now_ = min_gain;
   using Item = std::pair<int, int>;  // (gain, -candidate)
   std::priority_queue<Item> q;
   for (size_t c = 0; c < sets.size(); ++c) {

@@ -16,13 +16,15 @@
 // distances of a coarse grid.
 //
 // Then it drives the tour with the shared navigation, skipping a viewpoint
-// once the map knows nearly all it would see (what it saw on the way counts).
+// once it would see fewer than min_gain_cells unknown cells, the cover's own
+// bar (what it saw on the way counts).
 // A viewpoint outside the map's window (navigation cannot plan there) is
 // approached through intermediate goals: the farthest point of the true
 // shortest path that lies inside the window and off the robot costmap's
 // lethal cells. A viewpoint navigation reports unreachable (or whose
 // intermediate goal is where the robot already is) counts a failure and is
-// left; after max_unreachable failures it is never chosen again. When the
+// left; after max_unreachable failures it is never chosen again, nor is a
+// viewpoint once reached (what it did not map from there it will not). When the
 // tour is used up below finish_completion, the cover is re-planned from the
 // robot's map. It is done once the map knows finish_completion of the
 // observable region, never before: if it cannot get there it keeps
@@ -48,7 +50,7 @@ struct OracleOptions {
   int target_stride_cells = 2;       // unused since the cover re-plans on every unknown cell
   double cover_fraction = 0.95;      // each cover stops at this share of the coverable unknown cells
   double path_cell_m = 0.3;          // cell of the grid for tour distances
-  double skip_unknown_fraction = 0.02;  // skip a viewpoint once the map knows all but this of its cells
+  double skip_unknown_fraction = 0.02;  // unused (kept for old configs): the skip rule is min_gain_cells
   int min_gain_cells = 20;           // a viewpoint must see this many unknown cells to be chosen
   double finish_completion = 0.99;   // done only at this completion of the observable region
   int max_unreachable = 2;           // unreachable reports before a viewpoint is dropped
@@ -86,6 +88,7 @@ class OraclePlanner : public Planner {
   double tour_length_m_ = -1.0;
   int replans_ = 0;
   int idle_cycles_ = 0;
+  int min_gain_now_ = 1;  // the last cover's min_gain_cells (the skip rule uses the same)
   bool need_plan_ = true;
   bool has_goal_ = false;
   Vec2 goal_;
