@@ -20,6 +20,9 @@ constexpr int kTitleHeight = 28;
 constexpr Rgb kFree{255, 255, 255};
 constexpr Rgb kOccupied{0, 0, 0};
 constexpr Rgb kUnknown{190, 190, 190};
+// Free space connected to the start that no pose of the robot can map (the
+// ground truth's free region minus its observable region), while unknown.
+constexpr Rgb kNeverObservable{222, 196, 150};
 constexpr Rgb kOutline{170, 200, 235};
 constexpr Rgb kFrontier{245, 200, 0};
 // Frontiers by kind, when the planner labels them (HPHS: gap, open sector, image).
@@ -57,7 +60,8 @@ Box2 view_of(const World& w) {
   return {b.min_x - m, b.min_y - m, b.max_x + m, b.max_y + m};
 }
 
-void draw_map(Canvas& c, const OccupancyGrid& map, Box2 view) {
+// Returns whether any never-observable cell was drawn.
+bool draw_map(Canvas& c, const OccupancyGrid& map, Box2 view, const std::vector<CellIndex>* never) {
   // Only the part of the grid inside the view.
   CellIndex lo = map.cell_of({view.min_x, view.min_y}), hi = map.cell_of({view.max_x, view.max_y});
   // At most about two raster cells per output pixel: a large map is
@@ -65,12 +69,26 @@ void draw_map(Canvas& c, const OccupancyGrid& map, Box2 view) {
   const double res = map.resolution();
   const int stride = std::max(1, static_cast<int>(std::floor(0.5 / (c.scale() * res))));
   const int w = (hi.x - lo.x) / stride + 1, h = (hi.y - lo.y) / stride + 1;
+  std::vector<uint8_t> never_mask;
+  if (never != nullptr && !never->empty()) {
+    never_mask.assign(static_cast<size_t>(w) * h, 0);
+    for (const CellIndex& n : *never) {
+      if (n.x < lo.x || n.y > hi.y || (n.x - lo.x) % stride != 0 || (hi.y - n.y) % stride != 0) continue;
+      const int col = (n.x - lo.x) / stride, row = (hi.y - n.y) / stride;
+      if (col < w && row < h) never_mask[static_cast<size_t>(row) * w + col] = 1;
+    }
+  }
+  bool drawn = false;
   std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
   for (int row = 0; row < h; ++row) {
     int gy = hi.y - row * stride;
     for (int x = 0; x < w; ++x) {
       CellState st = map.state({lo.x + x * stride, gy});
       Rgb v = st == CellState::kFree ? kFree : (st == CellState::kOccupied ? kOccupied : kUnknown);
+      if (st == CellState::kUnknown && !never_mask.empty() && never_mask[static_cast<size_t>(row) * w + x]) {
+        v = kNeverObservable;
+        drawn = true;
+      }
       uint8_t* p = &rgb[(static_cast<size_t>(row) * w + x) * 3];
       p[0] = v.r;
       p[1] = v.g;
@@ -79,6 +97,7 @@ void draw_map(Canvas& c, const OccupancyGrid& map, Box2 view) {
   }
   const int top = hi.y, right = lo.x + (w - 1) * stride;
   c.raster(rgb, w, h, {lo.x * res, (top - (h - 1) * stride) * res, (right + stride) * res, (top + 1) * res});
+  return drawn;
 }
 
 std::vector<Vec2> box_corners(const Box2& b) {
@@ -108,7 +127,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
   const int h = std::max(1, static_cast<int>(std::ceil(vh * ppm)));
   Canvas c(w, h, view, o.supersample);
   c.clear(kUnknown);
-  if (f.map != nullptr) draw_map(c, *f.map, view);
+  const bool never_drawn = f.map != nullptr && draw_map(c, *f.map, view, f.never_observable);
   // Thin enough that a mapped wall stays black between its two outlines.
   for (const Primitive& p : f.world->primitives) {
     if (p.type == PrimitiveType::kCylinder) {
@@ -181,6 +200,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
     Rgb colour;
   };
   std::vector<Entry> legend = {{"trajectory start", rainbow(0.0)}, {"trajectory end", rainbow(1.0)}};
+  if (never_drawn) legend.push_back({"never observable", kNeverObservable});
   if (d != nullptr && !d->frontiers.empty()) {
     if (d->kind_names.empty()) {
       legend.push_back({"frontier", kFrontier});
@@ -248,6 +268,7 @@ void render_map_png(const RunResult& r, const World& world, const std::string& p
   f.map = &r.map;
   f.trajectory = &r.trajectory;
   f.debug = &r.last_debug;
+  f.never_observable = &r.never_observable;
   f.title = run_title(r.summary);
   write_png(render_frame(f, o), path);
 }
