@@ -313,9 +313,12 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   if (order_.empty()) {
     debug_.has_target = false;
     if (truth_.completion(map) >= options_.finish_completion) return PlannerDecision::done();
-    // Not there yet, and no viewpoint adds min_gain_cells: retry now and
-    // then (the map still changes as the robot turns); never claim done.
-    if (++idle_cycles_ % 20 == 1) {
+    // Not there yet, and no viewpoint adds min_gain_cells: retry with any
+    // gain now and then, a few times (what is left is then mostly cells
+    // between the LiDAR's columns: chasing them one by one drove hundreds
+    // of metres on the hazards worlds); never claim done.
+    if (++idle_cycles_ % 20 == 1 && low_gain_replans_ < kMaxLowGainReplans) {
+      ++low_gain_replans_;
       const int keep = options_.min_gain_cells;
       options_.min_gain_cells = 1;
       replan(in.pose.position(), map);

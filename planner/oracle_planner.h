@@ -88,6 +88,8 @@ class OraclePlanner : public Planner {
   double tour_length_m_ = -1.0;
   int replans_ = 0;
   int idle_cycles_ = 0;
+  int low_gain_replans_ = 0;
+  static constexpr int kMaxLowGainReplans = 3;
   int min_gain_now_ = 1;  // the last cover's min_gain_cells (the skip rule uses the same)
   bool need_plan_ = true;
   bool has_goal_ = false;
