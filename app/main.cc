@@ -310,8 +310,8 @@ int main(int argc, char** argv) {
   hphs::GenerateOptions gen;
   std::string gen_size = "30x20", gen_out, gen_seed = "1";
   bool gen_overwrite = false;
-  CLI::App* gen_cmd = app.add_subcommand("generate", "write a generated world (a maze, or rooms joined by doors)");
-  gen_cmd->add_option("--kind", gen.kind, "maze or rooms")->required();
+  CLI::App* gen_cmd = app.add_subcommand("generate", "write a generated world (a maze, rooms joined by doors, or a hall of hazards)");
+  gen_cmd->add_option("--kind", gen.kind, "maze, rooms or hazards")->required();
   gen_cmd->add_option("--seed", gen_seed, "the same seed gives the same world")->check(seed_text());
   gen_cmd->add_option("--size", gen_size, "width x height in metres, e.g. 30x20");
   gen_cmd->add_option("--out", gen_out, "world file to write")->required();
