@@ -113,7 +113,7 @@ std::string json_string(const nlohmann::json& j, const fs::path& file, const cha
   return v.get<std::string>();
 }
 
-const std::vector<std::string> kStatuses = {"complete", "timeout", "stuck", "invalid"};
+const std::vector<std::string> kStatuses = {"complete", "timeout", "stuck"};
 
 }  // namespace
 
