@@ -361,6 +361,19 @@ TEST(Values, ScenesTooLargeForMemoryOrWithAWedgedStartAreRefused) {
   expect_one_line_error(run_cli(run_args(d, {"--start", "1.75,0"})), 2, "overlaps primitive");
 }
 
+TEST(Values, AnOpenSceneIsRefusedNamingItsGapUnlessAllowed) {
+  fs::path d = scratch("open_scene");
+  // The room without its top wall: the free space runs out of the scene.
+  std::string room = slurp(d / "room.yaml");
+  room.erase(room.find("  - {type: box, center_m: [0, 2]"), std::string("  - {type: box, center_m: [0, 2], size_m: [4.2, 0.2], z_min_m: 0, z_max_m: 2}\n").size());
+  put(d / "open.yaml", room);
+  test::CliResult r = run_cli({"run", "--world", (d / "open.yaml").string(), "--max-time", "2", "--quiet"});
+  expect_one_line_error(r, 2, "the scene is open: its free space reaches its edge near (");
+  EXPECT_NE(r.err.find("--allow-open"), std::string::npos) << r.err;
+  r = run_cli({"run", "--world", (d / "open.yaml").string(), "--max-time", "2", "--quiet", "--allow-open"});
+  EXPECT_TRUE(r.code == 0 || r.code == 3 || r.code == 4) << r.err;
+}
+
 TEST(Values, AnOversizedMapImageIsRefusedBeforeItIsDecoded) {
   fs::path d = scratch("big_png");
   // A PNG header claiming 20000 x 20000 pixels and nothing after it: only
