@@ -207,6 +207,25 @@ TEST(Writers, AKilledBatchTakesItsRunsWithItAndResumeFinishes) {
   EXPECT_EQ(collect_runs(out.string()).size(), 2u);
 }
 
+TEST(Writers, ResumeNeverRunsASeedAnotherProcessHolds) {
+  fs::path d = scratch("held_seed");
+  put(d / "b.yaml", "name: b\nscenes: [room.yaml]\nplanners: [{name: frontier}]\nseeds: [1, 2]\nmax_time_s: 2\n");
+  const fs::path out = d / "out";
+  ASSERT_EQ(run_cli({"batch", (d / "b.yaml").string(), "--out", out.string()}).code, 0);
+  const std::string seed2 = (out / "runs" / "room" / "frontier" / "seed-2").string();
+  fs::remove_all(seed2);  // as if it had not run yet ...
+  test::CliResult r;
+  {
+    OutputLock other("--out", seed2);  // ... and another process were writing it
+    r = run_cli({"batch", (d / "b.yaml").string(), "--out", out.string(), "--resume"});
+  }
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("room/frontier/seed-2 is being written by another process; skipped"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(seed2));
+  EXPECT_EQ(run_cli({"batch", (d / "b.yaml").string(), "--out", out.string(), "--resume"}).code, 0);
+  EXPECT_TRUE(fs::exists(fs::path(seed2) / "summary.json"));
+}
+
 TEST(Writers, AKilledVideoLeavesNoFileUnderItsName) {
   fs::path d = scratch("killed_video");
   const std::string video = (d / "film.mp4").string();
