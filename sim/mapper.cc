@@ -54,22 +54,32 @@ void Mapper::insert(const Scan& scan) {
   hits_.clear();
   segs_.resize(static_cast<size_t>(nk) * nc);
   seg_end_.assign(nk, -1.0f);
+  // Each channel's slope and each column's direction, once per scan: both
+  // loops below use them for every beam.
+  chan_.resize(nc);
+  for (int c = 0; c < nc; ++c) {
+    const double e = scan.elevation_rad[c];
+    chan_[c] = {std::tan(e), std::cos(e), std::sin(e)};
+  }
+  dir_.resize(nk);
+  for (int k = 0; k < nk; ++k) {
+    const double a = scan.pose.yaw + scan.azimuth_rad[k];
+    dir_[k] = {std::cos(a), std::sin(a)};
+  }
   CellIndex lo = c0, hi = c0;
   auto widen = [&](CellIndex e) {
     lo = {std::min(lo.x, e.x), std::min(lo.y, e.y)};
     hi = {std::max(hi.x, e.x), std::max(hi.y, e.y)};
   };
   for (int k = 0; k < nk; ++k) {
-    const double a = scan.pose.yaw + scan.azimuth_rad[k];
-    const double ca = std::cos(a), sa = std::sin(a);
+    const double ca = dir_[k].x, sa = dir_[k].y;
     for (int c = 0; c < nc; ++c) {
-      const double e = scan.elevation_rad[c];
-      const double t = std::tan(e);
+      const double t = chan_[c].tan_e;
       const float r = scan.range(c, k);
       double end = range;
       if (r != Scan::kNoReturn) {
-        const double planar = r * std::cos(e);
-        const double z = h0 + r * std::sin(e);
+        const double planar = r * chan_[c].cos_e;
+        const double z = h0 + r * chan_[c].sin_e;
         if (planar <= range) {
           end = planar;
           if (z >= bmin && z <= bmax) {
@@ -134,8 +144,7 @@ void Mapper::insert(const Scan& scan) {
   const double height_tol = 0.02;  // m, beyond the beam's rise across a cell
   for (int k = 0; k < nk; ++k) {
     if (seg_end_[k] <= 0) continue;
-    const double a = scan.pose.yaw + scan.azimuth_rad[k];
-    const double ca = std::cos(a), sa = std::sin(a);
+    const double ca = dir_[k].x, sa = dir_[k].y;
     const double far = seg_end_[k];
     const CellIndex end = grid_.cell_of({o.x + far * ca, o.y + far * sa});
     const Segment* sg = &segs_[static_cast<size_t>(k) * nc];

@@ -80,6 +80,11 @@ class Mapper {
   };
   std::vector<Segment> segs_;      // per column x channel, in-band planar intervals
   std::vector<float> seg_end_;     // per column: the farthest segment end
+  struct Channel {
+    double tan_e, cos_e, sin_e;
+  };
+  std::vector<Channel> chan_;      // per channel, this scan's elevation trigonometry
+  std::vector<Vec2> dir_;          // per column, this scan's world direction (cos, sin)
   void remap_heights();
 };
 
