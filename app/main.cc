@@ -22,6 +22,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <new>
 #include <nlohmann/json.hpp>
@@ -75,33 +76,29 @@ int exit_code_for(const std::string& status) {
   return exit_code(ExitCode::kError);
 }
 
-// A CLI11 validator for a finite number in a range, with a readable message.
-CLI::Validator number_in(hphs::Range range) {
+// A CLI11 validator from one of the strict parsers of sim/yaml_reader.h:
+// the parser's own message, without its "what: " prefix.
+CLI::Validator parsed_by(const std::function<void(const std::string&)>& parse, const std::string& description) {
   return CLI::Validator(
-      [range](std::string& text) -> std::string {
+      [parse](std::string& text) -> std::string {
         try {
-          hphs::parse_number(text, "value", range);
+          parse(text);
         } catch (const hphs::InputError& e) {
           std::string m = e.what();
           return m.substr(m.find(": ") + 2);
         }
         return {};
       },
-      "NUMBER " + hphs::describe(range));
+      description);
+}
+
+CLI::Validator number_in(hphs::Range range) {
+  return parsed_by([range](const std::string& t) { hphs::parse_number(t, "value", range); },
+                   "NUMBER " + hphs::describe(range));
 }
 
 CLI::Validator seed_text() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        try {
-          hphs::parse_seed(text, "seed");
-        } catch (const hphs::InputError& e) {
-          std::string m = e.what();
-          return m.substr(m.find(": ") + 2);
-        }
-        return {};
-      },
-      "SEED in [0, 4294967295]");
+  return parsed_by([](const std::string& t) { hphs::parse_seed(t, "seed"); }, "SEED in [0, 4294967295]");
 }
 
 struct RunArgs {

@@ -1,7 +1,5 @@
 #include "app/outputs.h"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -134,9 +132,7 @@ void write_run_files(const RunResult& r, const World& world, const std::string& 
   timing.render_ms =
       render ? std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() : 0.0;
   // Sampled again after the render, so the figure is the run's true peak.
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  timing.peak_rss_mb = std::max(timing.peak_rss_mb, u.ru_maxrss / 1024.0);
+  timing.peak_rss_mb = std::max(timing.peak_rss_mb, peak_rss_mb());
   write_text(tmp / "timing.json", timing_json(timing));
 }
 

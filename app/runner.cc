@@ -36,31 +36,25 @@ void check_planner_name(const std::string& name) {
 std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config, const GroundTruth& truth) {
   check_planner_name(name);
   // Every planner applies the same phantom-frontier rule.
-  if (name == "frontier") {
-    FrontierOptions o = config.frontier;
-    o.phantom = config.phantom;
-    return std::make_unique<FrontierPlanner>(o);
-  }
-  if (name == "hphs") {
-    HphsOptions o = config.hphs;
-    o.phantom = config.phantom;
-    return std::make_unique<HphsPlanner>(o);
-  }
-  if (name == "tdle") {
-    TdleOptions o = config.tdle;
-    o.phantom = config.phantom;
-    return std::make_unique<TdlePlanner>(o);
-  }
-  if (name == "tare") {
-    TareOptions o = config.tare;
-    o.phantom = config.phantom;
-    return std::make_unique<TarePlanner>(o);
-  }
+  auto with_phantom = [&](auto options) {
+    options.phantom = config.phantom;
+    return options;
+  };
+  if (name == "frontier") return std::make_unique<FrontierPlanner>(with_phantom(config.frontier));
+  if (name == "hphs") return std::make_unique<HphsPlanner>(with_phantom(config.hphs));
+  if (name == "tdle") return std::make_unique<TdlePlanner>(with_phantom(config.tdle));
+  if (name == "tare") return std::make_unique<TarePlanner>(with_phantom(config.tare));
   // The oracle plans with the sensor's ranges and navigation's inflation.
   OracleOptions oracle = config.oracle;
   oracle.free_range_m = oracle.sensor_range_m = std::min(config.mapper.mapping_range_m, config.lidar.max_range_m);
   oracle.lethal_radius_m = config.navigation.costmap.lethal_radius_m;
   return std::make_unique<OraclePlanner>(oracle, truth);
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // Linux reports kilobytes
 }
 
 namespace {
@@ -77,12 +71,6 @@ bool contact_mapped(const OccupancyGrid& map, Vec2 point) {
     }
   }
   return false;
-}
-
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;  // Linux reports kilobytes
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ void check_planner_name(const std::string& name);
 // robot senses.
 std::unique_ptr<Planner> make_planner(const std::string& name, const RunConfig& config, const GroundTruth& truth);
 
+// The process's peak resident memory so far (MB).
+double peak_rss_mb();
+
 struct TrajectoryRow {
   double t, x, y, yaw;
 };

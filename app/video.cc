@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -52,6 +53,13 @@ struct VideoRecorder::Impl {
     if (encoder != nullptr) video_module().close(encoder);
     encoder = nullptr;
   }
+  // Gives the unfinished film up: nothing stays under any name.
+  void abandon() {
+    close();
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    done = true;
+  }
 };
 
 VideoRecorder::VideoRecorder(const std::string& path, const World& world, const std::string& label,
@@ -73,18 +81,13 @@ VideoRecorder::VideoRecorder(const std::string& path, const World& world, const 
   impl_->height = probe.height & ~1;
   impl_->encoder = video_module().open(impl_->tmp.c_str(), fps, impl_->width, impl_->height);
   if (impl_->encoder == nullptr) {
-    std::error_code ec;
-    fs::remove(impl_->tmp, ec);
-    impl_->done = true;
+    impl_->abandon();
     throw InputError("--video: " + path + ": cannot open the video for writing");
   }
 }
 
 VideoRecorder::~VideoRecorder() {
-  impl_->close();
-  if (impl_->done) return;
-  std::error_code ec;
-  fs::remove(impl_->tmp, ec);
+  if (!impl_->done) impl_->abandon();
 }
 
 void VideoRecorder::finish() {
@@ -93,16 +96,14 @@ void VideoRecorder::finish() {
   // frames, so a full disk is an error rather than a truncated film.
   const long counted = video_module().count_frames(impl_->tmp.c_str());
   if (counted != frames_) {
-    std::error_code ec;
-    fs::remove(impl_->tmp, ec);
-    impl_->done = true;
+    impl_->abandon();
     throw OutputError(impl_->path + ": cannot write the video (" + std::to_string(frames_) + " frames encoded, " +
                       std::to_string(counted) + " readable; is the disk full?)");
   }
   if (std::rename(impl_->tmp.c_str(), impl_->path.c_str()) != 0) {
-    std::error_code ec;
-    fs::remove(impl_->tmp, ec);
-    impl_->done = true;
+    const int err = errno;
+    impl_->abandon();
+    errno = err;
     throw OutputError(os_error(impl_->path, "cannot move the video into place"));
   }
   impl_->done = true;
