@@ -91,6 +91,7 @@ add_library(hphs_planner SHARED
   planner/common/coverage.cc
   planner/common/dtw.cc
   planner/common/frontier_rules.cc
+  planner/common/look_backlog.cc
   planner/hphs/sampling.cc
   planner/hphs/arrangement.cc
   planner/hphs/path_field.cc

@@ -19,6 +19,7 @@ add_executable(hphs_tests
   planner/hphs_test.cc
   planner/baselines_test.cc
   planner/incremental_test.cc
+  planner/look_backlog_test.cc
   app/config_test.cc
   app/run_test.cc
   app/render_test.cc

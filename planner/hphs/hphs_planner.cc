@@ -230,12 +230,19 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   const Pose2& pose = in.pose;
   for (const NavEvent& e : in.events) {
     if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
+    if (looking_) {
+      looks_.looked(e.kind == NavEvent::Kind::kReached, known_cell_count(map) - known_before_look_);
+      looking_ = false;
+      has_goal_ = false;
+      continue;
+    }
     // Reached and still a frontier (the robot stood there and it did not
     // clear), or unreachable: deleted, and the place remembered.
     bool still_there = std::any_of(frontiers_.begin(), frontiers_.end(),
                                    [&](const Frontier& f) { return distance(f.p, goal_) < 1e-9; });
     if (e.kind == NavEvent::Kind::kUnreachable || still_there) {
       unreachable_.push_back(goal_);
+      if (e.kind == NavEvent::Kind::kUnreachable) looks_.add(goal_);
       frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(),
                                       [&](const Frontier& f) {
                                         return distance(f.p, goal_) < options_.unreachable_radius_m;
@@ -268,6 +275,21 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
       prune(map, pose);
       if (frontiers_.empty() && options_.dense_check_min_cells > 0) add_dense_frontier(in);
     }
+    if (frontiers_.empty() && looking_ && in.navigating) return PlannerDecision::keep();
+    if (frontiers_.empty() && options_.look_at_unreachable && idle_cycles_ >= options_.done_confirm_cycles) {
+      // Only at the verdict: what a look would show is often seen later
+      // on the way, and a look mid-run is a detour.
+      Vec2 p;
+      looking_ = false;
+      if (looks_.next(map, pose.position(), &p)) {
+        looking_ = has_goal_ = true;
+        goal_ = p;
+        goal_since_s_ = in.time_s;
+        known_before_look_ = known_cell_count(map);
+        idle_cycles_ = 0;
+        return PlannerDecision::look_at(p);
+      }
+    }
     if (frontiers_.empty()) {
       // Keep the last subregion grid for the result map, all filtered out.
       debug_.frontiers.clear();
@@ -280,6 +302,7 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
     }
   }
   idle_cycles_ = 0;
+  looking_ = false;
 
   // Subregions over the known map's bounding box; the grid grows with it.
   // Known bounds, kept incrementally from the map's changes (a full scan
@@ -408,10 +431,10 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   has_goal_ = true;
   goal_ = target;
   goal_since_s_ = in.time_s;
-  // Only at the end, when all that is left is the termination search's
-  // find and no path reaches it, is the goal looked at from a view point
-  // (behind a slit); earlier, an unreachable frontier is dropped, as the
-  // paper does.
+  // When all that is left is the dense check's find and no path reaches
+  // it, it is looked at from a view point (behind a slit), and each look
+  // leaves the next dense check another cell of what is still unknown;
+  // earlier, an unreachable frontier is dropped, as the paper does.
   const bool only_dense = std::all_of(frontiers_.begin(), frontiers_.end(), [](const Frontier& f) { return f.dense; });
   return none_reachable_ && only_dense ? PlannerDecision::look_at(target) : PlannerDecision::go(target);
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
+#include "planner/common/look_backlog.h"
 #include "planner/hphs/path_field.h"
 #include "planner/hphs/arrangement.h"
 #include "planner/hphs/sampling.h"
@@ -93,6 +94,11 @@ struct HphsOptions {
   // Ours: completion is declared only after this many cycles in a row
   // without a frontier (1 = Algorithm 1 at once). As the frontier baseline.
   int done_confirm_cycles = 10;
+  // Ours: goals navigation could not reach are looked at once from a view
+  // point before the exploration is declared done (what lies behind a slit
+  // narrower than the robot is observable; planner/common/look_backlog.h).
+  bool look_at_unreachable = true;
+  LookBacklogOptions look = {.max_distance_m = 5.0};  // derived = 0.5 E
 };
 
 struct Frontier {
@@ -137,6 +143,9 @@ class HphsPlanner : public Planner {
   // No frontier had a path this cycle (see plan(): with only the
   // termination search's find left, the goal is then looked at).
   bool none_reachable_ = false;
+  LookBacklog looks_{options_.look};
+  bool looking_ = false;     // the goal is the backlog's, handed over as a look
+  int known_before_look_ = 0;
   int idle_cycles_ = 0;  // cycles in a row that found no frontier
   // Goals removed because the robot came within visited_goal_radius_m:
   // the termination searches do not send it back to them.

@@ -88,6 +88,10 @@ void read_hphs(MapReader& r, HphsOptions* o) {
     g.get("min_commit_s", &o->min_commit_s, Range::closed(0.0, 3600.0));
     g.get("dense_check_min_cells", &o->dense_check_min_cells, Range::closed(0, 1e6));
     g.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 1e6));
+    g.get("look_at_unreachable", &o->look_at_unreachable);
+    g.get("look_min_gain_cells", &o->look.min_gain_cells, Range::closed(0, 1e9));
+    g.get("look_max_strikes", &o->look.max_strikes, Range::closed(0, 1e6));
+    g.get("look_max_distance_m", &o->look.max_distance_m, Range::closed(0.0, 1e9));
     g.finish();
     if (!(o->s_occupied <= o->s_free && o->s_free <= o->s_unknown)) {
       g.fail("s_free", "Eq. 7 needs 0 <= s_occupied <= s_free <= s_unknown");
