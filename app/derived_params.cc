@@ -149,6 +149,8 @@ const std::vector<Rule>& rules() {
       // TARE's coverage follows the mapper.
       {{"tare.coverage_range_m", "= E"}, [](RunConfig& c) { c.options<TareOptions>("tare").coverage_range_m = effective_range_m(c); }},
       {{"tare.horizon_m", "= 2 E"}, [](RunConfig& c) { c.options<TareOptions>("tare").horizon_m = 2.0 * effective_range_m(c); }},
+      {{"tare.look_max_distance_m", "= 0.5 E"},
+       [](RunConfig& c) { c.options<TareOptions>("tare").look.max_distance_m = 0.5 * effective_range_m(c); }},
   };
   return r;
 }

@@ -23,6 +23,12 @@ tare:
   replan_period_s: 1.0          # the local and global plans are redone this often while the viewpoint's
                                 #   targets are still open (s) [ours]
   blacklist_radius_m: 0.5       # targets this close to a goal found unreachable are dropped (m) [ours]
+  look_at_unreachable: true     # before "done" while targets are left that no viewpoint covers, each is
+                                #   looked at once from a view point (behind a slit) [ours, as HPHS]
+  look_min_gain_cells: 50       # a look that maps fewer new cells than this is a strike ...
+  look_max_strikes: 3           # ... and this many in a row end the looks [ours]
+  # look_max_distance_m: 5.0    # derived = 0.5 E; paper robot: 5.0
+                                #   targets farther than this from the robot are not worth the drive (m) [ours]
   seed: 1                       # the randomised cover [ours]
 # Distances: the robot's legs by path distance over the known free space
 # (Dijkstra on the costmap), the other legs Euclidean; the facts' roadmap of

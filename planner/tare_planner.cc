@@ -84,7 +84,16 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
   bool replan = false;
   for (const NavEvent& e : in.events) {
     if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
-    if (e.kind == NavEvent::Kind::kUnreachable) blacklist_.push_back(goal_);
+    if (looking_) {
+      looks_.looked(e.kind == NavEvent::Kind::kReached, known_cell_count(map) - known_before_look_);
+      looking_ = has_goal_ = false;
+      replan = true;
+      continue;
+    }
+    if (e.kind == NavEvent::Kind::kUnreachable) {
+      blacklist_.push_back(goal_);
+      looks_.add(goal_);
+    }
     // What the viewpoint was to cover and still is not: no view of it.
     std::vector<CellIndex> remaining = goal_targets_;
     for (const CellIndex& c : remaining) {
@@ -116,10 +125,7 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
   std::vector<CellIndex> T = targets(map);
   debug_.frontiers.clear();
   for (const CellIndex& c : T) debug_.frontiers.push_back(map.center_of(c));
-  if (T.empty()) {
-    debug_.has_target = false;
-    return PlannerDecision::done();
-  }
+  if (T.empty()) return done_or_look(map, robot);
   // Path distances from the robot over the known free space.
   if (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
     return PlannerDecision::keep();
@@ -274,16 +280,37 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
     goal = exit;
   } else {
     // Nothing to cover within reach: what is left cannot be reached.
-    debug_.has_target = false;
-    return PlannerDecision::done();
+    return done_or_look(map, robot);
   }
   debug_.order.clear();
   debug_.has_target = true;
   debug_.target = goal;
   if (has_goal_ && in.navigating && distance(goal, goal_) < 1e-9) return PlannerDecision::keep();
   has_goal_ = true;
+  looking_ = false;
   goal_ = goal;
   return PlannerDecision::go(goal);
+}
+
+PlannerDecision TarePlanner::done_or_look(const OccupancyGrid& map, Vec2 robot) {
+  debug_.has_target = false;
+  if (!options_.look_at_unreachable) return PlannerDecision::done();
+  // Every frontier cell left (given up, blacklisted or out of every
+  // viewpoint's sight) is a place to look at; the backlog merges them
+  // into places and forgets the ones it tried.
+  const int cells = map.width() * map.height();
+  for (int i = 0; i < cells && !looks_.exhausted(); ++i) {
+    if (live_frontier(i)) looks_.add(map.center_of(map.cell_at(i)));
+  }
+  Vec2 p;
+  if (!looks_.next(map, robot, &p)) return PlannerDecision::done();
+  looking_ = has_goal_ = true;
+  goal_ = p;
+  goal_targets_.clear();
+  known_before_look_ = known_cell_count(map);
+  debug_.has_target = true;
+  debug_.target = p;
+  return PlannerDecision::look_at(p);
 }
 
 }  // namespace hphs

@@ -19,7 +19,9 @@
 // cover_rounds times, the shortest kept. The robot goes to the first
 // viewpoint of the local tour, or to the first global subspace when the
 // horizon holds nothing to cover. Replans every replan_period_s and when a
-// goal is reached or unreachable. Done when no target is left to cover.
+// goal is reached or unreachable. Done when no target is left to cover;
+// targets no viewpoint covers (behind a slit, seen at a grazing angle) are
+// first looked at once each from a view point, as every planner here does.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +30,7 @@
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
+#include "planner/common/look_backlog.h"
 #include "planner/grid_search.h"
 #include "planner/planner.h"
 
@@ -46,6 +49,10 @@ struct TareOptions {
   double blacklist_radius_m = 0.5;  // targets this close to an unreachable goal are dropped
   uint64_t seed = 1;
   PhantomOptions phantom;  // the shared rule (set from frontier_rules)
+  // Ours: before "done" while targets are left that no viewpoint covers,
+  // each is looked at once from a view point (planner/common/look_backlog.h).
+  bool look_at_unreachable = true;
+  LookBacklogOptions look = {.max_distance_m = 5.0};  // derived = 0.5 E
 };
 
 enum class SubspaceState : uint8_t { kUnseen, kExploring, kCovered };
@@ -67,6 +74,9 @@ class TarePlanner : public Planner {
   std::unordered_set<uint64_t> abandoned_;    // targets no reachable viewpoint covers
   std::vector<CellIndex> goal_targets_;      // what the pursued viewpoint should cover
   std::vector<Vec2> blacklist_;
+  LookBacklog looks_{options_.look};
+  bool looking_ = false;  // the goal is the backlog's, handed over as a look
+  int known_before_look_ = 0;
   bool has_goal_ = false;
   Vec2 goal_;
   double last_plan_s_ = -1e9;
@@ -75,6 +85,8 @@ class TarePlanner : public Planner {
 
   void observe(const PlannerInput& in);
   std::vector<CellIndex> targets(const OccupancyGrid& map) const;
+  // Done, unless a target still borders unknown space and gets a look.
+  PlannerDecision done_or_look(const OccupancyGrid& map, Vec2 robot);
 };
 
 }  // namespace hphs
