@@ -108,6 +108,7 @@ add_library(hphs_app STATIC
   app/derived_params.cc
   app/robot_profile.cc
   app/runner.cc
+  app/session.cc
   app/outputs.cc
   app/output_dir.cc
   app/render/canvas.cc

@@ -1,0 +1,305 @@
+#include "app/session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "sim/yaml_reader.h"
+
+namespace hphs {
+
+const char* status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::kRunning: return "running";
+    case RunStatus::kComplete: return "complete";
+    case RunStatus::kTimeout: return "timeout";
+    case RunStatus::kStuck: return "stuck";
+    case RunStatus::kInterrupted: return "interrupted";
+    case RunStatus::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+namespace {
+
+NavigationOptions navigation_options(const RunConfig& config) {
+  NavigationOptions o = config.navigation;
+  o.max_speed_mps = config.robot.max_speed_mps;
+  o.max_yaw_rate_dps = config.robot.max_yaw_rate_dps;
+  o.max_accel_mps2 = config.robot.max_accel_mps2;
+  o.costmap.body_radius_m = config.robot.radius_m;
+  return o;
+}
+
+GroundTruthOptions ground_truth_options(const RunConfig& config) {
+  GroundTruthOptions o;
+  o.resolution_m = config.mapper.resolution_m;
+  o.band_lo_m = config.lidar.band_min_m;
+  o.band_hi_m = config.lidar.band_max_m;
+  // A 2-D LiDAR sees its plane only: what lies wholly below or above it is
+  // never on the map, and so not in what this robot could observe.
+  if (config.lidar.planar()) o.band_lo_m = o.band_hi_m = config.lidar.mount_height_m;
+  // The robot's centre gets no closer to an obstacle than navigation lets
+  // it (the costmap's lethal radius, the body's radius plus a margin):
+  // cells seen only from closer count for no planner.
+  o.robot_radius_m = std::max(config.robot.radius_m, config.navigation.costmap.lethal_radius_m);
+  o.body_lo_m = config.robot.ground_clearance_m;
+  o.body_hi_m = config.robot.height_m;
+  o.mapping_range_m = std::min(config.mapper.mapping_range_m, config.lidar.max_range_m);
+  o.sweep_rays = config.lidar.columns;
+  return o;
+}
+
+// A contact episode is "mapped" when the robot's map held an occupied cell
+// at the contact point or next to it (one cell: the point lies on the
+// obstacle's surface, which the mapper puts in the cell the return fell in
+// or its neighbour) when the episode began.
+bool contact_mapped(const OccupancyGrid& map, Vec2 point) {
+  const CellIndex c = map.cell_of(point);
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (map.state({c.x + dx, c.y + dy}) == CellState::kOccupied) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Session::Session(const World& world, const RunConfig& config, const std::string& planner_name, uint64_t seed,
+                 SessionHooks hooks)
+    : world_(world),
+      config_(config),
+      seed_(seed),
+      hooks_(std::move(hooks)),
+      wall_start_(std::chrono::steady_clock::now()),
+      dt_(1.0 / config_.sim.step_hz),
+      scan_ticks_(std::llround(config_.sim.step_hz / config_.lidar.rate_hz)),
+      max_ticks_(std::llround(config_.sim.max_time_s * config_.sim.step_hz)),
+      stuck_ticks_(std::llround(config_.sim.stuck_timeout_s * config_.sim.step_hz)),
+      coverage_ticks_(std::max<int64_t>(1, std::llround(config_.sim.coverage_period_s * config_.sim.step_hz))),
+      cell_area_(config_.mapper.resolution_m * config_.mapper.resolution_m),
+      // HPHS_TRACE=1 prints the planner's goals and navigation's reports.
+      trace_(std::getenv("HPHS_TRACE") != nullptr),
+      physics_(world_, config_.robot, dt_),
+      lidar_(config_.lidar, seed),
+      mapper_(config_.mapper),
+      nav_(navigation_options(config_)),
+      truth_(world_, ground_truth_options(config_)) {
+  const GroundTruthOptions gt = ground_truth_options(config_);
+  // A robot that cannot move its own width has nothing to explore: say so
+  // rather than report a ratio of nothing.
+  const double reach_m2 = truth_.reachable_cells() * gt.resolution_m * gt.resolution_m;
+  if (reach_m2 < kPi * gt.robot_radius_m * gt.robot_radius_m || truth_.region().empty()) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: the robot (kept %.2f m from obstacles) is wedged at the start (%.2f, %.2f): it can reach "
+                  "%.2f m^2, less than its own footprint",
+                  world_.name.c_str(), gt.robot_radius_m, world_.start.x, world_.start.y, reach_m2);
+    throw InputError(buf);
+  }
+  // A scene without enclosing walls has no area to complete: the flood
+  // fill reached the raster's edge through a gap. Refused unless asked for.
+  if (truth_.leaks() && !config_.sim.allow_open) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "%s: the scene is open: its free space reaches its edge near (%.2f, %.2f), so completion would be "
+                  "measured against an unbounded area; close the gap, or run it anyway with --allow-open "
+                  "(sim.allow_open)",
+                  world_.name.c_str(), truth_.leak_point().x, truth_.leak_point().y);
+    throw InputError(buf);
+  }
+  if (!planner_name.empty()) planner_ = make_planner(planner_name, config_, truth_);
+
+  RunSummary& s = result_.summary;
+  s.scene = world_.name;
+  s.planner = planner_name;
+  s.seed = seed_;
+  s.gt_area_m2 = truth_.region_area_m2();
+  s.free_area_m2 = truth_.free_area_m2();
+  pose_ = physics_.pose();
+}
+
+Session::~Session() = default;
+
+int Session::known_cells() const { return truth_.known_cells(mapper_.grid()); }
+
+double Session::completion() const {
+  return truth_.region().empty() ? 0.0 : static_cast<double>(known_cells()) / truth_.region().size();
+}
+
+int Session::append_coverage(int64_t tick, RunResult* r) const {
+  RunSummary& s = r->summary;
+  const int known = truth_.known_cells(mapper_.grid());
+  const double t = tick * dt_;
+  const double completion = truth_.region().empty() ? 0.0 : static_cast<double>(known) / truth_.region().size();
+  r->coverage.push_back({t, distance_m_, known * cell_area_, completion});
+  if (s.t90_s < 0 && completion >= 0.90) s.t90_s = t;
+  if (s.t95_s < 0 && completion >= 0.95) s.t95_s = t;
+  if (s.t99_s < 0 && completion >= 0.99) s.t99_s = t;
+  return known;
+}
+
+double Session::record_coverage(int64_t tick) {
+  known_ = append_coverage(tick, &result_);
+  if (known_ > best_known_) {
+    best_known_ = known_;
+    best_known_tick_ = tick;
+  }
+  return result_.coverage.back().completion;
+}
+
+void Session::sense() {
+  if (sensed_ || finished()) return;
+  sensed_ = true;
+  if (tick_ % scan_ticks_ != 0) return;
+  const double t = tick_ * dt_;
+  pose_ = physics_.pose();
+  lidar_.scan(physics_, pose_, &scan_);
+  mapper_.insert(scan_);
+  nav_.map_updated(mapper_.grid(), mapper_.last_changes());
+  result_.trajectory.push_back({t, pose_.x, pose_.y, pose_.yaw});
+  last_events_.swap(events_);
+  events_.clear();
+  if (planner_) plan_cycle(t);
+}
+
+void Session::plan_cycle(double t) {
+  PlannerInput in;
+  in.map = &mapper_.grid();
+  in.costmap = &nav_.costmap();
+  in.pose = pose_;
+  in.scan = &scan_;
+  in.time_s = t;
+  in.navigating = nav_.active();
+  in.events = last_events_;
+  in.dirty_lo = mapper_.last_lo();
+  in.dirty_hi = mapper_.last_hi();
+  in.changes = &mapper_.last_changes();
+  auto p0 = std::chrono::steady_clock::now();
+  PlannerDecision decision = planner_->plan(in);
+  planner_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0).count());
+  ++result_.summary.planner_cycles;
+  const bool done = decision.kind == PlannerDecision::Kind::kDone;
+  if (trace_) {
+    for (const NavEvent& e : in.events) {
+      std::fprintf(stderr, "t=%.1f nav %s (%.2f, %.2f)\n", t,
+                   e.kind == NavEvent::Kind::kReached ? "reached" : "unreachable", e.goal.x, e.goal.y);
+    }
+    if (decision.kind == PlannerDecision::Kind::kGoal) {
+      std::fprintf(stderr, "t=%.1f goal (%.2f, %.2f) from (%.2f, %.2f)\n", t, decision.goal.x, decision.goal.y,
+                   pose_.x, pose_.y);
+    }
+  }
+  if (decision.kind == PlannerDecision::Kind::kGoal) nav_.set_goal(decision.goal, decision.look);
+  if (hooks_.on_cycle) {
+    PlannerDebug dbg = planner_->debug();
+    CycleView view;
+    view.t = t;
+    view.map = &mapper_.grid();
+    view.pose = pose_;
+    view.scan = &scan_;
+    view.debug = &dbg;
+    view.trajectory = &result_.trajectory;
+    view.completion = result_.coverage.empty() ? 0.0 : result_.coverage.back().completion;
+    view.distance_m = distance_m_;
+    view.decision = done ? "done" : (decision.kind == PlannerDecision::Kind::kGoal ? "go" : "keep");
+    hooks_.on_cycle(view);
+  }
+  if (done) status_ = RunStatus::kComplete;
+}
+
+void Session::act(const std::optional<DriveCommand>& command) {
+  sense();
+  if (finished()) return;
+  const double t = tick_ * dt_;
+  if (tick_ % coverage_ticks_ == 0) {
+    double completion = record_coverage(tick_);
+    if (hooks_.progress && tick_ % config_.sim.step_hz == 0) hooks_.progress({t, completion, distance_m_});
+  }
+  if (tick_ >= max_ticks_) {
+    status_ = RunStatus::kTimeout;
+    return;
+  }
+  if (tick_ - best_known_tick_ >= stuck_ticks_) {
+    status_ = RunStatus::kStuck;
+    return;
+  }
+  if (hooks_.should_stop && tick_ % config_.sim.step_hz == 0 && hooks_.should_stop()) {
+    status_ = RunStatus::kInterrupted;
+    return;
+  }
+  RunSummary& s = result_.summary;
+  Pose2 before = physics_.pose();
+  // Navigation runs every tick (its controller and reports keep time) even
+  // when the caller's command replaces what it says.
+  DriveCommand cmd = nav_.update(before, t, &events_);
+  if (command) cmd = *command;
+  physics_.step(cmd.v_mps, cmd.w_radps);
+  for (const Vec2& contact : physics_.episodes_begun()) {
+    const bool mapped = contact_mapped(mapper_.grid(), contact);
+    (mapped ? s.collisions_mapped : s.collisions_unmapped)++;
+    if (trace_) {
+      std::fprintf(stderr, "t=%.2f contact %s at (%.2f, %.2f), robot (%.2f, %.2f) v %.2f\n", t,
+                   mapped ? "mapped" : "unmapped", contact.x, contact.y, physics_.pose().x, physics_.pose().y,
+                   physics_.speed_mps());
+    }
+  }
+  Pose2 after = physics_.pose();
+  distance_m_ += distance(before.position(), after.position());
+  ++tick_;
+  sensed_ = false;
+}
+
+void Session::run_scan_cycle(const std::optional<DriveCommand>& command) {
+  act(command);
+  while (!finished() && tick_ % scan_ticks_ != 0) act(command);
+  sense();
+}
+
+void Session::stop(RunStatus status) {
+  if (!finished()) status_ = status;
+}
+
+RunResult Session::finish() {
+  stop(RunStatus::kInterrupted);
+  return result();
+}
+
+RunResult Session::result() const {
+  // Final figures at this moment, on a copy: the session goes on.
+  RunResult r = result_;
+  RunSummary& s = r.summary;
+  s.status = status_name(status_);
+  s.sim_time_s = tick_ * dt_;
+  const int known = append_coverage(tick_, &r);
+  s.distance_m = distance_m_;
+  s.completion = r.coverage.back().completion;
+  s.completion_free = truth_.completion_free(mapper_.grid());
+  s.explored_area_m2 = known * cell_area_;
+  s.exploration_rate_m2_per_m = distance_m_ > 0 ? s.explored_area_m2 / distance_m_ : 0.0;
+  s.collisions = physics_.collisions();
+  r.map = mapper_.grid();
+  for (const CellIndex& c : truth_.free_region()) {
+    if (!truth_.occupied(c) && !truth_.in_region(c)) r.never_observable.push_back(c);
+  }
+  if (planner_) r.last_debug = planner_->debug();
+
+  RunTiming& tm = r.timing;
+  tm.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  tm.real_time_factor = tm.wall_s > 0 ? s.sim_time_s / tm.wall_s : 0.0;
+  if (!planner_ms_.empty()) {
+    double sum = 0;
+    for (double v : planner_ms_) sum += v;
+    tm.planner_ms_mean = sum / planner_ms_.size();
+    std::vector<double> sorted = planner_ms_;
+    size_t k = std::min(sorted.size() - 1, static_cast<size_t>(std::ceil(0.99 * sorted.size())) - 1);
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(k), sorted.end());
+    tm.planner_ms_p99 = sorted[k];
+  }
+  tm.peak_rss_mb = peak_rss_mb();
+  return r;
+}
+
+}  // namespace hphs
