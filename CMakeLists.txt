@@ -111,6 +111,7 @@ add_library(hphs_app STATIC
   app/session.cc
   app/outputs.cc
   app/output_dir.cc
+  app/python_planners.cc
   app/render/canvas.cc
   app/render/map_render.cc
   app/video.cc
@@ -134,8 +135,54 @@ target_compile_definitions(hphs_app PRIVATE HPHS_VIDEO_MODULE_PATH="$<TARGET_FIL
   HPHS_INSTALLED_VIDEO_MODULE="../${CMAKE_INSTALL_LIBDIR}/hphs_sim/libhphs_video.so"
   HPHS_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/configs/robots")
 
+# python/: the hphs_sim Python module (pybind11, Debian's /usr/bin/python3
+# and numpy) in build/python/, and libhphs_python.so, the bridge that embeds
+# the interpreter for `--planner py:module:Class`: hphs-sim loads it only
+# then (app/python_planners.h), so hphs-sim itself never links libpython.
+# Not built under the sanitizers: the extension would need libasan preloaded
+# into an uninstrumented interpreter.
+option(HPHS_PYTHON "Build the hphs_sim Python module and Python planners (python3-dev, pybind11-dev)" ON)
+set(HPHS_PYTHON_BUILT OFF)
+if(HPHS_PYTHON AND NOT HPHS_SANITIZE)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)  # Debian's, with its numpy; not a pyenv one first on PATH
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module Development.Embed)
+  find_package(pybind11 2.6 CONFIG)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(HPHS_PYTHON_BUILT ON)
+  else()
+    message(WARNING "hphs_sim Python module not built: needs python3-dev and pybind11-dev (scripts/deps.sh)")
+  endif()
+endif()
+if(HPHS_PYTHON_BUILT)
+  set_target_properties(hphs_app hphs_import PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set(HPHS_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  set(HPHS_PYTHON_INSTALL_DIR lib/python3/dist-packages)
+  pybind11_add_module(hphs_sim_core MODULE NO_EXTRAS python/module.cc python/py_planner.cc)
+  target_link_libraries(hphs_sim_core PRIVATE hphs_app)
+  target_include_directories(hphs_sim_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(hphs_sim_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  set_target_properties(hphs_sim_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${HPHS_PYTHON_DIR}/hphs_sim
+    INSTALL_RPATH "$ORIGIN/../../../../${CMAKE_INSTALL_LIBDIR}")
+  set(HPHS_PYTHON_SOURCES __init__.py env.py spaces.py)
+  foreach(f ${HPHS_PYTHON_SOURCES})
+    configure_file(python/hphs_sim/${f} ${HPHS_PYTHON_DIR}/hphs_sim/${f} COPYONLY)
+  endforeach()
+  add_library(hphs_python MODULE python/cli_bridge.cc)
+  target_link_libraries(hphs_python PRIVATE pybind11::embed)
+  set_target_properties(hphs_python PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_compile_definitions(hphs_app PRIVATE HPHS_PYTHON_BRIDGE_PATH="$<TARGET_FILE:hphs_python>"
+    HPHS_PYTHON_PACKAGE_PATH="${HPHS_PYTHON_DIR}"
+    HPHS_INSTALLED_PYTHON_BRIDGE="../${CMAKE_INSTALL_LIBDIR}/hphs_sim/libhphs_python.so"
+    HPHS_INSTALLED_PYTHON_PACKAGE_DIR="../${HPHS_PYTHON_INSTALL_DIR}")
+endif()
+
 add_executable(hphs-sim app/main.cc)
 add_dependencies(hphs-sim hphs_video)
+if(HPHS_PYTHON_BUILT)
+  add_dependencies(hphs-sim hphs_python hphs_sim_core)
+endif()
 target_link_libraries(hphs-sim PRIVATE hphs_app CLI11::CLI11)
 set_target_properties(hphs-sim PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
@@ -149,6 +196,12 @@ install(TARGETS hphs_sim hphs_planner EXPORT hphs_simTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY sim planner DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hphs_sim FILES_MATCHING PATTERN "*.h"
   PATTERN "import" EXCLUDE)
+if(HPHS_PYTHON_BUILT)
+  install(TARGETS hphs_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/hphs_sim)
+  install(TARGETS hphs_sim_core LIBRARY DESTINATION ${HPHS_PYTHON_INSTALL_DIR}/hphs_sim)
+  list(TRANSFORM HPHS_PYTHON_SOURCES PREPEND python/hphs_sim/)
+  install(FILES ${HPHS_PYTHON_SOURCES} DESTINATION ${HPHS_PYTHON_INSTALL_DIR}/hphs_sim)
+endif()
 install(EXPORT hphs_simTargets NAMESPACE hphs_sim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hphs_sim)
 configure_package_config_file(cmake/hphs_simConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/hphs_simConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hphs_sim PATH_VARS CMAKE_INSTALL_BINDIR)

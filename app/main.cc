@@ -38,6 +38,7 @@
 #include "app/robot_profile.h"
 #include "app/outputs.h"
 #include "app/plugins.h"
+#include "app/python_planners.h"
 #include "app/render/map_render.h"
 #include "app/runner.h"
 #include "app/video.h"
@@ -128,6 +129,10 @@ struct RunArgs {
 int cmd_run(const RunArgs& a) {
   // Plugins before anything else: a bad one is refused before any output.
   for (const std::string& p : a.plugins) hphs::load_plugin(p, "--plugin");
+  // A Python planner (py:module:Class) brings the interpreter in now, and
+  // runs under the name its class registered.
+  const std::string planner =
+      hphs::is_python_planner(a.planner) ? hphs::load_python_planner(a.planner, "--planner") : a.planner;
   const uint64_t seed = hphs::parse_seed(a.seed, "--seed");
   hphs::SceneOptions scene;
   if (!a.start.empty()) scene.start = hphs::parse_start(a.start, "--start");
@@ -146,13 +151,13 @@ int cmd_run(const RunArgs& a) {
   }
   hphs::validate_config(config, "command line");
   hphs::validate_scene(world, config, a.world);
-  hphs::check_planner_name(a.planner);  // before the run
+  hphs::check_planner_name(planner);  // before the run
 
   // Every output is checked, locked and opened before the simulation, so
   // a refused path costs nothing and a second writer is turned away.
   std::unique_ptr<hphs::OutputDir> out;
   if (!a.out.empty()) out = std::make_unique<hphs::OutputDir>("--out", a.out, hphs::OutputKind::kRun, a.overwrite);
-  const std::string label = world.name + " | " + a.planner + " | seed " + std::to_string(seed);
+  const std::string label = world.name + " | " + planner + " | seed " + std::to_string(seed);
   std::unique_ptr<hphs::VideoRecorder> video;
   if (!a.video.empty()) {
     video = std::make_unique<hphs::VideoRecorder>(a.video, world, label, 5, 20.0, a.overwrite);
@@ -166,7 +171,7 @@ int cmd_run(const RunArgs& a) {
   auto progress = [&](const hphs::Progress& p) {
     if (!tty) return;
     std::fprintf(stderr, "\r%s/%s seed %llu  t %7.1f s  completion %5.1f %%  distance %7.1f m ",
-                 world.name.c_str(), a.planner.c_str(), static_cast<unsigned long long>(seed), p.t,
+                 world.name.c_str(), planner.c_str(), static_cast<unsigned long long>(seed), p.t,
                  100.0 * p.completion, p.distance_m);
     std::fflush(stderr);
   };
@@ -180,7 +185,7 @@ int cmd_run(const RunArgs& a) {
   // The renderer gets ready on the other core while the run simulates.
   std::optional<hphs::RenderWarmUp> warm_up;
   if (out && !a.no_render) warm_up.emplace();
-  hphs::RunResult r = hphs::run_exploration(world, config, a.planner, seed, progress,
+  hphs::RunResult r = hphs::run_exploration(world, config, planner, seed, progress,
                                             [] { return g_signal.load() != 0; }, on_cycle);
   r.summary.robot = sources.robot;
   if (tty) std::fprintf(stderr, "\n");
@@ -188,6 +193,13 @@ int cmd_run(const RunArgs& a) {
     // The recorders' destructors remove what they started.
     std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
     return interrupted_code();
+  }
+  if (r.summary.status == "failed") {
+    // The planner said why (a Python planner's traceback); the recorders'
+    // and the output folder's destructors remove what they started.
+    std::fprintf(stderr, "hphs-sim: error: planner '%s' failed at t=%.1f s; nothing written\n", planner.c_str(),
+                 r.summary.sim_time_s);
+    return exit_code(ExitCode::kError);
   }
   if (warm_up) warm_up->wait();
   if (video) video->finish();
@@ -291,7 +303,8 @@ int main(int argc, char** argv) {
                       "planner plugin (a shared library, planner/plugin.h) whose planners --planner may name (repeatable)")
       ->allow_extra_args(false);
   run_cmd->add_option("--planner", run.planner,
-                      "planner: " + hphs::planner_registry().names_text() + ", or a --plugin's (hphs-sim planners)");
+                      "planner: " + hphs::planner_registry().names_text() +
+                          ", a --plugin's (hphs-sim planners), or a Python class: py:module:Class");
   std::string robots;
   for (const std::string& n : hphs::robot_names()) robots += (robots.empty() ? "" : ", ") + n;
   run_cmd->add_option("--robot", run.robot,

@@ -192,6 +192,12 @@ void Session::plan_cycle(double t) {
                    pose_.x, pose_.y);
     }
   }
+  if (decision.kind == PlannerDecision::Kind::kFail) {
+    // The planner could not go on (a Python planner raised); it has said
+    // why. The run ends here, and its caller writes nothing.
+    status_ = RunStatus::kFailed;
+    return;
+  }
   if (decision.kind == PlannerDecision::Kind::kGoal) nav_.set_goal(decision.goal, decision.look);
   if (hooks_.on_cycle) {
     PlannerDebug dbg = planner_->debug();

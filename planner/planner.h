@@ -42,7 +42,9 @@ struct PlannerInput {
 };
 
 struct PlannerDecision {
-  enum class Kind { kKeep, kGoal, kDone };
+  // kFail: the planner cannot go on (a Python planner raised, and said
+  // why); the run ends with status "failed" and its outputs are not written.
+  enum class Kind { kKeep, kGoal, kDone, kFail };
   Kind kind = Kind::kKeep;
   Vec2 goal;
   // If no path reaches the goal, navigation may drive to a place that sees
@@ -53,6 +55,7 @@ struct PlannerDecision {
   static PlannerDecision go(Vec2 g) { return {Kind::kGoal, g}; }
   static PlannerDecision look_at(Vec2 g) { return {Kind::kGoal, g, true}; }
   static PlannerDecision done() { return {Kind::kDone, {}}; }
+  static PlannerDecision fail() { return {Kind::kFail, {}}; }
 };
 
 // What a planner wants drawn or logged about its last cycle.
