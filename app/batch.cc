@@ -17,6 +17,7 @@
 
 #include "app/output_dir.h"
 #include "app/plugins.h"
+#include "app/python_planners.h"
 #include "app/robot_profile.h"
 #include "app/runner.h"
 #include "planner/registry.h"
@@ -124,13 +125,26 @@ BatchConfig load_batch(const std::string& path) {
     MapReader p(planners[i], path, "planners[" + std::to_string(i) + "]");
     BatchPlanner bp;
     bp.name = p.require_string("name");
-    if (planner_registry().find(bp.name) == nullptr) {
+    // A Python planner (py:module:Class, py:file.py:Class) is loaded here
+    // too, so the tables know it; the runs get the spec, a file's path
+    // made absolute, and are filed under the name its class registers.
+    std::string registered = bp.name;
+    if (is_python_planner(bp.name)) {
+      std::string spec = bp.name.substr(std::string(kPythonPlannerPrefix).size());
+      const size_t colon = spec.rfind(':');
+      if (colon != std::string::npos && fs::path(spec.substr(0, colon)).extension() == ".py") {
+        spec = resolve(base, spec.substr(0, colon)) + spec.substr(colon);
+      }
+      bp.name = kPythonPlannerPrefix + spec;
+      registered = load_python_planner(bp.name, path + ": key 'planners[" + std::to_string(i) + "].name'");
+    }
+    if (planner_registry().find(registered) == nullptr) {
       p.fail("name", "unknown planner '" + bp.name + "' (known: " + planner_registry().names_text() +
                          (c.plugins.empty() ? "; a plugin's planner needs its file under plugins:)" : ")"));
     }
     // One planner may run under several configurations (ablations), each
     // with its own label; runs are filed, and tabled, by label.
-    bp.label = bp.name;
+    bp.label = registered;
     p.get("label", &bp.label);
     if (!is_folder_name(bp.label)) {
       p.fail(p.has("label") ? "label" : "name",

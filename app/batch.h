@@ -13,7 +13,7 @@
 namespace hphs {
 
 struct BatchPlanner {
-  std::string name;                  // --planner
+  std::string name;                  // --planner (a Python planner's py:SPEC)
   std::string label;                 // the method's name in runs/ and the tables (default: name)
   std::vector<std::string> configs;  // --config files, absolute
 };

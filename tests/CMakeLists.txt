@@ -21,6 +21,7 @@ add_executable(hphs_tests
   planner/incremental_test.cc
   app/config_test.cc
   app/run_test.cc
+  app/session_test.cc
   app/render_test.cc
   app/batch_test.cc
   app/bad_input_test.cc
@@ -95,4 +96,20 @@ if(HPHS_FUZZ)
     target_link_libraries(fuzz_${target} PRIVATE hphs_app)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
+endif()
+
+# The hphs_sim Python module (python/): pytest under Debian's /usr/bin/python3,
+# one CTest test per file, and the module imported from a cmake --install
+# prefix (the example's scratch install). Not under the sanitizers (the
+# module is not built there, CMakeLists.txt says why).
+if(HPHS_PYTHON_BUILT)
+  foreach(name scenes simulation planners env)
+    add_test(NAME python.${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    set_tests_properties(python.${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} LABELS python TIMEOUT 600
+      ENVIRONMENT "HPHS_PYTHON_DIR=${CMAKE_BINARY_DIR}/python;HPHS_SIM_BINARY=$<TARGET_FILE:hphs-sim>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+  add_test(NAME python.installed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_install.sh ${HPHS_EXAMPLE_SCRATCH}
+    ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(python.installed PROPERTIES FIXTURES_REQUIRED example_plugin LABELS python TIMEOUT 300)
 endif()

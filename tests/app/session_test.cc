@@ -1,0 +1,106 @@
+#include "app/session.h"
+
+#include <gtest/gtest.h>
+
+#include "app/outputs.h"
+#include "app/runner.h"
+#include "planner/registry.h"
+#include "sim/import/scene.h"
+#include "test_util.h"
+
+namespace hphs {
+namespace {
+
+RunConfig short_run(double max_time_s) {
+  RunConfig config;
+  config.sim.max_time_s = max_time_s;
+  return config;
+}
+
+// Stepping a session by LiDAR periods, or by single ticks, is the run
+// run_exploration makes: the same summary and files, byte for byte.
+TEST(Session, SteppedByPeriodsIsTheSameRunAsTheLoop) {
+  World world = load_scene("tests/data/two_rooms.yaml");
+  RunConfig config = short_run(40);
+  RunResult loop = run_exploration(world, config, "frontier", 3);
+  Session s(world, config, "frontier", 3);
+  int cycles = 0;
+  while (!s.finished()) {
+    s.run_scan_cycle();
+    ++cycles;
+    // Looking at the result mid-run changes nothing.
+    if (cycles % 37 == 0) EXPECT_EQ(s.result().summary.status, "running");
+  }
+  RunResult stepped = s.finish();
+  EXPECT_EQ(summary_json(loop.summary), summary_json(stepped.summary));
+  EXPECT_EQ(loop.trajectory.size(), stepped.trajectory.size());
+  EXPECT_EQ(loop.coverage.size(), stepped.coverage.size());
+  EXPECT_EQ(loop.map.data_vector(), stepped.map.data_vector());
+  EXPECT_GT(cycles, 10);
+}
+
+// Without a planner the caller drives: a LiDAR period is scan_ticks ticks,
+// the command moves the robot, and the run ends at its time limit.
+TEST(Session, ACallerDrivesWithoutAPlanner) {
+  World world = test::square_room(3.0);
+  Session s(world, short_run(3), "", 1);
+  ASSERT_EQ(s.planner(), nullptr);
+  s.sense();
+  const Pose2 p0 = s.pose();
+  const int64_t t0 = s.tick();
+  s.run_scan_cycle(DriveCommand{0.5, 0.0});
+  EXPECT_EQ(s.tick() - t0, s.scan_ticks());
+  EXPECT_GT(s.pose().x, p0.x);
+  EXPECT_EQ(s.trajectory().size(), 2u);
+  while (!s.finished()) s.run_scan_cycle(DriveCommand{0.0, 0.5});
+  EXPECT_EQ(s.status(), RunStatus::kTimeout);
+  RunResult r = s.finish();
+  EXPECT_EQ(r.summary.status, "timeout");
+  EXPECT_EQ(r.summary.planner_cycles, 0);
+  EXPECT_DOUBLE_EQ(r.summary.sim_time_s, 3.0);
+  EXPECT_GT(r.summary.completion, 0.3);
+}
+
+// A goal handed to navigation is driven to and reported reached.
+TEST(Session, NavigationReportsAGoalSet) {
+  World world = test::square_room(3.0);
+  Session s(world, short_run(60), "", 1);
+  for (int i = 0; i < 5; ++i) s.run_scan_cycle(DriveCommand{0.0, 0.0});
+  s.set_goal({1.5, 0.0});
+  bool reached = false;
+  while (!s.finished() && !reached) {
+    s.run_scan_cycle();
+    for (const NavEvent& e : s.last_events()) reached |= e.kind == NavEvent::Kind::kReached;
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_NEAR(s.pose().x, 1.5, 0.5);
+}
+
+// A planner that fails ends the run "failed", at once.
+class Failing : public Planner {
+ public:
+  PlannerDecision plan(const PlannerInput& in) override {
+    return in.time_s >= 1.0 ? PlannerDecision::fail() : PlannerDecision::keep();
+  }
+};
+
+struct NoOptions {};
+
+TEST(Session, AFailingPlannerEndsTheRunFailed) {
+  if (planner_registry().find("test_failing") == nullptr) {
+    PlannerDef<NoOptions> def;
+    def.name = "test_failing";
+    def.summary = "fails after a second";
+    def.read = [](MapReader& r, NoOptions*) { r.finish(); };
+    def.make = [](const NoOptions&, const PlannerContext&) -> std::unique_ptr<Planner> {
+      return std::make_unique<Failing>();
+    };
+    planner_registry().add(planner_entry(std::move(def)));
+  }
+  RunResult r = run_exploration(test::square_room(3.0), short_run(30), "test_failing", 1);
+  EXPECT_EQ(r.summary.status, "failed");
+  EXPECT_NEAR(r.summary.sim_time_s, 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace hphs
