@@ -116,9 +116,14 @@ class Simulation {
     if (v && (!std::isfinite(*v) || !std::isfinite(*w))) throw InputError("step: v and w must be finite numbers");
     std::optional<DriveCommand> cmd;
     if (v) cmd = DriveCommand{*v, *w};
+    const auto t0 = std::chrono::steady_clock::now();
     session_->run_scan_cycle(cmd);
+    loop_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     raise_planner_error();
   }
+  // Wall time spent inside the C++ loop by step() (for the binding-overhead
+  // benchmark: a Python loop's time minus this is the binding's).
+  double loop_s() const { return loop_s_; }
 
   // Hands `goal` to navigation and advances LiDAR periods until it reports
   // the goal reached or unreachable, `budget_s` of simulated time passes,
@@ -241,23 +246,13 @@ class Simulation {
   ConfigSources sources_;
   std::shared_ptr<Session> session_;
   MapMirror mirror_;
+  double loop_s_ = 0;
 };
 
 std::optional<Pose2> start_of(const std::optional<std::vector<double>>& start) {
   if (!start) return std::nullopt;
   if (start->size() != 2 && start->size() != 3) throw InputError("start: expected (x, y) or (x, y, yaw)");
   return Pose2{(*start)[0], (*start)[1], start->size() == 3 ? (*start)[2] : 0.0};
-}
-
-// The C++ frontier loop with observations, for the binding-overhead benchmark:
-// `cycles` LiDAR periods of (v, w), the map mirror refreshed each period.
-double bench_cpp_steps(Simulation& sim, int cycles, double v, double w) {
-  auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < cycles && !sim.session().finished(); ++i) {
-    sim.session().run_scan_cycle(DriveCommand{v, w});
-    sim.map_view();
-  }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -394,7 +389,7 @@ PYBIND11_MODULE(_core, m) {
                                return py::make_tuple(r.max_speed_mps, r.max_yaw_rate_dps * kPi / 180.0);
                              })
       .def_property_readonly("max_range_m", [](Simulation& s) { return s.config().lidar.max_range_m; })
+      .def_property_readonly("_loop_s", &Simulation::loop_s)
       .def_property_readonly("max_time_s", [](Simulation& s) { return s.config().sim.max_time_s; });
 
-  m.def("_bench_cpp_steps", &bench_cpp_steps);
 }
