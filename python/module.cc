@@ -100,7 +100,15 @@ class Simulation {
 
   void reset(std::optional<uint64_t> seed) {
     if (seed) seed_ = *seed;
-    session_ = std::make_shared<Session>(world_, config_, planner_, seed_);
+    // Ctrl-C reaches Python once per simulated second: the run ends
+    // "interrupted" and the KeyboardInterrupt is raised (raise_planner_error).
+    SessionHooks hooks;
+    hooks.should_stop = [this] {
+      if (PyErr_CheckSignals() == 0) return false;
+      interrupted_ = true;
+      return true;
+    };
+    session_ = std::make_shared<Session>(world_, config_, planner_, seed_, std::move(hooks));
     mirror_ = MapMirror();
     session_->sense();
   }
@@ -236,6 +244,10 @@ class Simulation {
     return a;
   }
   void raise_planner_error() {
+    if (interrupted_) {
+      interrupted_ = false;
+      throw py::error_already_set();  // the signal's exception, set by PyErr_CheckSignals
+    }
     if (auto* p = dynamic_cast<PyPlanner*>(session_->planner())) p->rethrow();
   }
 
@@ -247,6 +259,7 @@ class Simulation {
   std::shared_ptr<Session> session_;
   MapMirror mirror_;
   double loop_s_ = 0;
+  bool interrupted_ = false;
 };
 
 std::optional<Pose2> start_of(const std::optional<std::vector<double>>& start) {

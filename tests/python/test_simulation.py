@@ -77,12 +77,15 @@ def test_map_view_is_read_only_and_stays_valid(two_rooms):
     assert int((later != -1).sum()) > known
     # An earlier view is still readable (a frozen copy if the window grew).
     assert int((first != -1).sum()) >= known
-    # The mirror equals a map made from scratch: the same classes a fresh
-    # Simulation at the same point would show.
+    # Read after every step, the mirror is kept up to date from the mapper's
+    # changes; read once at the end, it is made from scratch: the same map.
     again = hphs_sim.Simulation(two_rooms, seed=1, max_time_s=60)
+    incremental = None
     for _ in range(30):
         again.step(0.5, 0.3)
-    assert np.array_equal(later, again.map)
+        incremental = again.map
+    assert np.array_equal(later, incremental)
+    assert np.shares_memory(incremental, again.map)  # no new buffer without a window growth
 
 
 def test_step_arguments(two_rooms):
