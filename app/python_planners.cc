@@ -60,8 +60,11 @@ const Bridge& bridge(const std::string& what) {
     b.package_dir = pkg;
     return b;
   }
-  throw InputError(what + ": Python planners need libhphs_python.so, built when CMake finds Python 3 and "
-                   "pybind11 (looked in " + (where.empty() ? std::string("nowhere") : where) + ")");
+  if (where.empty()) {
+    throw InputError(what + ": this hphs-sim was built without Python planners (they need python3-dev and "
+                     "pybind11-dev, and are left out under HPHS_SANITIZE or with -DHPHS_PYTHON=OFF)");
+  }
+  throw InputError(what + ": Python planners need libhphs_python.so, which is not there (looked in " + where + ")");
 }
 
 }  // namespace
