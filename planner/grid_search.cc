@@ -43,6 +43,43 @@ float octile(int dx, int dy) {
 }
 }  // namespace
 
+void GridSearch::Heap::push(Node n) {
+  size_t i = a_.size();
+  a_.push_back(n);
+  Node* a = a_.data();
+  while (i > 0) {
+    const size_t up = (i - 1) >> 2;
+    if (!(n < a[up])) break;
+    a[i] = a[up];
+    i = up;
+  }
+  a[i] = n;
+}
+
+GridSearch::Node GridSearch::Heap::pop() {
+  Node* a = a_.data();
+  const Node top = a[0];
+  const Node last = a_.back();
+  a_.pop_back();
+  const size_t n = a_.size();
+  if (n == 0) return top;
+  size_t i = 0;
+  for (;;) {
+    const size_t c = 4 * i + 1;
+    if (c >= n) break;
+    size_t best = c;
+    const size_t end = std::min(c + 4, n);
+    for (size_t k = c + 1; k < end; ++k) {
+      if (a[k] < a[best]) best = k;
+    }
+    if (!(a[best] < last)) break;
+    a[i] = a[best];
+    i = best;
+  }
+  a[i] = last;
+  return top;
+}
+
 void GridSearch::prepare(size_t cells) {
   if (g_.size() != cells) {
     g_.assign(cells, 0.0f);
@@ -66,32 +103,35 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   if (!passable(s) || !cm.traversable_at(t)) return false;
   prepare(static_cast<size_t>(w) * h);
   const uint32_t open = search_id_ - 1, closed = search_id_;
-  auto greater = std::greater<Node>();
-  g_[s] = 0.0f;
-  parent_[s] = -1;
-  stamp_[s] = open;
-  heap_.push_back({octile(goal.x - start.x, goal.y - start.y), s});
+  // The goal in local cells; the heuristic is the octile distance to it.
+  const int gx = goal.x - map.origin_x(), gy = goal.y - map.origin_y();
+  const int off[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};  // kDx[k] + kDy[k] * w
+  uint32_t* stamp = stamp_.data();
+  float* g = g_.data();
+  int* parent = parent_.data();
+  g[s] = 0.0f;
+  parent[s] = -1;
+  stamp[s] = open;
+  heap_.push({octile(goal.x - start.x, goal.y - start.y), s});
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), greater);
-    Node n = heap_.back();
-    heap_.pop_back();
-    int i = n.index;
-    if (stamp_[i] == closed) continue;
-    stamp_[i] = closed;
+    const int i = heap_.pop().index;
+    if (stamp[i] == closed) continue;
+    stamp[i] = closed;
     if (i == t) break;
-    int x = i % w, y = i / w;
+    const int x = i % w, y = i / w;
+    // Away from the border no neighbour needs a bounds check.
+    const bool inner = x > 0 && y > 0 && x < w - 1 && y < h - 1;
     for (int k = 0; k < 8; ++k) {
-      int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      int j = ny * w + nx;
-      if (stamp_[j] == closed || !passable(i, j)) continue;
-      float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
-      if (stamp_[j] == open && ng >= g_[j]) continue;
-      stamp_[j] = open;
-      g_[j] = ng;
-      parent_[j] = i;
-      heap_.push_back({ng + octile(goal.x - map.origin_x() - nx, goal.y - map.origin_y() - ny), j});
-      std::push_heap(heap_.begin(), heap_.end(), greater);
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (!inner && (nx < 0 || ny < 0 || nx >= w || ny >= h)) continue;
+      const int j = i + off[k];
+      if (stamp[j] == closed || !passable(i, j)) continue;
+      const float ng = g[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
+      if (stamp[j] == open && ng >= g[j]) continue;
+      stamp[j] = open;
+      g[j] = ng;
+      parent[j] = i;
+      heap_.push({ng + octile(gx - nx, gy - ny), j});
     }
   }
   if (stamp_[t] != closed) return false;
@@ -112,32 +152,31 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
   const float limit = static_cast<float>(max_distance_m / map.resolution());
   prepare(static_cast<size_t>(w) * h);
   const uint32_t open = search_id_ - 1, closed = search_id_;
-  auto greater = std::greater<Node>();
-  g_[s] = 0.0f;
-  stamp_[s] = open;
-  heap_.push_back({0.0f, s});
+  const int off[8] = {1, -1, w, -w, w + 1, -w + 1, w - 1, -w - 1};
+  uint32_t* stamp = stamp_.data();
+  float* g = g_.data();
+  g[s] = 0.0f;
+  stamp[s] = open;
+  heap_.push({0.0f, s});
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), greater);
-    Node n = heap_.back();
-    heap_.pop_back();
-    int i = n.index;
-    if (stamp_[i] == closed) continue;
-    stamp_[i] = closed;
-    if (!visit(map.cell_at(i), g_[i] * res)) return;
-    int x = i % w, y = i / w;
+    const int i = heap_.pop().index;
+    if (stamp[i] == closed) continue;
+    stamp[i] = closed;
+    if (!visit(map.cell_at(i), g[i] * res)) return;
+    const int x = i % w, y = i / w;
+    const bool inner = x > 0 && y > 0 && x < w - 1 && y < h - 1;
     for (int k = 0; k < 8; ++k) {
-      int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-      int j = ny * w + nx;
-      if (stamp_[j] == closed || !passable(i, j)) continue;
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (!inner && (nx < 0 || ny < 0 || nx >= w || ny >= h)) continue;
+      const int j = i + off[k];
+      if (stamp[j] == closed || !passable(i, j)) continue;
       if (known_free_only && map.state_at(j) != CellState::kFree) continue;
-      float ng = g_[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
+      const float ng = g[i] + kStep[k] * (1.0f + cm.extra_cost_at(j));
       if (ng > limit) continue;
-      if (stamp_[j] == open && ng >= g_[j]) continue;
-      stamp_[j] = open;
-      g_[j] = ng;
-      heap_.push_back({ng, j});
-      std::push_heap(heap_.begin(), heap_.end(), greater);
+      if (stamp[j] == open && ng >= g[j]) continue;
+      stamp[j] = open;
+      g[j] = ng;
+      heap_.push({ng, j});
     }
   }
 }

@@ -36,16 +36,34 @@ class GridSearch {
                                   CellIndex* out);
 
  private:
+  // Open-list entry. Ordered by (f, index): a strict total order, so any
+  // correct priority queue pops the same sequence, and the paths do not
+  // depend on the heap's shape.
   struct Node {
     float f;
     int index;
-    bool operator>(const Node& o) const { return f > o.f || (f == o.f && index > o.index); }
+    bool operator<(const Node& o) const { return f < o.f || (f == o.f && index < o.index); }
+  };
+  // A 4-ary min-heap: half the depth of a binary one, and a node's four
+  // children share a cache line. (Rejected: std::push_heap / pop_heap, a
+  // binary heap whose sift-down was an eighth of the whole process on
+  // indoor 2; a radix or bucket queue, which would break ties differently
+  // and so change the paths.)
+  class Heap {
+   public:
+    void clear() { a_.clear(); }
+    bool empty() const { return a_.empty(); }
+    void push(Node n);
+    Node pop();
+
+   private:
+    std::vector<Node> a_;
   };
   std::vector<float> g_;
   std::vector<int> parent_;
   std::vector<uint32_t> stamp_;
   uint32_t search_id_ = 0;
-  std::vector<Node> heap_;
+  Heap heap_;
   void prepare(size_t cells);
 };
 
