@@ -158,3 +158,49 @@ TEST(Lidar, NoiseIsSeededAndReproducible) {
 
 }  // namespace
 }  // namespace hphs
+
+namespace hphs {
+namespace {
+
+// The ziggurat's samples have the standard normal's moments and tails.
+TEST(GaussianNoise, MomentsAndTailsOfTheStandardNormal) {
+  GaussianNoise noise(7);
+  const int n = 2000000;
+  double sum = 0, sum2 = 0, sum4 = 0;
+  int beyond1 = 0, beyond3 = 0, beyond_r = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = noise.sample(1.0);
+    sum += x;
+    sum2 += x * x;
+    sum4 += x * x * x * x;
+    beyond1 += std::fabs(x) > 1.0;
+    beyond3 += std::fabs(x) > 3.0;
+    beyond_r += std::fabs(x) > 3.5;  // only the tail sampler reaches past R = 3.44
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.003);
+  EXPECT_NEAR(sum2 / n, 1.0, 0.004);
+  EXPECT_NEAR(sum4 / n, 3.0, 0.03);
+  EXPECT_NEAR(static_cast<double>(beyond1) / n, 0.317311, 0.0015);
+  EXPECT_NEAR(static_cast<double>(beyond3) / n, 0.0026998, 0.0002);
+  EXPECT_NEAR(static_cast<double>(beyond_r) / n, 0.000465, 0.00006);
+  EXPECT_EQ(noise.sample(0.0), 0.0);
+}
+
+// Seeded: the same seed gives the same sequence, another seed another one;
+// the generator is xoshiro256++ seeded by splitmix64 (its reference output).
+TEST(GaussianNoise, SeededAndReproducible) {
+  GaussianNoise a(1), b(1), c(2);
+  bool differs = false;
+  for (int i = 0; i < 1000; ++i) {
+    const double x = a.sample(0.01);
+    EXPECT_EQ(x, b.sample(0.01));
+    differs |= x != c.sample(0.01);
+  }
+  EXPECT_TRUE(differs);
+  // splitmix64(0) gives xoshiro's state; its first output, computed by hand from the reference code.
+  GaussianNoise z(0);
+  EXPECT_EQ(z.next(), 0x53175d61490b23dfull);
+}
+
+}  // namespace
+}  // namespace hphs
