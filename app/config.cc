@@ -94,6 +94,7 @@ void read_navigation(MapReader r, NavigationOptions* o) {
   r.get("goal_tolerance_m", &o->goal_tolerance_m, Range{0.0, 10.0, true});
   r.get("goal_snap_radius_m", &o->goal_snap_radius_m, Range::closed(0.0, 10.0));
   r.get("replan_period_s", &o->replan_period_s, Range{0.0, 3600.0, true});
+  r.get("periodic_replan", &o->periodic_replan);
   r.get("rotate_in_place_deg", &o->rotate_in_place_deg, Range::closed(1, 180));
   r.get("stuck_window_s", &o->stuck_window_s, Range{0.0, 3600.0, true});
   r.get("stuck_distance_m", &o->stuck_distance_m, Range{0.0, 10.0, true});

@@ -75,7 +75,9 @@ navigation:
                             #   a goal this close counts as reached (m)
   # goal_snap_radius_m: 1.0 # derived = 2 lethal_radius_m + 0.3 m; paper robot: 1.0
                             #   a goal inside the inflation moves to the nearest free cell within this (m)
-  replan_period_s: 1.0      # A* runs again at least this often (s), and whenever the path is blocked
+  replan_period_s: 1.0      # A* runs on a new goal, a blocked path, a robot off its path, and at most this
+                            #   often (s) when the map changed within the soft radius of the path ahead
+  periodic_replan: false    # true: A* every replan_period_s whatever changed (the policy before issue 18)
   rotate_in_place_deg: 60.0 # heading error above which the robot turns on the spot (deg)
   # stuck_window_s: 4.0     # derived = 4 stuck_distance_m / min_speed_mps (crawling, it would move 4 x that); paper robot: 4.0
                             #   moving less than stuck_distance_m within this window (s) ...

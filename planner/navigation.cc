@@ -39,12 +39,77 @@ void Navigation::map_updated(const OccupancyGrid& map, CellIndex lo, CellIndex h
   map_ = &map;
   costmap_.update(map, lo, hi);
   blocked_check_ = true;
+  corridor_changed_ = true;  // no list of changes: assume the corridor is touched
 }
 
 void Navigation::map_updated(const OccupancyGrid& map, const std::vector<CellChange>& changes) {
   map_ = &map;
   costmap_.update(map, changes);
   blocked_check_ = true;
+  note_changes(changes);
+}
+
+void Navigation::note_changes(const std::vector<CellChange>& changes) {
+  if (corridor_changed_ || changes.empty() || path_.empty()) return;
+  const OccupancyGrid& map = *map_;
+  if (map.generation() != corridor_generation_) {
+    corridor_changed_ = true;  // the window moved: the marks no longer index these cells
+    return;
+  }
+  for (const CellChange& c : changes) {
+    if (!map.contains(c.cell)) continue;
+    const size_t i = static_cast<size_t>(map.index(c.cell));
+    if (corridor_plan_[i] == plan_id_ && corridor_index_[i] >= path_index_) {
+      corridor_changed_ = true;
+      return;
+    }
+  }
+}
+
+void Navigation::mark_corridor(const std::vector<CellIndex>& cells) {
+  const OccupancyGrid& map = *map_;
+  const size_t n = static_cast<size_t>(map.width()) * map.height();
+  if (corridor_plan_.size() != n || corridor_generation_ != map.generation()) {
+    corridor_plan_.assign(n, 0);
+    corridor_index_.assign(n, 0);
+    plan_id_ = 0;
+  }
+  corridor_generation_ = map.generation();
+  ++plan_id_;
+  corridor_changed_ = false;
+  const int r = static_cast<int>(std::ceil(options_.costmap.soft_radius_m / map.resolution()));
+  const int w = map.width(), h = map.height();
+  // cells[0] is the start cell; path_ index k is cells[k] for k >= 1 (path_[0]
+  // is the pose), so a cell's mark is its path index.
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const int x = cells[k].x - map.origin_x(), y = cells[k].y - map.origin_y();
+    const int x0 = std::max(0, x - r), x1 = std::min(w - 1, x + r);
+    for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); ++yy) {
+      const size_t row = static_cast<size_t>(yy) * w;
+      for (int xx = x0; xx <= x1; ++xx) {
+        corridor_plan_[row + xx] = plan_id_;
+        corridor_index_[row + xx] = static_cast<uint32_t>(k);
+      }
+    }
+  }
+}
+
+double Navigation::remaining_m(Vec2 p) const {
+  if (path_.empty()) return distance(p, goal_);
+  const size_t next = std::min(path_index_ + 1, path_.size() - 1);
+  double len = distance(p, path_[next]);
+  for (size_t i = next + 1; i < path_.size(); ++i) len += distance(path_[i - 1], path_[i]);
+  return len;
+}
+
+bool Navigation::progress_ok(double remaining, double t) {
+  if (!progress_started_ || remaining < best_remaining_m_ - options_.progress_distance_m) {
+    progress_started_ = true;
+    best_remaining_m_ = remaining;
+    best_since_s_ = t;
+    return true;
+  }
+  return t - best_since_s_ <= options_.progress_timeout_s;
 }
 
 bool Navigation::plan(const Pose2& pose) {
@@ -52,6 +117,7 @@ bool Navigation::plan(const Pose2& pose) {
   ++replans_;
   path_.clear();
   path_index_ = 0;
+  off_path_m_ = 0.0;
   if (map_ == nullptr) return false;
   const OccupancyGrid& map = *map_;
   CellIndex start = map.cell_of(pose.position());
@@ -91,6 +157,7 @@ bool Navigation::plan(const Pose2& pose) {
   path_.reserve(cells.size() + 1);
   path_.push_back(pose.position());
   for (size_t i = 1; i < cells.size(); ++i) path_.push_back(map.center_of(cells[i]));
+  if (!options_.periodic_replan) mark_corridor(cells);
   return true;
 }
 
@@ -210,20 +277,30 @@ DriveCommand Navigation::command(const Pose2& pose, double t, std::vector<NavEve
     history_.clear();
   }
 
-  bool replan = need_plan_ || t - last_plan_s_ >= options_.replan_period_s;
+  const bool period = t - last_plan_s_ >= options_.replan_period_s;
+  bool replan = need_plan_ || (period && options_.periodic_replan);
   if (!replan && blocked_check_) replan = path_blocked();
   blocked_check_ = false;
+  // Strayed by more than half the look-ahead (a recovery, a wide swing):
+  // the path behind no longer leads from here.
+  // A view point's path is searched again every period: the goal itself
+  // may have become reachable anywhere on the map.
+  if (!replan && period) replan = corridor_changed_ || viewing_ || off_path_m_ > 0.5 * options_.lookahead_m;
+  if (!replan && period) {
+    // The path holds: only the watchdog's check, along the path ahead.
+    last_plan_s_ = t;
+    if (!progress_ok(remaining_m(p), t)) {
+      fail(events);
+      return {};
+    }
+  }
   if (replan) {
     last_plan_s_ = t;
     bool planned = plan(pose);
     if (planned) {
       double remaining = 0.0;
       for (size_t i = 1; i < path_.size(); ++i) remaining += distance(path_[i - 1], path_[i]);
-      if (!progress_started_ || remaining < best_remaining_m_ - options_.progress_distance_m) {
-        progress_started_ = true;
-        best_remaining_m_ = remaining;
-        best_since_s_ = t;
-      } else if (t - best_since_s_ > options_.progress_timeout_s) {
+      if (!progress_ok(remaining, t)) {
         fail(events);
         return {};
       }
@@ -364,6 +441,7 @@ DriveCommand Navigation::follow(const Pose2& pose) {
     }
   }
   path_index_ = best;
+  off_path_m_ = path_.empty() ? 0.0 : best_d;
   // The look-ahead point: the farthest path point within lookahead_m that
   // the robot sees along a segment clear of the inflation, so pure pursuit
   // does not cut a corner into a wall.

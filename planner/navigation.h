@@ -27,7 +27,17 @@ struct NavigationOptions {
   double lookahead_m = 1.5;        // waypoint distance along the path (published code: 15 poses at 0.1 m)
   double goal_tolerance_m = 0.5;
   double goal_snap_radius_m = 1.0; // a goal in an inflated cell moves to the nearest free one
+  // Re-plan policy. A* runs on a new goal, when the path ahead is blocked
+  // (a mapped obstacle on it, or the inflation over it), when the robot has
+  // strayed from it, and, at most every replan_period_s, when the map has
+  // changed inside the path's corridor (within the costmap's soft radius of
+  // the path ahead: the cells whose change alters the path's own cost).
+  // A path through space that did not change is not searched again.
+  // periodic_replan restores the old policy: A* every replan_period_s
+  // whatever changed (rejected as the default: 44 % of all A* calls on
+  // indoor 2, most of them returning the path already held).
   double replan_period_s = 1.0;
+  bool periodic_replan = false;
   double rotate_in_place_deg = 60.0;  // heading error above which the robot turns on the spot
   double stuck_window_s = 4.0;     // no progress of stuck_distance_m within this window: stuck
   double stuck_distance_m = 0.25;
@@ -127,6 +137,22 @@ class Navigation {
   double last_kappa_ = 0.0;  // the curvature of the last arc driven (checked)
 
   bool plan(const Pose2& pose);
+  // Corridor of the current path: per map cell, the plan that marked it
+  // (corridor_plan_) and the last path index within the soft radius of it
+  // (corridor_index_). A change at a cell marked by this plan at an index
+  // not yet passed touches the path ahead.
+  std::vector<uint32_t> corridor_plan_;
+  std::vector<uint32_t> corridor_index_;
+  uint32_t plan_id_ = 0;
+  int corridor_generation_ = -1;  // the map window the corridor was marked in
+  bool corridor_changed_ = false;
+  void mark_corridor(const std::vector<CellIndex>& cells);
+  void note_changes(const std::vector<CellChange>& changes);
+  // Length (m) of the path still ahead of the robot at p.
+  double remaining_m(Vec2 p) const;
+  // The progress watchdog (progress_timeout_s): false if the goal is dropped.
+  bool progress_ok(double remaining, double t);
+  double off_path_m_ = 0.0;  // the robot's distance to the nearest path point (last follow())
   // The view point for a goal cell no path reaches (see view_range_m):
   // the first cell a Dijkstra from `start` settles that sees `goal`.
   bool find_view_cell(CellIndex start, CellIndex goal, CellIndex* out);

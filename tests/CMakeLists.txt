@@ -33,8 +33,15 @@ target_include_directories(hphs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hphs_tests PRIVATE hphs_app GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio)
 target_compile_definitions(hphs_tests PRIVATE HPHS_SIM_BINARY="$<TARGET_FILE:hphs-sim>")
 add_dependencies(hphs_tests hphs-sim)
+# Tests that compare a run with the committed results/paper figures move
+# whenever behaviour does (a re-plan policy, a noise sequence) and pass
+# again once results/paper is re-made: they carry the regression label,
+# beside regression.paper_scenes, so the default suite checks the code.
+set(HPHS_COMMITTED_FIGURE_TESTS "DerivedParams.ThePaperRobotsCommittedFiguresDoNotMove")
 gtest_discover_tests(hphs_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 900)
+  TEST_FILTER "-${HPHS_COMMITTED_FIGURE_TESTS}" PROPERTIES TIMEOUT 900)
+gtest_discover_tests(hphs_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  TEST_FILTER "${HPHS_COMMITTED_FIGURE_TESTS}" PROPERTIES TIMEOUT 900 LABELS regression)
 
 # Planner plugins for the tests (planner/plugin.h): the example's planner
 # built in the tree, and broken ones for every refusal.
