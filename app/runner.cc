@@ -121,6 +121,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
     throw InputError(buf);
   }
   std::unique_ptr<Planner> planner = make_planner(planner_name, config, truth);
+  KnownCount known_count(truth);  // the region cells the map knows, from each insert's changes
 
   RunResult result;
   RunSummary& s = result.summary;
@@ -143,7 +144,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   std::string status;
 
   auto record_coverage = [&](int64_t tick) {
-    known = truth.known_cells(mapper.grid());
+    known = known_count.region_cells();
     double t = tick * dt;
     double completion = truth.region().empty() ? 0.0 : static_cast<double>(known) / truth.region().size();
     result.coverage.push_back({t, distance_m, known * cell_area, completion});
@@ -164,6 +165,7 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
       pose = physics.pose();
       lidar.scan(physics, pose, &scan);
       mapper.insert(scan);
+      known_count.apply(mapper.last_changes());
       nav.map_updated(mapper.grid(), mapper.last_changes());
       result.trajectory.push_back({t, pose.x, pose.y, pose.yaw});
 
@@ -253,7 +255,8 @@ RunResult run_exploration(const World& world, const RunConfig& config, const std
   double completion = record_coverage(tick);
   s.distance_m = distance_m;
   s.completion = completion;
-  s.completion_free = truth.completion_free(mapper.grid());
+  s.completion_free =
+      truth.free_region().empty() ? 0.0 : static_cast<double>(known_count.free_region_cells()) / truth.free_region().size();
   s.explored_area_m2 = known * cell_area;
   s.exploration_rate_m2_per_m = distance_m > 0 ? s.explored_area_m2 / distance_m : 0.0;
   s.collisions = physics.collisions();

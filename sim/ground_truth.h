@@ -118,4 +118,28 @@ class GroundTruth {
   static int count_known(const OccupancyGrid& map, const std::vector<CellIndex>& cells);
 };
 
+// The number of region cells (and free-region cells) a map knows, kept up
+// to date from the mapper's change lists (Mapper::last_changes) instead of
+// recounted over the region: a change touches one cell, a recount every
+// region cell (0.4 ms a simulated second on indoor 2, growing with the
+// area). It must see every insert's changes, from the map's first insert.
+class KnownCount {
+ public:
+  explicit KnownCount(const GroundTruth& truth) : truth_(&truth) {}
+  void apply(const std::vector<CellChange>& changes) {
+    for (const CellChange& c : changes) {
+      const int d = (c.after != CellState::kUnknown) - (c.before != CellState::kUnknown);
+      if (d == 0) continue;
+      if (truth_->in_region(c.cell)) region_ += d;
+      if (truth_->in_free_region(c.cell)) free_ += d;
+    }
+  }
+  int region_cells() const { return region_; }      // == truth.known_cells(map)
+  int free_region_cells() const { return free_; }   // == truth.known_free_cells(map)
+
+ private:
+  const GroundTruth* truth_;
+  int region_ = 0, free_ = 0;
+};
+
 }  // namespace hphs

@@ -4,6 +4,10 @@
 
 #include <cmath>
 
+#include "sim/lidar.h"
+#include "sim/mapper.h"
+#include "sim/physics.h"
+#include "sim/world.h"
 #include "test_util.h"
 
 namespace hphs {
@@ -165,6 +169,40 @@ TEST(GroundTruth, AWedgedStartReachesNothingAndTheOpenSceneSaysWhere) {
   GroundTruth o(open, robot_options());
   EXPECT_TRUE(o.leaks());
   EXPECT_GT(std::abs(o.leak_point().x) + std::abs(o.leak_point().y), 0.5);
+}
+
+}  // namespace
+}  // namespace hphs
+
+namespace hphs {
+namespace {
+
+// The incremental count equals a recount after every insert, through map
+// growth, on a paper scene.
+TEST(KnownCount, EqualsTheRecountAfterEveryInsert) {
+  World world = load_world("worlds/maze.yaml");
+  GroundTruthOptions o;
+  o.robot_radius_m = 0.35;
+  GroundTruth truth(world, o);
+  Physics physics(world, RobotOptions{}, 0.02);
+  Lidar lidar(LidarOptions{}, 3);
+  Mapper mapper(MapperOptions{});
+  KnownCount count(truth);
+  Scan scan;
+  int checked = 0;
+  for (int k = 0; k < 40; ++k) {
+    // Poses on a spiral around the start, turning, some inside obstacles'
+    // shadows: the map grows and cells change class both ways.
+    const double a = 0.4 * k, r = 0.1 * k;
+    const Pose2 pose{world.start.x + r * std::cos(a), world.start.y + r * std::sin(a), a};
+    lidar.scan(physics, pose, &scan);
+    mapper.insert(scan);
+    count.apply(mapper.last_changes());
+    ASSERT_EQ(count.region_cells(), truth.known_cells(mapper.grid())) << k;
+    ASSERT_EQ(count.free_region_cells(), truth.known_free_cells(mapper.grid())) << k;
+    checked += count.region_cells() > 0;
+  }
+  EXPECT_GT(checked, 30);
 }
 
 }  // namespace
