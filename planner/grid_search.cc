@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 
 namespace hphs {
@@ -43,38 +44,52 @@ float octile(int dx, int dy) {
 }
 }  // namespace
 
-void GridSearch::Heap::push(Node n) {
+uint64_t GridSearch::key(float f, int index) {
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return (static_cast<uint64_t>(bits) << 32) | static_cast<uint32_t>(index);
+}
+
+void GridSearch::Heap::push(uint64_t k) {
   size_t i = a_.size();
-  a_.push_back(n);
-  Node* a = a_.data();
+  a_.push_back(k);
+  uint64_t* a = a_.data();
   while (i > 0) {
     const size_t up = (i - 1) >> 2;
-    if (!(n < a[up])) break;
+    if (k >= a[up]) break;
     a[i] = a[up];
     i = up;
   }
-  a[i] = n;
+  a[i] = k;
 }
 
-GridSearch::Node GridSearch::Heap::pop() {
-  Node* a = a_.data();
-  const Node top = a[0];
-  const Node last = a_.back();
+uint64_t GridSearch::Heap::pop() {
+  uint64_t* a = a_.data();
+  const uint64_t top = a[0];
+  const uint64_t last = a_.back();
   a_.pop_back();
   const size_t n = a_.size();
   if (n == 0) return top;
   size_t i = 0;
   for (;;) {
     const size_t c = 4 * i + 1;
-    if (c >= n) break;
-    size_t best = c;
-    const size_t end = std::min(c + 4, n);
-    for (size_t k = c + 1; k < end; ++k) {
-      if (a[k] < a[best]) best = k;
+    if (c + 3 < n) {
+      // Four children: the least of them without a branch per compare.
+      const size_t m01 = a[c + 1] < a[c] ? c + 1 : c;
+      const size_t m23 = a[c + 3] < a[c + 2] ? c + 3 : c + 2;
+      const size_t m = a[m23] < a[m01] ? m23 : m01;
+      if (a[m] >= last) break;
+      a[i] = a[m];
+      i = m;
+      continue;
     }
-    if (!(a[best] < last)) break;
-    a[i] = a[best];
-    i = best;
+    if (c >= n) break;
+    size_t m = c;
+    for (size_t k = c + 1; k < n; ++k) m = a[k] < a[m] ? k : m;
+    if (a[m] >= last) break;
+    a[i] = a[m];
+    i = m;
+    break;  // a partial family has no grandchildren
   }
   a[i] = last;
   return top;
@@ -112,9 +127,9 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   g[s] = 0.0f;
   parent[s] = -1;
   stamp[s] = open;
-  heap_.push({octile(goal.x - start.x, goal.y - start.y), s});
+  heap_.push(key(octile(goal.x - start.x, goal.y - start.y), s));
   while (!heap_.empty()) {
-    const int i = heap_.pop().index;
+    const int i = index_of(heap_.pop());
     if (stamp[i] == closed) continue;
     stamp[i] = closed;
     if (i == t) break;
@@ -131,7 +146,7 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
       stamp[j] = open;
       g[j] = ng;
       parent[j] = i;
-      heap_.push({ng + octile(gx - nx, gy - ny), j});
+      heap_.push(key(ng + octile(gx - nx, gy - ny), j));
     }
   }
   if (stamp_[t] != closed) return false;
@@ -157,9 +172,9 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
   float* g = g_.data();
   g[s] = 0.0f;
   stamp[s] = open;
-  heap_.push({0.0f, s});
+  heap_.push(key(0.0f, s));
   while (!heap_.empty()) {
-    const int i = heap_.pop().index;
+    const int i = index_of(heap_.pop());
     if (stamp[i] == closed) continue;
     stamp[i] = closed;
     if (!visit(map.cell_at(i), g[i] * res)) return;
@@ -176,7 +191,7 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
       if (stamp[j] == open && ng >= g[j]) continue;
       stamp[j] = open;
       g[j] = ng;
-      heap_.push({ng, j});
+      heap_.push(key(ng, j));
     }
   }
 }

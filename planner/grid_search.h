@@ -36,28 +36,28 @@ class GridSearch {
                                   CellIndex* out);
 
  private:
-  // Open-list entry. Ordered by (f, index): a strict total order, so any
-  // correct priority queue pops the same sequence, and the paths do not
-  // depend on the heap's shape.
-  struct Node {
-    float f;
-    int index;
-    bool operator<(const Node& o) const { return f < o.f || (f == o.f && index < o.index); }
-  };
-  // A 4-ary min-heap: half the depth of a binary one, and a node's four
-  // children share a cache line. (Rejected: std::push_heap / pop_heap, a
-  // binary heap whose sift-down was an eighth of the whole process on
-  // indoor 2; a radix or bucket queue, which would break ties differently
-  // and so change the paths.)
+  // Open-list entry: (f, cell) packed in one 64-bit key, f's bits above the
+  // cell's. f >= 0, and the bits of a non-negative float order as the
+  // float does, so the keys order by (f, cell): a strict total order, so any
+  // correct priority queue pops the same sequence and the paths do not
+  // depend on the heap's shape; and one integer compare, without branches,
+  // replaces a float compare and a tie-break.
+  static uint64_t key(float f, int index);
+  static int index_of(uint64_t key) { return static_cast<int>(static_cast<uint32_t>(key)); }
+  // A 4-ary min-heap of keys: half the depth of a binary one, and a node's
+  // four children share a cache line. (Rejected: std::push_heap / pop_heap
+  // on (f, cell) pairs, whose sift-down was an eighth of the whole process
+  // on indoor 2; a radix or bucket queue, which needs monotone keys, and
+  // the tie-break by cell is not monotone.)
   class Heap {
    public:
     void clear() { a_.clear(); }
     bool empty() const { return a_.empty(); }
-    void push(Node n);
-    Node pop();
+    void push(uint64_t k);
+    uint64_t pop();
 
    private:
-    std::vector<Node> a_;
+    std::vector<uint64_t> a_;
   };
   std::vector<float> g_;
   std::vector<int> parent_;
