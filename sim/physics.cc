@@ -99,11 +99,80 @@ class ContactCounter : public b2ContactListener {
 
 }  // namespace
 
+// The static fixtures binned on a uniform grid, for the LiDAR's rays.
+// (Rejected: Box2D's dynamic tree, whose traversal with its AABB tests and
+// callbacks cost more than the shape tests themselves; a BVH, more code for
+// scenes whose fixtures are spread evenly.) Each fixture is listed in every
+// cell its box, padded by kPad, overlaps: a ray that grazes a cell corner the
+// walk steps past still meets the fixture in a neighbouring cell.
+struct FixtureGrid {
+  static constexpr double kCell = 1.0;   // m
+  static constexpr double kPad = 0.01;   // m
+  double x0 = 0.0, y0 = 0.0;
+  int nx = 0, ny = 0;
+  std::vector<uint32_t> first;  // per cell, CSR offsets into items (nx * ny + 1)
+  std::vector<uint32_t> items;  // fixture numbers
+  std::vector<b2Fixture*> fixtures;
+  mutable std::vector<uint32_t> seen;  // per fixture: the ray that last tested it
+  mutable uint32_t ray = 0;
+  void build(b2Body* ground);
+};
+
+void FixtureGrid::build(b2Body* ground) {
+  std::vector<b2AABB> boxes;
+  for (b2Fixture* f = ground->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+    b2AABB box;
+    f->GetShape()->ComputeAABB(&box, ground->GetTransform(), 0);
+    fixtures.push_back(f);
+    boxes.push_back(box);
+  }
+  // Box2D lists fixtures newest first; the order only fixes the item order.
+  std::reverse(fixtures.begin(), fixtures.end());
+  std::reverse(boxes.begin(), boxes.end());
+  seen.assign(fixtures.size(), 0);
+  if (fixtures.empty()) return;
+  double x1 = -1e300, y1 = -1e300;
+  x0 = y0 = 1e300;
+  for (const b2AABB& b : boxes) {
+    x0 = std::min(x0, static_cast<double>(b.lowerBound.x) - kPad);
+    y0 = std::min(y0, static_cast<double>(b.lowerBound.y) - kPad);
+    x1 = std::max(x1, static_cast<double>(b.upperBound.x) + kPad);
+    y1 = std::max(y1, static_cast<double>(b.upperBound.y) + kPad);
+  }
+  nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / kCell)));
+  ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / kCell)));
+  auto span = [&](const b2AABB& b, int* ax, int* ay, int* bx, int* by) {
+    *ax = std::clamp(static_cast<int>(std::floor((b.lowerBound.x - kPad - x0) / kCell)), 0, nx - 1);
+    *ay = std::clamp(static_cast<int>(std::floor((b.lowerBound.y - kPad - y0) / kCell)), 0, ny - 1);
+    *bx = std::clamp(static_cast<int>(std::floor((b.upperBound.x + kPad - x0) / kCell)), 0, nx - 1);
+    *by = std::clamp(static_cast<int>(std::floor((b.upperBound.y + kPad - y0) / kCell)), 0, ny - 1);
+  };
+  first.assign(static_cast<size_t>(nx) * ny + 1, 0);
+  for (const b2AABB& b : boxes) {
+    int ax, ay, bx, by;
+    span(b, &ax, &ay, &bx, &by);
+    for (int y = ay; y <= by; ++y) {
+      for (int x = ax; x <= bx; ++x) ++first[static_cast<size_t>(y) * nx + x + 1];
+    }
+  }
+  for (size_t i = 1; i < first.size(); ++i) first[i] += first[i - 1];
+  items.resize(first.back());
+  std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+  for (size_t k = 0; k < boxes.size(); ++k) {
+    int ax, ay, bx, by;
+    span(boxes[k], &ax, &ay, &bx, &by);
+    for (int y = ay; y <= by; ++y) {
+      for (int x = ax; x <= bx; ++x) items[fill[static_cast<size_t>(y) * nx + x]++] = static_cast<uint32_t>(k);
+    }
+  }
+}
+
 struct Physics::Impl {
   b2World world{b2Vec2(0.0f, 0.0f)};
   b2Body* robot = nullptr;
   std::vector<Primitive> primitives;  // indexed by fixture user data
   ContactCounter contacts;
+  FixtureGrid grid;
 };
 
 Physics::Physics(const World& world, const RobotOptions& robot, double dt_s)
@@ -184,6 +253,8 @@ Physics::Physics(const World& world, const RobotOptions& robot, double dt_s)
       }
     }
   }
+
+  impl_->grid.build(ground);
 
   b2BodyDef bd;
   bd.type = b2_dynamicBody;
@@ -301,8 +372,8 @@ class ContainsPoint : public b2QueryCallback {
 
 }  // namespace
 
-void Physics::cast_fan(Vec2 origin, const std::vector<double>& angles, double max_range_m,
-                       std::vector<std::vector<RayHit>>* hits, const BeamFan* fan) const {
+void Physics::cast_fan_broadphase(Vec2 origin, const std::vector<double>& angles, double max_range_m,
+                                  std::vector<std::vector<RayHit>>* hits, const BeamFan* fan) const {
   hits->resize(angles.size());
   b2Vec2 p1(static_cast<float>(origin.x), static_cast<float>(origin.y));
   // Box2D reports no entry for a footprint that contains the origin (the
@@ -319,6 +390,90 @@ void Physics::cast_fan(Vec2 origin, const std::vector<double>& angles, double ma
               static_cast<float>(origin.y + max_range_m * std::sin(angles[i])));
     AllHits cb(impl_->primitives, p1, p2, max_range_m, &out, fan);
     impl_->world.RayCast(&cb, p1, p2);
+    for (b2Fixture* f : q.found) cb.add(f, 0.0f);
+  }
+}
+
+void Physics::cast_fan(Vec2 origin, const std::vector<double>& angles, double max_range_m,
+                       std::vector<std::vector<RayHit>>* hits, const BeamFan* fan) const {
+  hits->resize(angles.size());
+  const FixtureGrid& g = impl_->grid;
+  b2Vec2 p1(static_cast<float>(origin.x), static_cast<float>(origin.y));
+  ContainsPoint q(p1);
+  b2AABB box;
+  box.lowerBound = p1 - b2Vec2(1e-3f, 1e-3f);
+  box.upperBound = p1 + b2Vec2(1e-3f, 1e-3f);
+  impl_->world.QueryAABB(&q, box);
+  const double gx1 = g.x0 + g.nx * FixtureGrid::kCell, gy1 = g.y0 + g.ny * FixtureGrid::kCell;
+  for (size_t i = 0; i < angles.size(); ++i) {
+    std::vector<RayHit>& out = (*hits)[i];
+    out.clear();
+    b2Vec2 p2(static_cast<float>(origin.x + max_range_m * std::cos(angles[i])),
+              static_cast<float>(origin.y + max_range_m * std::sin(angles[i])));
+    AllHits cb(impl_->primitives, p1, p2, max_range_m, &out, fan);
+    if (!g.fixtures.empty()) {
+      // The segment p1 -> p2 in fractions t in [0, 1], clipped to the grid.
+      const double ox = p1.x, oy = p1.y, dx = static_cast<double>(p2.x) - p1.x, dy = static_cast<double>(p2.y) - p1.y;
+      double t0 = 0.0, t1 = 1.0;
+      auto slab = [&](double o, double d, double lo, double hi) {
+        if (std::fabs(d) < 1e-12) return o >= lo && o <= hi;
+        double a = (lo - o) / d, b = (hi - o) / d;
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+        return t0 <= t1;
+      };
+      if (slab(ox, dx, g.x0, gx1) && slab(oy, dy, g.y0, gy1)) {
+        const double inv = 1.0 / FixtureGrid::kCell;
+        const double sx = ox + t0 * dx, sy = oy + t0 * dy;
+        int ix = std::clamp(static_cast<int>(std::floor((sx - g.x0) * inv)), 0, g.nx - 1);
+        int iy = std::clamp(static_cast<int>(std::floor((sy - g.y0) * inv)), 0, g.ny - 1);
+        const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+        const double big = 1e300;
+        // Amanatides and Woo: the fractions at which the walk crosses the
+        // next vertical and horizontal cell boundary, and their spacing.
+        double next_x = std::fabs(dx) < 1e-12 ? big : (g.x0 + (ix + (dx > 0)) * FixtureGrid::kCell - ox) / dx;
+        double next_y = std::fabs(dy) < 1e-12 ? big : (g.y0 + (iy + (dy > 0)) * FixtureGrid::kCell - oy) / dy;
+        const double delta_x = std::fabs(dx) < 1e-12 ? big : FixtureGrid::kCell / std::fabs(dx);
+        const double delta_y = std::fabs(dy) < 1e-12 ? big : FixtureGrid::kCell / std::fabs(dy);
+        const double pad_t = 2.0 * FixtureGrid::kPad / std::max(1e-9, max_range_m);
+        const uint32_t ray = ++g.ray;
+        if (ray == 0) std::fill(g.seen.begin(), g.seen.end(), 0);  // after 4 billion rays
+        float max_fraction = 1.0f;
+        double enter = t0;
+        bool stop = false;
+        while (!stop && enter <= std::min(t1, static_cast<double>(max_fraction) + pad_t)) {
+          const size_t cell = static_cast<size_t>(iy) * g.nx + ix;
+          for (uint32_t k = g.first[cell]; k < g.first[cell + 1] && !stop; ++k) {
+            const uint32_t fi = g.items[k];
+            if (g.seen[fi] == ray) continue;
+            g.seen[fi] = ray;
+            b2Fixture* f = g.fixtures[fi];
+            // What b2World::RayCast does per candidate: the shape's own test
+            // against the current maximum fraction, then the callback, whose
+            // answer ends (0), clips (> 0) or ignores (< 0) as there.
+            b2RayCastInput input{p1, p2, max_fraction};
+            b2RayCastOutput hit;
+            if (!f->RayCast(&hit, input, 0)) continue;
+            const b2Vec2 point = (1.0f - hit.fraction) * p1 + hit.fraction * p2;
+            const float v = cb.ReportFixture(f, point, hit.normal, hit.fraction);
+            if (v == 0.0f) stop = true;
+            else if (v > 0.0f) max_fraction = v;
+          }
+          if (next_x < next_y) {
+            ix += step_x;
+            enter = next_x;
+            next_x += delta_x;
+            if (ix < 0 || ix >= g.nx) break;
+          } else {
+            iy += step_y;
+            enter = next_y;
+            next_y += delta_y;
+            if (iy < 0 || iy >= g.ny) break;
+          }
+        }
+      }
+    }
     for (b2Fixture* f : q.found) cb.add(f, 0.0f);
   }
 }

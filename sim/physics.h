@@ -67,8 +67,17 @@ class Physics {
     double height_m = 0.0;
     double tan_min = 0.0, tan_max = 0.0;
   };
+  //
+  // The rays walk a uniform grid of the static fixtures (built once; the
+  // scene never moves) and test each fixture with Box2D's own shape ray
+  // cast, so every hit is the one Box2D's broadphase would give. Not
+  // thread-safe (per-fixture visit marks).
   void cast_fan(Vec2 origin, const std::vector<double>& angles, double max_range_m,
                 std::vector<std::vector<RayHit>>* hits, const BeamFan* fan = nullptr) const;
+  // The same through Box2D's broadphase (b2World::RayCast): the reference
+  // cast_fan is tested against. The hits may come in another order.
+  void cast_fan_broadphase(Vec2 origin, const std::vector<double>& angles, double max_range_m,
+                           std::vector<std::vector<RayHit>>* hits, const BeamFan* fan = nullptr) const;
 
   struct Impl;
 

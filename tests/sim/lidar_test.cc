@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "sim/physics.h"
+#include "sim/world.h"
 #include "test_util.h"
 
 namespace hphs {
@@ -200,6 +203,59 @@ TEST(GaussianNoise, SeededAndReproducible) {
   // splitmix64(0) gives xoshiro's state; its first output, computed by hand from the reference code.
   GaussianNoise z(0);
   EXPECT_EQ(z.next(), 0x53175d61490b23dfull);
+}
+
+}  // namespace
+}  // namespace hphs
+
+namespace hphs {
+namespace {
+
+// The grid ray caster gives what Box2D's broadphase gives: without a fan the
+// same hits (in some order), with one the same first surface for every beam.
+TEST(Physics, GridRayCastMatchesTheBroadphase) {
+  GaussianNoise rng(11);
+  int rays = 0, with_hits = 0;
+  for (const char* path : {"worlds/maze.yaml", "worlds/office.yaml", "worlds/indoor_1.yaml", "worlds/indoor_2.yaml"}) {
+    World world = load_world(path);
+    Physics physics(world, RobotOptions{}, 0.02);
+    LidarOptions lo;
+    std::vector<double> tan_elev;
+    for (int c = 0; c < lo.channels; ++c) {
+      tan_elev.push_back(std::tan(deg_to_rad(lo.min_elevation_deg + (lo.max_elevation_deg - lo.min_elevation_deg) *
+                                                                        c / (lo.channels - 1))));
+    }
+    const Physics::BeamFan fan{lo.mount_height_m, tan_elev.front(), tan_elev.back()};
+    std::vector<double> angles;
+    for (int k = 0; k < 720; ++k) angles.push_back(-kPi + 2.0 * kPi * k / 720 + 0.001 * rng.sample(1.0));
+    std::vector<std::vector<RayHit>> a, b;
+    for (int n = 0; n < 12; ++n) {
+      // Poses around the start, some inside obstacles (rays from within a footprint).
+      const Vec2 o{world.start.x + 4.0 * rng.sample(1.0), world.start.y + 4.0 * rng.sample(1.0)};
+      physics.cast_fan(o, angles, 30.0, &a);
+      physics.cast_fan_broadphase(o, angles, 30.0, &b);
+      auto key = [](const RayHit& h) { return std::make_tuple(h.d_in, h.d_out, h.z_min, h.z_max); };
+      for (size_t i = 0; i < angles.size(); ++i) {
+        auto sa = a[i], sb = b[i];
+        auto less = [&](const RayHit& x, const RayHit& y) { return key(x) < key(y); };
+        std::sort(sa.begin(), sa.end(), less);
+        std::sort(sb.begin(), sb.end(), less);
+        ASSERT_EQ(sa.size(), sb.size()) << path << " ray " << i;
+        for (size_t k = 0; k < sa.size(); ++k) ASSERT_EQ(key(sa[k]), key(sb[k])) << path << " ray " << i;
+        with_hits += !sa.empty();
+      }
+      physics.cast_fan(o, angles, 30.0, &a, &fan);
+      physics.cast_fan_broadphase(o, angles, 30.0, &b, &fan);
+      for (size_t i = 0; i < angles.size(); ++i, ++rays) {
+        for (double t : tan_elev) {
+          ASSERT_EQ(first_surface(lo.mount_height_m, t, a[i]), first_surface(lo.mount_height_m, t, b[i]))
+              << path << " ray " << i;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(rays, 4 * 12 * 720);
+  EXPECT_GT(with_hits, rays / 2);
 }
 
 }  // namespace
