@@ -174,36 +174,49 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
     }
   }
   // Rays by exact cell traversal (Amanatides-Woo) from the cell centre, so no
-  // cell along a ray is skipped and none behind a corner is counted.
+  // cell along a ray is skipped and none behind a corner is counted. Every
+  // viewpoint is a cell centre, so a ray's cells, as offsets from its
+  // viewpoint, are the same from every one: each direction is walked once,
+  // up to the range, into a table, and the viewpoints only replay it (the
+  // same cells in the same order as walking each ray, at a fraction of the
+  // cost; this sweep was a sixth of a maze run).
   std::vector<uint8_t> seen(n, 0);
   const double range = o.mapping_range_m / res;
   const int rays = std::max(8, o.sweep_rays);
-  std::vector<double> ca(rays), sa(rays);
+  struct Step {
+    int dx, dy;
+  };
+  std::vector<Step> steps;
+  std::vector<size_t> ray_first(rays + 1, 0);
   for (int k = 0; k < rays; ++k) {
-    ca[k] = std::cos(2.0 * M_PI * (k + 0.5) / rays);
-    sa[k] = std::sin(2.0 * M_PI * (k + 0.5) / rays);
+    const double dx = std::cos(2.0 * M_PI * (k + 0.5) / rays), dy = std::sin(2.0 * M_PI * (k + 0.5) / rays);
+    int x = 0, y = 0;
+    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    const double tdx = std::abs(1.0 / dx), tdy = std::abs(1.0 / dy);
+    double tx = 0.5 * tdx, ty = 0.5 * tdy;  // from the centre to the first x / y boundary
+    for (;;) {
+      double t;
+      if (tx < ty) {
+        t = tx;
+        tx += tdx;
+        x += sx;
+      } else {
+        t = ty;
+        ty += tdy;
+        y += sy;
+      }
+      if (t > range) break;
+      steps.push_back({x, y});
+    }
+    ray_first[k + 1] = steps.size();
   }
   for (int v : views) {
     const int vx = v % width_, vy = v / width_;
     seen[v] = 1;
     for (int k = 0; k < rays; ++k) {
-      const double dx = ca[k], dy = sa[k];
-      int x = vx, y = vy;
-      const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-      const double tdx = std::abs(1.0 / dx), tdy = std::abs(1.0 / dy);
-      double tx = 0.5 * tdx, ty = 0.5 * tdy;  // from the centre to the first x / y boundary
-      for (;;) {
-        double t;
-        if (tx < ty) {
-          t = tx;
-          tx += tdx;
-          x += sx;
-        } else {
-          t = ty;
-          ty += tdy;
-          y += sy;
-        }
-        if (t > range || x < 0 || y < 0 || x >= width_ || y >= height_) break;
+      for (size_t q = ray_first[k]; q < ray_first[k + 1]; ++q) {
+        const int x = vx + steps[q].dx, y = vy + steps[q].dy;
+        if (x < 0 || y < 0 || x >= width_ || y >= height_) break;
         const int i = y * width_ + x;
         seen[i] = 1;
         if (occ_[i]) break;
