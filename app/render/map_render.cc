@@ -3,12 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <stb/stb_image_write.h>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string_view>
 
 #include "sim/file_io.h"
+
+// The PNG writer compiled here, private to this file (static): the shared
+// libstb's symbols resolve to whichever loaded library exports them first
+// (libdraco, through Assimp, carries its own copy), and so would its
+// settings below.
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
 
 namespace hphs {
 
@@ -276,6 +283,13 @@ void render_map_png(const RunResult& r, const World& world, const std::string& p
 void write_png(const Image& img, const std::string& path) {
   // stb_image_write encodes into memory; the file is written atomically.
   std::string png;
+  png.reserve(static_cast<size_t>(img.width) * img.height / 4);
+  // No row filter, at stb's level 2: the maps are flat colour, which the
+  // filters stb tries row by row (all five, keeping the best guess) only
+  // perturb. On indoor 2's 995 x 1093 map: 72 ms and 143 kB against 208 ms
+  // and 150 kB with stb's defaults (adaptive filter, level 8).
+  stbi_write_force_png_filter = 0;
+  stbi_write_png_compression_level = 2;
   auto append = [](void* ctx, void* data, int size) {
     static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<size_t>(size));
   };
