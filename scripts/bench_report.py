@@ -46,6 +46,12 @@ def main():
     w(f"Machine: {os.cpu_count()} cores ({cpu_model()}), one thread per run. "
       f"Date: {datetime.date.today().isoformat()}. Made by `scripts/bench.sh`; each figure is the "
       f"median of 3 repetitions (this machine is a VM whose timings drift by 20 % or so between runs).")
+    load = data.get("context", {}).get("load_avg")
+    if load:
+        # Other work on the machine stretches every wall-clock figure below.
+        w("")
+        w(f"Load average when the benchmarks started (1, 5, 15 min): "
+          f"{', '.join(f'{x:.2f}' for x in load)} on {os.cpu_count()} cores.")
     w("")
     targets = []
 
