@@ -50,7 +50,7 @@ void Navigation::map_updated(const OccupancyGrid& map, const std::vector<CellCha
 }
 
 void Navigation::note_changes(const std::vector<CellChange>& changes) {
-  if (corridor_changed_ || changes.empty() || path_.empty()) return;
+  if (options_.periodic_replan || corridor_changed_ || changes.empty() || path_.empty()) return;
   const OccupancyGrid& map = *map_;
   if (map.generation() != corridor_generation_) {
     corridor_changed_ = true;  // the window moved: the marks no longer index these cells

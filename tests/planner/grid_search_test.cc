@@ -329,3 +329,38 @@ TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
 
 }  // namespace
 }  // namespace hphs
+
+namespace hphs {
+namespace {
+
+// The re-plan policy: a held path is searched again only when the map
+// changes in its corridor (at most every replan_period_s), not every period.
+TEST(Navigation, ReplansWhenTheCorridorChangesNotEveryPeriod) {
+  OccupancyGrid g = test::grid_from_ascii(std::vector<std::string>(20, std::string(60, '.')));
+  auto replans_after = [&](bool periodic, const std::vector<CellChange>& changes) {
+    NavigationOptions o;
+    o.periodic_replan = periodic;
+    Navigation nav(o);
+    nav.map_updated(g, {0, 0}, {59, 19});
+    nav.set_goal({5.0, 1.0});
+    const Pose2 pose{0.5, 1.0, 0.0};  // held still, short of the stuck window
+    std::vector<NavEvent> events;
+    for (int i = 0; i <= 35; ++i) {
+      if (i == 5) nav.map_updated(g, changes);
+      nav.update(pose, 0.1 * i, &events);
+    }
+    EXPECT_TRUE(events.empty());
+    return nav.replans();
+  };
+  // The path runs along row 10 (y = 1.0 m); the soft radius is 8 cells.
+  const CellIndex ahead{30, 13};  // 0.3 m beside the path ahead
+  const CellIndex far{30, 19};    // 0.9 m beside it
+  EXPECT_EQ(replans_after(false, {}), 1);
+  EXPECT_EQ(replans_after(false, {{far, CellState::kUnknown, CellState::kFree}}), 1);
+  EXPECT_EQ(replans_after(false, {{ahead, CellState::kUnknown, CellState::kFree}}), 2);
+  // The old policy: A* at 0, 1, 2 and 3 s whatever changed.
+  EXPECT_EQ(replans_after(true, {}), 4);
+}
+
+}  // namespace
+}  // namespace hphs
