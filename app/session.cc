@@ -123,7 +123,7 @@ Session::Session(const World& world, const RunConfig& config, const std::string&
 
 Session::~Session() = default;
 
-int Session::known_cells() const { return truth_.known_cells(mapper_.grid()); }
+int Session::known_cells() const { return known_count_.region_cells(); }
 
 double Session::completion() const {
   return truth_.region().empty() ? 0.0 : static_cast<double>(known_cells()) / truth_.region().size();
@@ -131,7 +131,7 @@ double Session::completion() const {
 
 int Session::append_coverage(int64_t tick, RunResult* r) const {
   RunSummary& s = r->summary;
-  const int known = truth_.known_cells(mapper_.grid());
+  const int known = known_count_.region_cells();
   const double t = tick * dt_;
   const double completion = truth_.region().empty() ? 0.0 : static_cast<double>(known) / truth_.region().size();
   r->coverage.push_back({t, distance_m_, known * cell_area_, completion});
@@ -158,6 +158,7 @@ void Session::sense() {
   pose_ = physics_.pose();
   lidar_.scan(physics_, pose_, &scan_);
   mapper_.insert(scan_);
+  known_count_.apply(mapper_.last_changes());
   nav_.map_updated(mapper_.grid(), mapper_.last_changes());
   result_.trajectory.push_back({t, pose_.x, pose_.y, pose_.yaw});
   last_events_.swap(events_);
@@ -282,7 +283,9 @@ RunResult Session::result() const {
   const int known = append_coverage(tick_, &r);
   s.distance_m = distance_m_;
   s.completion = r.coverage.back().completion;
-  s.completion_free = truth_.completion_free(mapper_.grid());
+  s.completion_free = truth_.free_region().empty()
+                          ? 0.0
+                          : static_cast<double>(known_count_.free_region_cells()) / truth_.free_region().size();
   s.explored_area_m2 = known * cell_area_;
   s.exploration_rate_m2_per_m = distance_m_ > 0 ? s.explored_area_m2 / distance_m_ : 0.0;
   s.collisions = physics_.collisions();

@@ -139,6 +139,7 @@ class Session {
   Mapper mapper_;
   Navigation nav_;
   GroundTruth truth_;
+  KnownCount known_count_{truth_};  // the region cells the map knows, from each insert's changes
   std::unique_ptr<Planner> planner_;
 
   RunResult result_;
