@@ -58,6 +58,7 @@ add_library(hphs_sim SHARED
   sim/mapper.cc
   sim/odometry.cc
   sim/scan_matcher.cc
+  sim/sensor_faults.cc
   sim/ground_truth.cc
   sim/generate.cc)
 hphs_shared_library(hphs_sim sim)

@@ -113,6 +113,36 @@ void read_navigation(MapReader r, NavigationOptions* o) {
   r.finish();
 }
 
+void read_odometry(MapReader r, OdometryConfig* o) {
+  r.get("enabled", &o->enabled);
+  const Range alpha = Range::closed(0.0, 10.0);
+  r.get("alpha1", &o->model.alpha1, alpha);
+  r.get("alpha2", &o->model.alpha2, alpha);
+  r.get("alpha3", &o->model.alpha3, alpha);
+  r.get("alpha4", &o->model.alpha4, alpha);
+  r.finish();
+}
+
+void read_scan_matching(MapReader r, ScanMatchingConfig* o) {
+  ScanMatcherOptions& m = o->matcher;
+  r.get("enabled", &o->enabled);
+  r.get("linear_window_m", &m.linear_window_m, Range::closed(0.0, 5.0));
+  r.get("angular_window_deg", &m.angular_window_deg, Range::closed(0.0, 180.0));
+  r.get("angular_step_deg", &m.angular_step_deg, Range{0.0, 45.0, true});
+  r.get("refine_iterations", &m.refine_iterations, Range::closed(0, 100));
+  r.get("min_returns", &m.min_returns, Range::closed(1, 100000));
+  r.get("min_score", &m.min_score, Range::closed(0.0, 1.0));
+  r.finish();
+}
+
+void read_sensor_faults(MapReader r, SensorFaultOptions* o) {
+  r.get("angular_noise_deg", &o->angular_noise_deg, Range::closed(0.0, 10.0));
+  r.get("dropout_fraction", &o->dropout_fraction, Range::closed(0.0, 1.0));
+  r.get("spurious_fraction", &o->spurious_fraction, Range::closed(0.0, 1.0));
+  r.get("spurious_min_m", &o->spurious_min_m, Range::closed(0.0, 10.0));
+  r.finish();
+}
+
 // Every section of a run's config, through one reader: a file's (keys it
 // names) or a recorder's (every key with its value, record_config()).
 void read_config(MapReader r, RunConfig* c) {
@@ -121,6 +151,9 @@ void read_config(MapReader r, RunConfig* c) {
   if (r.has("lidar")) read_lidar(r.child_map("lidar"), &c->lidar);
   if (r.has("mapper")) read_mapper(r.child_map("mapper"), &c->mapper);
   if (r.has("navigation")) read_navigation(r.child_map("navigation"), &c->navigation);
+  if (r.has("odometry")) read_odometry(r.child_map("odometry"), &c->odometry);
+  if (r.has("scan_matching")) read_scan_matching(r.child_map("scan_matching"), &c->scan_matching);
+  if (r.has("sensor_faults")) read_sensor_faults(r.child_map("sensor_faults"), &c->sensor_faults);
   if (r.has("frontier_rules")) {
     MapReader f = r.child_map("frontier_rules");
     f.get("phantom", &c->phantom.enabled);
@@ -196,6 +229,10 @@ void validate_config(const RunConfig& c, const std::string& source) {
     throw InputError(source + ": key 'mapper.mapping_range_m': " + std::to_string(c.mapper.mapping_range_m) +
                      " m exceeds the LiDAR's max_range_m (" + std::to_string(c.lidar.max_range_m) +
                      " m): space beyond the sensor's reach would be mapped free");
+  }
+  if (c.scan_matching.enabled && !c.odometry.enabled) {
+    throw InputError(source + ": key 'scan_matching.enabled': scan matching corrects odometry drift; it needs "
+                     "odometry.enabled (with perfect localisation there is nothing to correct)");
   }
   // The costmap stores squared cell distances in 16 bits.
   if (c.navigation.costmap.soft_radius_m / c.mapper.resolution_m > 250.0) {

@@ -10,6 +10,9 @@
 #include "planner/registry.h"
 #include "sim/lidar.h"
 #include "sim/mapper.h"
+#include "sim/odometry.h"
+#include "sim/scan_matcher.h"
+#include "sim/sensor_faults.h"
 #include "sim/physics.h"
 #include "sim/world.h"
 
@@ -32,12 +35,30 @@ struct SimOptions {
   bool allow_open = false;
 };
 
+// Imperfect localisation, opt-in (the paper's setting is perfect
+// localisation). With odometry on, the robot's pose estimate (wheel
+// odometry with drift, sim/odometry.h) is what the mapper, the planners
+// and navigation see; physics, ground truth and the metrics keep the true
+// pose. Scan matching (sim/scan_matcher.h) corrects the estimate against
+// the robot's own map at every scan; it needs odometry on.
+struct OdometryConfig {
+  bool enabled = false;
+  OdometryOptions model;  // AMCL's four alphas
+};
+struct ScanMatchingConfig {
+  bool enabled = false;
+  ScanMatcherOptions matcher;  // its max_range_m follows mapper.mapping_range_m
+};
+
 struct RunConfig {
   SimOptions sim;
   RobotOptions robot;
   LidarOptions lidar;
   MapperOptions mapper;
   NavigationOptions navigation;
+  OdometryConfig odometry;
+  ScanMatchingConfig scan_matching;
+  SensorFaultOptions sensor_faults;  // applied to every scan, opt-in
   // The shared phantom-frontier rule (planner/common/frontier_rules.h),
   // given to every planner.
   PhantomOptions phantom;

@@ -56,6 +56,12 @@ std::string summary_json(const RunSummary& s) {
   j["collisions_mapped"] = s.collisions_mapped;
   j["collisions_unmapped"] = s.collisions_unmapped;
   j["planner_cycles"] = s.planner_cycles;
+  j["final_pose_error_m"] = round_to(s.final_pose_error_m, 4);
+  j["final_heading_error_deg"] = round_to(s.final_heading_error_deg, 3);
+  j["rms_position_error_m"] = round_to(s.rms_position_error_m, 4);
+  j["map_occupied_accuracy"] = round_to(s.map_occupied_accuracy, 5);
+  j["map_free_accuracy"] = round_to(s.map_free_accuracy, 5);
+  j["scan_matches"] = s.scan_matches;
   return j.dump(2) + "\n";
 }
 

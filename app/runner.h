@@ -54,6 +54,14 @@ struct RunSummary {
   int collisions_mapped = 0;    // ... that began where the map held an obstacle already
   int collisions_unmapped = 0;  // ... at an obstacle the map did not show (a blind spot)
   int planner_cycles = 0;
+  // Localisation and map quality, against the true pose and the ground
+  // truth (0 errors with perfect localisation, the default):
+  double final_pose_error_m = 0, final_heading_error_deg = 0;
+  double rms_position_error_m = 0;  // over the scans, estimate vs truth
+  // Occupied map cells within 0.2 m of a true surface; free map cells
+  // truly free (GroundTruth::map_accuracy()).
+  double map_occupied_accuracy = 1, map_free_accuracy = 1;
+  int scan_matches = 0;  // scans the scan matcher corrected
 };
 
 // Wall-clock figures: vary between runs.

@@ -84,6 +84,9 @@ Session::Session(const World& world, const RunConfig& config, const std::string&
       trace_(std::getenv("HPHS_TRACE") != nullptr),
       physics_(world_, config_.robot, dt_),
       lidar_(config_.lidar, seed),
+      faults_(config_.sensor_faults, seed),
+      localised_(config_.odometry.enabled),
+      odometry_(config_.odometry.model, seed, physics_.pose()),
       mapper_(config_.mapper),
       nav_(navigation_options(config_)),
       truth_(world_, ground_truth_options(config_)) {
@@ -155,11 +158,35 @@ void Session::sense() {
   sensed_ = true;
   if (tick_ % scan_ticks_ != 0) return;
   const double t = tick_ * dt_;
-  pose_ = physics_.pose();
-  lidar_.scan(physics_, pose_, &scan_);
+  const Pose2 truth = physics_.pose();
+  // The beams leave from where the robot is; the faults change what it
+  // hears; the scan goes into the map where the robot believes it is.
+  lidar_.scan(physics_, truth, &scan_);
+  faults_.apply(&scan_);
+  if (localised_) {
+    Pose2 belief = odometry_.estimate();
+    if (config_.scan_matching.enabled && mapper_.grid().width() > 0) {
+      ScanMatcherOptions mo = config_.scan_matching.matcher;
+      mo.max_range_m = config_.mapper.mapping_range_m;
+      const ScanMatch m = match_scan(mapper_.grid(), scan_, belief, mo);
+      if (m.ok) {
+        belief = m.pose;
+        odometry_.correct(belief);
+        ++scan_matches_;
+      }
+    }
+    scan_.pose = belief;
+    const double e = distance(truth.position(), belief.position());
+    pose_err_sq_sum_ += e * e;
+    ++pose_err_count_;
+  } else {
+    ++pose_err_count_;  // error 0
+  }
+  pose_ = scan_.pose;
   mapper_.insert(scan_);
   nav_.map_updated(mapper_.grid(), mapper_.last_changes());
-  result_.trajectory.push_back({t, pose_.x, pose_.y, pose_.yaw});
+  // The trajectory is the true one (ground truth, as the metrics).
+  result_.trajectory.push_back({t, truth.x, truth.y, truth.yaw});
   last_events_.swap(events_);
   events_.clear();
   if (planner_) plan_cycle(t);
@@ -240,7 +267,7 @@ void Session::act(const std::optional<DriveCommand>& command) {
   Pose2 before = physics_.pose();
   // Navigation runs every tick (its controller and reports keep time) even
   // when the caller's command replaces what it says.
-  DriveCommand cmd = nav_.update(before, t, &events_);
+  DriveCommand cmd = nav_.update(localised_ ? odometry_.estimate() : before, t, &events_);
   if (command) cmd = *command;
   physics_.step(cmd.v_mps, cmd.w_radps);
   for (const Vec2& contact : physics_.episodes_begun()) {
@@ -253,6 +280,7 @@ void Session::act(const std::optional<DriveCommand>& command) {
     }
   }
   Pose2 after = physics_.pose();
+  if (localised_) odometry_.step(before, after);
   distance_m_ += distance(before.position(), after.position());
   ++tick_;
   sensed_ = false;
@@ -286,6 +314,15 @@ RunResult Session::result() const {
   s.explored_area_m2 = known * cell_area_;
   s.exploration_rate_m2_per_m = distance_m_ > 0 ? s.explored_area_m2 / distance_m_ : 0.0;
   s.collisions = physics_.collisions();
+  // What the map got wrong, against the true pose and the ground truth.
+  const Pose2 truth = physics_.pose(), belief = estimate();
+  s.final_pose_error_m = distance(truth.position(), belief.position());
+  s.final_heading_error_deg = std::fabs(wrap_angle(truth.yaw - belief.yaw)) * 180.0 / kPi;
+  s.rms_position_error_m = pose_err_count_ > 0 ? std::sqrt(pose_err_sq_sum_ / pose_err_count_) : 0.0;
+  const MapAccuracy acc = truth_.map_accuracy(mapper_.grid(), 0.2);
+  s.map_occupied_accuracy = acc.occupied;
+  s.map_free_accuracy = acc.free;
+  s.scan_matches = scan_matches_;
   r.map = mapper_.grid();
   for (const CellIndex& c : truth_.free_region()) {
     if (!truth_.occupied(c) && !truth_.in_region(c)) r.never_observable.push_back(c);

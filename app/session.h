@@ -31,6 +31,8 @@
 #include "sim/ground_truth.h"
 #include "sim/lidar.h"
 #include "sim/mapper.h"
+#include "sim/odometry.h"
+#include "sim/sensor_faults.h"
 #include "sim/physics.h"
 #include "sim/world.h"
 
@@ -91,8 +93,14 @@ class Session {
   const OccupancyGrid& map() const { return mapper_.grid(); }
   const Costmap& costmap() const { return nav_.costmap(); }
   const Scan& scan() const { return scan_; }
+  // The true pose (physics).
   Pose2 pose() const { return physics_.pose(); }
-  // The pose at the last scan (what the planner saw).
+  // The robot's belief about its pose: the true pose with perfect
+  // localisation (the default), odometry (corrected by scan matching)
+  // otherwise (RunConfig::odometry).
+  Pose2 estimate() const { return localised_ ? odometry_.estimate() : physics_.pose(); }
+  // The pose the last scan was inserted at (what the planner saw): the
+  // estimate at that scan.
   Pose2 scan_pose() const { return pose_; }
   double speed_mps() const { return physics_.speed_mps(); }
   const std::vector<NavEvent>& last_events() const { return last_events_; }
@@ -136,6 +144,11 @@ class Session {
 
   Physics physics_;
   Lidar lidar_;
+  SensorFaults faults_;
+  // Perfect localisation when false: the estimate is the true pose and
+  // nothing of the layer below runs (the outputs are those without it).
+  const bool localised_;
+  Odometry odometry_;
   Mapper mapper_;
   Navigation nav_;
   GroundTruth truth_;
@@ -148,6 +161,9 @@ class Session {
   std::vector<double> planner_ms_;
   Pose2 pose_;
   double distance_m_ = 0.0;
+  double pose_err_sq_sum_ = 0.0;  // squared position error at each scan (m^2)
+  int64_t pose_err_count_ = 0;
+  int scan_matches_ = 0;  // scans the matcher corrected
   int known_ = 0, best_known_ = 0;
   int64_t best_known_tick_ = 0;
   int64_t tick_ = 0;

@@ -109,6 +109,31 @@ navigation:
                             #   that sees it within this range through cells not mapped occupied, the sight
                             #   line crossing unknown cells (behind a slit, through a window); 0: off (m)
 
+odometry:                   # imperfect localisation, opt-in (configs/noise/): the robot's pose estimate from wheel
+                            #   odometry with drift (sim/odometry.h, Probabilistic Robotics Table 5.6) is what the
+                            #   mapper, planners and navigation see; physics, ground truth and metrics keep the truth
+  enabled: false            # off: perfect localisation (the paper's setting)
+  alpha1: 0.0               # rotation noise from rotation (variance weight; AMCL's odom_alpha1, default there 0.2)
+  alpha2: 0.0               # rotation noise from translation
+  alpha3: 0.0               # translation noise from translation
+  alpha4: 0.0               # translation noise from rotation
+
+scan_matching:              # scan-matching front end (sim/scan_matcher.h): each scan matched against the robot's
+                            #   own map around the odometry's prediction; no loop closure. Needs odometry.enabled
+  enabled: false
+  linear_window_m: 0.3      # +- search window in x and y (m)
+  angular_window_deg: 6.0   # +- search window in heading (deg)
+  angular_step_deg: 0.5     # heading step of the search (deg)
+  refine_iterations: 8      # Gauss-Newton steps after the search
+  min_returns: 40           # fewer usable returns: the odometry stands
+  min_score: 0.55           # a match with a lower mean occupancy probability is refused
+
+sensor_faults:              # LiDAR faults beyond range noise, opt-in (sim/sensor_faults.h), seeded by --seed
+  angular_noise_deg: 0.0    # per-column azimuth noise, standard deviation (deg)
+  dropout_fraction: 0.0     # fraction of columns with no return
+  spurious_fraction: 0.0    # fraction of columns with a false short return
+  spurious_min_m: 0.1       # nearest a false return may be (m)
+
 frontier_rules:             # the rule every planner applies (planner/common/frontier_rules.h): unknown space
                             #   the robot looked at, in line of sight through free cells, from several places,
                             #   without a change is no frontier (a solid obstacle's inside, a sliver in a wall)

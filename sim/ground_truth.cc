@@ -248,4 +248,38 @@ int GroundTruth::count_known(const OccupancyGrid& map, const std::vector<CellInd
   return n;
 }
 
+MapAccuracy GroundTruth::map_accuracy(const OccupancyGrid& map, double surface_m) const {
+  MapAccuracy a;
+  const int r = static_cast<int>(std::floor(surface_m / resolution_ + 1e-9));
+  const double r2 = (surface_m / resolution_) * (surface_m / resolution_) + 1e-9;
+  auto surface = [&](CellIndex c) {
+    if (!occupied(c)) return false;
+    return !occupied({c.x + 1, c.y}) || !occupied({c.x - 1, c.y}) || !occupied({c.x, c.y + 1}) ||
+           !occupied({c.x, c.y - 1});
+  };
+  int occ_ok = 0, free_ok = 0;
+  const int n = map.width() * map.height();
+  for (int i = 0; i < n; ++i) {
+    const CellState st = map.state_at(i);
+    if (st == CellState::kUnknown) continue;
+    const CellIndex c = map.cell_at(i);
+    if (st == CellState::kFree) {
+      ++a.free_cells;
+      if (!occupied(c)) ++free_ok;
+      continue;
+    }
+    ++a.occupied_cells;
+    bool near = false;
+    for (int dy = -r; dy <= r && !near; ++dy) {
+      for (int dx = -r; dx <= r && !near; ++dx) {
+        if (dx * dx + dy * dy <= r2 && surface({c.x + dx, c.y + dy})) near = true;
+      }
+    }
+    if (near) ++occ_ok;
+  }
+  if (a.occupied_cells > 0) a.occupied = static_cast<double>(occ_ok) / a.occupied_cells;
+  if (a.free_cells > 0) a.free = static_cast<double>(free_ok) / a.free_cells;
+  return a;
+}
+
 }  // namespace hphs

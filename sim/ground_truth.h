@@ -37,6 +37,14 @@ struct GroundTruthOptions {
   bool sweep_boundary = false;
 };
 
+// What a map got wrong (GroundTruth::map_accuracy()): the fraction of its
+// occupied cells within a distance of a true surface, and of its free
+// cells that are truly free. 1 each for a map with no such cells.
+struct MapAccuracy {
+  double occupied = 1.0, free = 1.0;
+  int occupied_cells = 0, free_cells = 0;
+};
+
 class GroundTruth {
  public:
   // Rasterises every primitive that crosses the band: a cell is occupied when
@@ -85,6 +93,12 @@ class GroundTruth {
   // leak_point() is the centre of the first edge cell it reached.
   bool leaks() const { return leaks_; }
   Vec2 leak_point() const { return leak_point_; }
+
+  // The map against the raster: an occupied map cell is right when a
+  // surface cell (occupied, with a 4-neighbour that is not) lies within
+  // `surface_m` of it, centre to centre; a free map cell when the raster's
+  // cell is not occupied.
+  MapAccuracy map_accuracy(const OccupancyGrid& map, double surface_m) const;
 
   // Region cells the map knows (free or occupied).
   int known_cells(const OccupancyGrid& map) const { return count_known(map, region_); }

@@ -12,16 +12,23 @@ Pose2 apply_odometry_noise(const Pose2& from, const Pose2& before, const Pose2& 
   // A move backwards is a forward move with both turns flipped by pi,
   // which would inflate the rotation noise; it is folded back so that a
   // reversing robot has the noise of a driving one (as AMCL does).
-  double rot1 = trans < 1e-9 ? 0.0 : wrap_angle(std::atan2(dy, dx) - before.yaw);
+  // A step shorter than a millimetre (a turn on the spot at the physics
+  // rate) has no meaningful direction: its bearing is the solver's lateral
+  // jitter, and as d_rot1 it would draw rotation noise of up to
+  // sqrt(alpha1) pi/2 per step. It is taken as a move along the heading.
+  // (AMCL never meets this: it updates only after 0.2 m or 0.5 rad.)
+  double rot1 = trans < 1e-3 ? 0.0 : wrap_angle(std::atan2(dy, dx) - before.yaw);
   double signed_trans = trans;
-  if (std::fabs(rot1) > 0.5 * kPi) {
+  if (trans < 1e-3) {
+    signed_trans = dx * std::cos(before.yaw) + dy * std::sin(before.yaw);
+  } else if (std::fabs(rot1) > 0.5 * kPi) {
     rot1 = wrap_angle(rot1 + kPi);
     signed_trans = -trans;
   }
   const double rot2 = wrap_angle(after.yaw - before.yaw - rot1);
   // Table 5.6 with AMCL's reading of the alphas as variance weights.
   const double s_rot1 = std::sqrt(o.alpha1 * rot1 * rot1 + o.alpha2 * trans * trans);
-  const double s_trans = std::sqrt(o.alpha3 * trans * trans + o.alpha4 * (rot1 * rot1 + rot2 * rot2));
+  const double s_trans = std::sqrt(o.alpha3 * signed_trans * signed_trans + o.alpha4 * (rot1 * rot1 + rot2 * rot2));
   const double s_rot2 = std::sqrt(o.alpha1 * rot2 * rot2 + o.alpha2 * trans * trans);
   const double r1 = rot1 - noise->sample(s_rot1);
   const double t = signed_trans - noise->sample(s_trans);

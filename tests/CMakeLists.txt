@@ -10,6 +10,7 @@ add_executable(hphs_tests
   sim/mapper_test.cc
   sim/odometry_test.cc
   sim/scan_matcher_test.cc
+  sim/sensor_faults_test.cc
   sim/ground_truth_test.cc
   sim/generate_test.cc
   sim/import_test.cc
@@ -23,6 +24,7 @@ add_executable(hphs_tests
   app/config_test.cc
   app/run_test.cc
   app/session_test.cc
+  app/localisation_test.cc
   app/render_test.cc
   app/batch_test.cc
   app/bad_input_test.cc

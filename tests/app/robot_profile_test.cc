@@ -205,6 +205,12 @@ TEST(DerivedParams, ThePaperRobotsCommittedFiguresDoNotMove) {
     EXPECT_EQ(committed.value("robot", ""), "paper") << planner;
     got.erase("robot");
     committed.erase("robot");
+    // Fields newer than the committed files (issue 19's pose-error and
+    // map-accuracy figures) are not compared until results/ is remade.
+    for (const char* k : {"final_pose_error_m", "final_heading_error_deg", "rms_position_error_m",
+                          "map_occupied_accuracy", "map_free_accuracy", "scan_matches"}) {
+      if (!committed.contains(k)) got.erase(k);
+    }
     EXPECT_EQ(got.dump(), committed.dump()) << planner;
   }
 }
