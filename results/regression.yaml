@@ -7,30 +7,30 @@ source: results/paper
 seeds: [1, 2]
 limits:
   maze:
-    hphs: {completion_floor: 0.9924, distance_ceiling_m: 164.3}
-    hphs_tour: {completion_floor: 0.9923, distance_ceiling_m: 152.7}
-    frontier: {completion_floor: 0.9925, distance_ceiling_m: 145.8}
-    tdle: {completion_floor: 0.9925, distance_ceiling_m: 278.8}
-    tare: {completion_floor: 0.9922, distance_ceiling_m: 188.1}
-    oracle: {completion_floor: 0.9857, distance_ceiling_m: 118.0}
+    hphs: {completion_floor: 0.9927, distance_ceiling_m: 129.6}
+    hphs_tour: {completion_floor: 0.9928, distance_ceiling_m: 172.1}
+    frontier: {completion_floor: 0.9923, distance_ceiling_m: 148.8}
+    tdle: {completion_floor: 0.9927, distance_ceiling_m: 269.3}
+    tare: {completion_floor: 0.9924, distance_ceiling_m: 194.8}
+    oracle: {completion_floor: 0.9851, distance_ceiling_m: 117.9}
   office:
-    hphs: {completion_floor: 0.9897, distance_ceiling_m: 163.5}
-    hphs_tour: {completion_floor: 0.9904, distance_ceiling_m: 203.4}
-    frontier: {completion_floor: 0.9907, distance_ceiling_m: 170.5}
-    tdle: {completion_floor: 0.9911, distance_ceiling_m: 290.8}
-    tare: {completion_floor: 0.9918, distance_ceiling_m: 229.8}
-    oracle: {completion_floor: 0.9850, distance_ceiling_m: 154.1}
+    hphs: {completion_floor: 0.9896, distance_ceiling_m: 157.2}
+    hphs_tour: {completion_floor: 0.9892, distance_ceiling_m: 176.0}
+    frontier: {completion_floor: 0.9904, distance_ceiling_m: 167.8}
+    tdle: {completion_floor: 0.9915, distance_ceiling_m: 336.9}
+    tare: {completion_floor: 0.9918, distance_ceiling_m: 237.9}
+    oracle: {completion_floor: 0.9850, distance_ceiling_m: 145.4}
   indoor_1:
-    hphs: {completion_floor: 0.9919, distance_ceiling_m: 361.9}
-    hphs_tour: {completion_floor: 0.9919, distance_ceiling_m: 289.3}
-    frontier: {completion_floor: 0.9928, distance_ceiling_m: 316.3}
-    tdle: {completion_floor: 0.9922, distance_ceiling_m: 502.8}
-    tare: {completion_floor: 0.9928, distance_ceiling_m: 331.5}
-    oracle: {completion_floor: 0.9851, distance_ceiling_m: 176.4}
+    hphs: {completion_floor: 0.9922, distance_ceiling_m: 293.5}
+    hphs_tour: {completion_floor: 0.9913, distance_ceiling_m: 278.5}
+    frontier: {completion_floor: 0.9923, distance_ceiling_m: 368.5}
+    tdle: {completion_floor: 0.9921, distance_ceiling_m: 561.6}
+    tare: {completion_floor: 0.9929, distance_ceiling_m: 341.2}
+    oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
   indoor_2:
-    hphs: {completion_floor: 0.9909, distance_ceiling_m: 376.3}
-    hphs_tour: {completion_floor: 0.9897, distance_ceiling_m: 317.6}
-    frontier: {completion_floor: 0.9912, distance_ceiling_m: 371.5}
-    tdle: {completion_floor: 0.9908, distance_ceiling_m: 449.8}
-    tare: {completion_floor: 0.9913, distance_ceiling_m: 365.0}
-    oracle: {completion_floor: 0.9850, distance_ceiling_m: 169.8}
+    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.5}
+    hphs_tour: {completion_floor: 0.9906, distance_ceiling_m: 341.5}
+    frontier: {completion_floor: 0.9911, distance_ceiling_m: 435.6}
+    tdle: {completion_floor: 0.9912, distance_ceiling_m: 569.7}
+    tare: {completion_floor: 0.9912, distance_ceiling_m: 396.6}
+    oracle: {completion_floor: 0.9850, distance_ceiling_m: 168.4}
