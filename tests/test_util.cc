@@ -7,12 +7,39 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 namespace hphs::test {
+
+namespace {
+
+// Every test process gets a temporary folder of its own (TMPDIR, which
+// std::filesystem::temp_directory_path() and the programs the tests start
+// read), so two suites on one machine, or ctest -j, never write the same
+// file name: tests name fixed files such as hphs_config_test.yaml, and two
+// runs of the suite at once overwrote each other's. Removed at exit; it
+// holds only what the tests wrote.
+struct PrivateTempDir {
+  PrivateTempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "hphs_tests_XXXXXX").string();
+    if (mkdtemp(pattern.data()) != nullptr) {
+      dir = pattern;
+      setenv("TMPDIR", dir.c_str(), 1);
+    }
+  }
+  ~PrivateTempDir() {
+    std::error_code ec;
+    if (!dir.empty()) std::filesystem::remove_all(dir, ec);
+  }
+  std::string dir;
+};
+const PrivateTempDir private_temp_dir;
+
+}  // namespace
 
 OccupancyGrid grid_from_ascii(const std::vector<std::string>& rows, double res) {
   OccupancyGrid g(res);
