@@ -26,29 +26,30 @@ double round_to(double v, int digits) {
   return std::round(v * s) / s;
 }
 
-nlohmann::ordered_json time_or_null(double t) {
-  return t < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(round_to(t, 2));
-}
 
 void write_text(const fs::path& path, const std::string& text) { write_file_atomic(path.string(), text); }
 
 }  // namespace
 
-std::string summary_json(const RunSummary& s) {
+nlohmann::ordered_json summary_fields(const RunSummary& s, bool rounded) {
+  auto r = [rounded](double v, int digits) { return rounded ? round_to(v, digits) : v; };
+  auto time_or_null = [&](double t) {
+    return t < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r(t, 2));
+  };
   nlohmann::ordered_json j;
   j["scene"] = s.scene;
   j["planner"] = s.planner;
   j["robot"] = s.robot;
   j["seed"] = s.seed;
   j["status"] = s.status;
-  j["sim_time_s"] = round_to(s.sim_time_s, 2);
-  j["distance_m"] = round_to(s.distance_m, 3);
-  j["explored_area_m2"] = round_to(s.explored_area_m2, 2);
-  j["gt_area_m2"] = round_to(s.gt_area_m2, 2);
-  j["completion"] = round_to(s.completion, 5);
-  j["free_area_m2"] = round_to(s.free_area_m2, 2);
-  j["completion_free"] = round_to(s.completion_free, 5);
-  j["exploration_rate_m2_per_m"] = round_to(s.exploration_rate_m2_per_m, 4);
+  j["sim_time_s"] = r(s.sim_time_s, 2);
+  j["distance_m"] = r(s.distance_m, 3);
+  j["explored_area_m2"] = r(s.explored_area_m2, 2);
+  j["gt_area_m2"] = r(s.gt_area_m2, 2);
+  j["completion"] = r(s.completion, 5);
+  j["free_area_m2"] = r(s.free_area_m2, 2);
+  j["completion_free"] = r(s.completion_free, 5);
+  j["exploration_rate_m2_per_m"] = r(s.exploration_rate_m2_per_m, 4);
   j["t90_s"] = time_or_null(s.t90_s);
   j["t95_s"] = time_or_null(s.t95_s);
   j["t99_s"] = time_or_null(s.t99_s);
@@ -56,14 +57,16 @@ std::string summary_json(const RunSummary& s) {
   j["collisions_mapped"] = s.collisions_mapped;
   j["collisions_unmapped"] = s.collisions_unmapped;
   j["planner_cycles"] = s.planner_cycles;
-  j["final_pose_error_m"] = round_to(s.final_pose_error_m, 4);
-  j["final_heading_error_deg"] = round_to(s.final_heading_error_deg, 3);
-  j["rms_position_error_m"] = round_to(s.rms_position_error_m, 4);
-  j["map_occupied_accuracy"] = round_to(s.map_occupied_accuracy, 5);
-  j["map_free_accuracy"] = round_to(s.map_free_accuracy, 5);
+  j["final_pose_error_m"] = r(s.final_pose_error_m, 4);
+  j["final_heading_error_deg"] = r(s.final_heading_error_deg, 3);
+  j["rms_position_error_m"] = r(s.rms_position_error_m, 4);
+  j["map_occupied_accuracy"] = r(s.map_occupied_accuracy, 5);
+  j["map_free_accuracy"] = r(s.map_free_accuracy, 5);
   j["scan_matches"] = s.scan_matches;
-  return j.dump(2) + "\n";
+  return j;
 }
+
+std::string summary_json(const RunSummary& s) { return summary_fields(s).dump(2) + "\n"; }
 
 std::string timing_json(const RunTiming& t) {
   nlohmann::ordered_json j;

@@ -4,6 +4,7 @@
 // crash or a kill never leaves a half-written run folder (app/output_dir.h).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/runner.h"
@@ -13,6 +14,10 @@ namespace hphs {
 
 // Field names are part of the contract that scripts and CI read.
 std::string summary_json(const RunSummary& s);
+// summary.json's fields, in its order, as one JSON object: the one list of
+// names every reader of a summary shares (the Python module's metrics
+// among them). `rounded` false keeps every figure at full precision.
+nlohmann::ordered_json summary_fields(const RunSummary& s, bool rounded = true);
 std::string timing_json(const RunTiming& t);
 
 // Writes the ROS map_server pair: PGM (254 free, 0 occupied, 205 unknown,

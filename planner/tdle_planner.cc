@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "planner/common/dtw.h"
+#include "planner/common/look_backlog.h"
 #include "planner/costmap.h"
 #include "planner/frontier_planner.h"
 
@@ -168,25 +169,6 @@ bool TdlePlanner::keep_point(const OccupancyGrid& map, const Costmap& costmap, V
   return unknown >= options_.min_unknown_samples;
 }
 
-namespace {
-
-int known_cells(const OccupancyGrid& map) {
-  int n = 0;
-  for (int i = 0; i < map.width() * map.height(); ++i) n += map.state_at(i) != CellState::kUnknown;
-  return n;
-}
-
-bool borders_unknown(const OccupancyGrid& map, CellIndex c) {
-  if (map.state(c) != CellState::kFree) return false;
-  for (const CellIndex n : {CellIndex{c.x + 1, c.y}, CellIndex{c.x - 1, c.y}, CellIndex{c.x, c.y + 1},
-                            CellIndex{c.x, c.y - 1}}) {
-    if (map.state(n) == CellState::kUnknown) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 bool TdlePlanner::sweep_frontier_cells(const PlannerInput& in, Vec2* out) {
   const OccupancyGrid& map = *in.map;
   const FrontierOptions fo;
@@ -245,7 +227,7 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
       // to nothing is a strike; after max_sweep_strikes the sweeps stop
       // (what is left is slivers no view resolves).
       blacklist_.push_back(goal_);
-      if (known_cells(map) - sweep_known_before_ < options_.sweep_min_gain_cells) ++sweep_strikes_;
+      if (known_cell_count(map) - sweep_known_before_ < options_.sweep_min_gain_cells) ++sweep_strikes_;
       has_goal_ = false;
       continue;
     }
@@ -405,7 +387,7 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
   // A point only the sweep found may lie behind an opening narrower than
   // the robot: navigation may look at it from a view point.
   if (!is_swept(goal_)) return PlannerDecision::go(goal_);
-  sweep_known_before_ = known_cells(map);
+  sweep_known_before_ = known_cell_count(map);
   return PlannerDecision::look_at(goal_);
 }
 

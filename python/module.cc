@@ -42,31 +42,24 @@ namespace {
 
 py::tuple pose_tuple(Pose2 p) { return py::make_tuple(p.x, p.y, p.yaw); }
 
-// The summary's figures under summary.json's names (app/outputs.cc), the
-// values unrounded.
+// The summary's figures under summary.json's names and in its order
+// (app/outputs.h's summary_fields), the values unrounded.
 py::dict metrics_dict(const RunSummary& s) {
   py::dict d;
-  d["scene"] = s.scene;
-  d["planner"] = s.planner;
-  d["robot"] = s.robot;
-  d["seed"] = s.seed;
-  d["status"] = s.status;
-  d["sim_time_s"] = s.sim_time_s;
-  d["distance_m"] = s.distance_m;
-  d["explored_area_m2"] = s.explored_area_m2;
-  d["gt_area_m2"] = s.gt_area_m2;
-  d["completion"] = s.completion;
-  d["free_area_m2"] = s.free_area_m2;
-  d["completion_free"] = s.completion_free;
-  d["exploration_rate_m2_per_m"] = s.exploration_rate_m2_per_m;
-  auto time_or_none = [](double t) { return t < 0 ? py::object(py::none()) : py::object(py::float_(t)); };
-  d["t90_s"] = time_or_none(s.t90_s);
-  d["t95_s"] = time_or_none(s.t95_s);
-  d["t99_s"] = time_or_none(s.t99_s);
-  d["collisions"] = s.collisions;
-  d["collisions_mapped"] = s.collisions_mapped;
-  d["collisions_unmapped"] = s.collisions_unmapped;
-  d["planner_cycles"] = s.planner_cycles;
+  const nlohmann::ordered_json fields = summary_fields(s, /*rounded=*/false);  // items() must not outlive it
+  for (const auto& [key, v] : fields.items()) {
+    if (v.is_null()) {
+      d[key.c_str()] = py::none();
+    } else if (v.is_string()) {
+      d[key.c_str()] = v.get<std::string>();
+    } else if (v.is_boolean()) {
+      d[key.c_str()] = v.get<bool>();
+    } else if (v.is_number_float()) {
+      d[key.c_str()] = v.get<double>();
+    } else {
+      d[key.c_str()] = v.get<int64_t>();
+    }
+  }
   return d;
 }
 

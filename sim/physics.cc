@@ -370,19 +370,24 @@ class ContainsPoint : public b2QueryCallback {
   b2Vec2 p_;
 };
 
+// The footprints that contain p. Box2D reports no ray entry for them (the
+// sensor under an overhead bar); the casts add them with d_in = 0.
+std::vector<b2Fixture*> fixtures_containing(const b2World& world, b2Vec2 p) {
+  ContainsPoint q(p);
+  b2AABB box;
+  box.lowerBound = p - b2Vec2(1e-3f, 1e-3f);
+  box.upperBound = p + b2Vec2(1e-3f, 1e-3f);
+  world.QueryAABB(&q, box);
+  return q.found;
+}
+
 }  // namespace
 
 void Physics::cast_fan_broadphase(Vec2 origin, const std::vector<double>& angles, double max_range_m,
                                   std::vector<std::vector<RayHit>>* hits, const BeamFan* fan) const {
   hits->resize(angles.size());
   b2Vec2 p1(static_cast<float>(origin.x), static_cast<float>(origin.y));
-  // Box2D reports no entry for a footprint that contains the origin (the
-  // sensor under an overhead bar); those are added with d_in = 0.
-  ContainsPoint q(p1);
-  b2AABB box;
-  box.lowerBound = p1 - b2Vec2(1e-3f, 1e-3f);
-  box.upperBound = p1 + b2Vec2(1e-3f, 1e-3f);
-  impl_->world.QueryAABB(&q, box);
+  const std::vector<b2Fixture*> inside = fixtures_containing(impl_->world, p1);
   for (size_t i = 0; i < angles.size(); ++i) {
     std::vector<RayHit>& out = (*hits)[i];
     out.clear();
@@ -390,7 +395,7 @@ void Physics::cast_fan_broadphase(Vec2 origin, const std::vector<double>& angles
               static_cast<float>(origin.y + max_range_m * std::sin(angles[i])));
     AllHits cb(impl_->primitives, p1, p2, max_range_m, &out, fan);
     impl_->world.RayCast(&cb, p1, p2);
-    for (b2Fixture* f : q.found) cb.add(f, 0.0f);
+    for (b2Fixture* f : inside) cb.add(f, 0.0f);
   }
 }
 
@@ -399,11 +404,7 @@ void Physics::cast_fan(Vec2 origin, const std::vector<double>& angles, double ma
   hits->resize(angles.size());
   const FixtureGrid& g = impl_->grid;
   b2Vec2 p1(static_cast<float>(origin.x), static_cast<float>(origin.y));
-  ContainsPoint q(p1);
-  b2AABB box;
-  box.lowerBound = p1 - b2Vec2(1e-3f, 1e-3f);
-  box.upperBound = p1 + b2Vec2(1e-3f, 1e-3f);
-  impl_->world.QueryAABB(&q, box);
+  const std::vector<b2Fixture*> inside = fixtures_containing(impl_->world, p1);
   const double gx1 = g.x0 + g.nx * FixtureGrid::kCell, gy1 = g.y0 + g.ny * FixtureGrid::kCell;
   for (size_t i = 0; i < angles.size(); ++i) {
     std::vector<RayHit>& out = (*hits)[i];
@@ -474,7 +475,7 @@ void Physics::cast_fan(Vec2 origin, const std::vector<double>& angles, double ma
         }
       }
     }
-    for (b2Fixture* f : q.found) cb.add(f, 0.0f);
+    for (b2Fixture* f : inside) cb.add(f, 0.0f);
   }
 }
 

@@ -14,7 +14,7 @@ bool near_any(const std::vector<Vec2>& points, Vec2 p, double r) {
   return false;
 }
 
-// The frontier cell (free, with an unknown 4-neighbour) nearest to p
+// The frontier cell (borders_unknown) nearest to p
 // inside the window, or false. A look aims at it rather than at p: p may
 // have been mapped since, and navigation's view test follows the line
 // through the goal into the unknown just past it.
@@ -25,14 +25,10 @@ bool frontier_cell_near(const OccupancyGrid& map, Vec2 p, double half_m, Vec2* o
   for (int dy = -half; dy <= half; ++dy) {
     for (int dx = -half; dx <= half; ++dx) {
       const CellIndex q{c.x + dx, c.y + dy};
-      if (map.state(q) != CellState::kFree) continue;
-      if (map.state({q.x + 1, q.y}) == CellState::kUnknown || map.state({q.x - 1, q.y}) == CellState::kUnknown ||
-          map.state({q.x, q.y + 1}) == CellState::kUnknown || map.state({q.x, q.y - 1}) == CellState::kUnknown) {
-        const int d = dx * dx + dy * dy;
-        if (best < 0 || d < best) {
-          best = d;
-          *out = map.center_of(q);
-        }
+      const int d = dx * dx + dy * dy;
+      if ((best < 0 || d < best) && borders_unknown(map, q)) {
+        best = d;
+        *out = map.center_of(q);
       }
     }
   }
@@ -71,6 +67,15 @@ void LookBacklog::looked(bool reached, int known_gain) {
   } else if (reached) {
     ++strikes_;
   }
+}
+
+bool borders_unknown(const OccupancyGrid& map, CellIndex c) {
+  if (map.state(c) != CellState::kFree) return false;
+  for (const CellIndex n : {CellIndex{c.x + 1, c.y}, CellIndex{c.x - 1, c.y}, CellIndex{c.x, c.y + 1},
+                            CellIndex{c.x, c.y - 1}}) {
+    if (map.state(n) == CellState::kUnknown) return true;
+  }
+  return false;
 }
 
 int known_cell_count(const OccupancyGrid& map) {

@@ -59,5 +59,7 @@ class LookBacklog {
 
 // Cells of `map` that are not unknown (a cheap measure of what a look mapped).
 int known_cell_count(const OccupancyGrid& map);
+// A free cell with an unknown 4-neighbour (a frontier cell in the plain sense).
+bool borders_unknown(const OccupancyGrid& map, CellIndex c);
 
 }  // namespace hphs
