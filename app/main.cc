@@ -28,6 +28,8 @@
 #include <new>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
+#include <tuple>
 
 #include "app/aggregate.h"
 #include "app/batch.h"
@@ -350,10 +352,11 @@ int main(int argc, char** argv) {
       planners_cmd->add_flag("--list", list_labels, "only the names and variant labels, one a line, in the tables' order");
   planners_cmd->add_option("--options", options_of, "print a planner's options with their defaults (a config section)")
       ->excludes(list_opt);
-  std::string check_file, check_dir;
+  std::string check_file;
+  std::vector<std::string> check_dirs;
   CLI::App* check_cmd = app.add_subcommand("check", "compare a batch folder with regression limits (exit 5 if broken)");
   check_cmd->add_option("limits", check_file, "results/regression.yaml")->required();
-  check_cmd->add_option("dir", check_dir, "a folder with runs/")->required();
+  check_cmd->add_option("dir", check_dirs, "folders with runs/ (results/paper results/python)")->required();
   hphs::GenerateOptions gen;
   std::string gen_size = "30x20", gen_out, gen_seed = "1";
   bool gen_overwrite = false;
@@ -399,6 +402,9 @@ int main(int argc, char** argv) {
             std::printf("  %-10s %s (a label in batch files)\n", v.label.c_str(), v.summary.c_str());
           }
         }
+        // Python planners are not registered until a run names one, so the
+        // form that names them is listed instead (README "Python").
+        std::printf("%-12s %s\n", "py:M:Class", "a planner written in Python: class Class of module M (or file M.py)");
       }
       return exit_code(ExitCode::kComplete);
     }
@@ -442,7 +448,17 @@ int main(int argc, char** argv) {
       return exit_code(ExitCode::kComplete);
     }
     if (check_cmd->parsed()) {
-      std::vector<hphs::RunRecord> runs = hphs::collect_runs(check_dir);
+      // Several folders check as one: the committed reproduction is
+      // results/paper plus results/python (the Python example planner). A
+      // run that two folders hold (results/python's C++ frontier beside the
+      // example) counts once, from the first folder named.
+      std::vector<hphs::RunRecord> runs;
+      std::set<std::tuple<std::string, std::string, std::string, long>> seen;
+      for (const std::string& dir : check_dirs) {
+        for (hphs::RunRecord& run : hphs::collect_runs(dir)) {
+          if (seen.emplace(run.robot, run.scene, run.planner, run.seed).second) runs.push_back(std::move(run));
+        }
+      }
       hphs::RegressionCheck result = hphs::check_regression(runs, check_file);
       for (const std::string& p : result.problems) std::fprintf(stderr, "REGRESSION %s\n", p.c_str());
       std::printf("%zu runs checked against %s: %zu problem(s)\n", result.checked, check_file.c_str(),

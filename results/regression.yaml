@@ -1,8 +1,8 @@
-# CI regression limits, made by scripts/make_regression.py from results/paper/summary.csv
+# CI regression limits, made by scripts/make_regression.py from results/paper/summary.csv and results/python/summary.csv
 # (seeds 1 and 2): completion_floor = lowest completion - 0.005,
 # distance_ceiling_m = 1.15 x mean distance. Checked by tests/regression.sh.
 margin_note: 'floor: min completion - 0.005; ceiling: 1.15 x mean distance'
-source: results/paper
+source: results/paper + results/python
 # check compares only these seeds' runs, so it reads a 10-seed reproduction like with like
 seeds: [1, 2]
 limits:
@@ -13,6 +13,7 @@ limits:
     tdle: {completion_floor: 0.9927, distance_ceiling_m: 269.3}
     tare: {completion_floor: 0.9924, distance_ceiling_m: 194.8}
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 117.9}
+    py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 156.8}
   office:
     hphs: {completion_floor: 0.9896, distance_ceiling_m: 157.2}
     hphs_tour: {completion_floor: 0.9892, distance_ceiling_m: 176.0}
@@ -20,6 +21,7 @@ limits:
     tdle: {completion_floor: 0.9915, distance_ceiling_m: 336.9}
     tare: {completion_floor: 0.9918, distance_ceiling_m: 237.9}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 145.4}
+    py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 208.9}
   indoor_1:
     hphs: {completion_floor: 0.9922, distance_ceiling_m: 293.5}
     hphs_tour: {completion_floor: 0.9913, distance_ceiling_m: 278.5}
@@ -27,6 +29,7 @@ limits:
     tdle: {completion_floor: 0.9921, distance_ceiling_m: 561.6}
     tare: {completion_floor: 0.9929, distance_ceiling_m: 341.2}
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
+    py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
   indoor_2:
     hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.5}
     hphs_tour: {completion_floor: 0.9906, distance_ceiling_m: 341.5}
@@ -34,3 +37,4 @@ limits:
     tdle: {completion_floor: 0.9912, distance_ceiling_m: 569.7}
     tare: {completion_floor: 0.9912, distance_ceiling_m: 396.6}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 168.4}
+    py_frontier: {completion_floor: 0.9910, distance_ceiling_m: 280.6}

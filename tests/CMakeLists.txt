@@ -86,10 +86,17 @@ add_test(NAME example.cpp_planner.batch
 set_tests_properties(example.cpp_planner.batch PROPERTIES FIXTURES_REQUIRED example_plugin TIMEOUT 600
   PROCESSORS 2 LABELS example)
 
-# The regression against the committed reproduction (about a minute on 2 cores).
+# The regression against the committed reproduction (results/paper and
+# results/python; about a minute on 2 cores).
 add_test(NAME regression.paper_scenes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression.sh $<TARGET_FILE:hphs-sim> ${CMAKE_BINARY_DIR}/regression)
 set_tests_properties(regression.paper_scenes PROPERTIES LABELS regression TIMEOUT 1500 PROCESSORS 2)
+if(NOT HPHS_PYTHON_BUILT)
+  # The regression batch runs the example Python planner as well; ctest
+  # lists the test as disabled rather than failing on a build without it.
+  message(WARNING "regression.paper_scenes disabled: it runs a Python planner and the Python module is not built")
+  set_tests_properties(regression.paper_scenes PROPERTIES DISABLED TRUE)
+endif()
 
 # Benchmarks: built by default, run by scripts/bench.sh (not by ctest).
 find_package(benchmark REQUIRED)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI regression: every planner (hphs, frontier, tdle, tare, oracle) on the four paper scenes
+# CI regression: every planner (hphs, frontier, tdle, tare, oracle, the Python example) on the four paper scenes
 # with 2 seeds (configs/regression.yaml), checked against the limits in
 # results/regression.yaml. Fails naming scene, planner, seed and figure.
 #   tests/regression.sh HPHS_SIM OUT_DIR

@@ -250,6 +250,18 @@ TEST(Regression, LimitsAreCheckedPerSceneAndPlanner) {
   EXPECT_EQ(one.checked, 1u);
 }
 
+// The committed reproduction is two folders: results/paper (the paper's
+// planners) and results/python (the Python example beside the C++ frontier,
+// whose runs results/paper also holds and which count once).
+TEST(Regression, TheCommittedReproductionMeetsItsLimitsAcrossFolders) {
+  test::CliResult both = test::run_cli({"check", "results/regression.yaml", "results/paper", "results/python"});
+  EXPECT_EQ(both.code, 0) << both.err;
+  EXPECT_NE(both.out.find("56 runs checked"), std::string::npos) << both.out;
+  test::CliResult paper_only = test::run_cli({"check", "results/regression.yaml", "results/paper"});
+  EXPECT_EQ(paper_only.code, 5);
+  EXPECT_NE(paper_only.err.find("maze/py_frontier: no runs to check"), std::string::npos) << paper_only.err;
+}
+
 }  // namespace
 }  // namespace hphs
 

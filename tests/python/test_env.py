@@ -116,9 +116,10 @@ def test_bad_arguments():
         env.step([1.0, 2.0, 3.0])
 
 
-def test_gymnasium_check_env():
+@pytest.mark.parametrize("action_mode", ["velocity", "goal"])
+def test_gymnasium_check_env(action_mode):
     gymnasium = pytest.importorskip("gymnasium")
     from gymnasium.utils.env_checker import check_env
-    env = ExplorationEnv(WORLD, max_time_s=10)
+    env = ExplorationEnv(WORLD, action_mode=action_mode, max_time_s=10)
     assert isinstance(env, gymnasium.Env)
     check_env(env, skip_render_check=False)
