@@ -133,6 +133,7 @@ void read_scan_matching(MapReader r, ScanMatchingConfig* o) {
   r.get("refine_iterations", &m.refine_iterations, Range::closed(0, 100));
   r.get("min_returns", &m.min_returns, Range::closed(1, 100000));
   r.get("min_score", &m.min_score, Range::closed(0.0, 1.0));
+  r.get("prior_weight", &m.prior_weight, Range::closed(0.0, 100.0));
   r.finish();
 }
 

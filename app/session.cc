@@ -168,6 +168,8 @@ void Session::sense() {
     if (config_.scan_matching.enabled && mapper_.grid().width() > 0) {
       ScanMatcherOptions mo = config_.scan_matching.matcher;
       mo.max_range_m = config_.mapper.mapping_range_m;
+      mo.position_sigma_m = odometry_.position_sigma_m();
+      mo.heading_sigma_rad = odometry_.heading_sigma_rad();
       const ScanMatch m = match_scan(mapper_.grid(), scan_, belief, mo);
       if (m.ok) {
         belief = m.pose;

@@ -129,6 +129,8 @@ scan_matching:              # scan-matching front end (sim/scan_matcher.h): each
   refine_iterations: 8      # Gauss-Newton steps after the search
   min_returns: 40           # fewer usable returns: the odometry stands
   min_score: 0.55           # a match with a lower mean occupancy probability is refused
+  prior_weight: 0.1         # prior toward the odometry's prediction: cost = mean (1 - M)^2 + (k |dt| / sigma_t)^2
+                            #   + (k dyaw / sigma_yaw)^2, sigmas from the odometry model since the last match; 0: the map alone
 
 sensor_faults:              # LiDAR faults beyond range noise, opt-in (sim/sensor_faults.h), seeded by --seed
   angular_noise_deg: 0.0    # per-column azimuth noise, standard deviation (deg)

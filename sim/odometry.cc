@@ -53,6 +53,19 @@ void Odometry::step(const Pose2& before, const Pose2& after) {
     return;
   }
   estimate_ = apply_odometry_noise(estimate_, before, after, options_, &noise_);
+  // The model's variances for this step (Table 5.6's, as above).
+  const double trans = std::hypot(after.x - before.x, after.y - before.y);
+  const double rot = wrap_angle(after.yaw - before.yaw);
+  const OdometryOptions& o = options_;
+  heading_var_ += o.alpha1 * rot * rot + 2.0 * o.alpha2 * trans * trans;
+  along_var_ += o.alpha3 * trans * trans + o.alpha4 * rot * rot;
+  travelled_ += trans;
+}
+
+double Odometry::heading_sigma_rad() const { return std::sqrt(heading_var_); }
+
+double Odometry::position_sigma_m() const {
+  return std::sqrt(along_var_ + travelled_ * travelled_ * heading_var_ / 3.0);
 }
 
 }  // namespace hphs

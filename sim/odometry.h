@@ -43,13 +43,26 @@ class Odometry {
 
   // The robot's belief; mapping, planning and navigation see only this.
   const Pose2& estimate() const { return estimate_; }
-  // A correction (a scan matcher's) replaces the belief.
-  void correct(const Pose2& pose) { estimate_ = pose; }
+  // A correction (a scan matcher's) replaces the belief, and the drift
+  // since the last one starts again from zero.
+  void correct(const Pose2& pose) {
+    estimate_ = pose;
+    heading_var_ = along_var_ = travelled_ = 0.0;
+  }
+
+  // How far the estimate may have drifted since the last correction, by
+  // the model's own variances summed over the steps (what a robot knows of
+  // its odometry: its configured noise model, not the truth). The position
+  // term adds the heading's random walk carried over the distance driven,
+  // D^2 var(heading) / 3.
+  double heading_sigma_rad() const;
+  double position_sigma_m() const;
 
  private:
   OdometryOptions options_;
   GaussianNoise noise_;
   Pose2 estimate_;
+  double heading_var_ = 0.0, along_var_ = 0.0, travelled_ = 0.0;
 };
 
 // The noisy increment for one true increment (exposed for the statistical

@@ -81,11 +81,21 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
   const int ang = static_cast<int>(std::ceil(o.angular_window_deg / o.angular_step_deg));
   const double step = deg_to_rad(o.angular_step_deg);
   std::vector<CellIndex> cells(pts.size());
-  double best = -1.0;
+  const double wt = o.prior_weight / std::max(o.position_sigma_m, 0.5 * map.resolution());
+  const double wr = o.prior_weight / std::max(o.heading_sigma_rad, deg_to_rad(0.25));
+  const double wt2 = wt * wt, wr2 = wr * wr;
+  // The prior's terms of the cost (see the header), for a pose.
+  auto prior = [&](const Pose2& q) {
+    const double dyaw = wrap_angle(q.yaw - prediction.yaw);
+    return wt2 * ((q.x - prediction.x) * (q.x - prediction.x) + (q.y - prediction.y) * (q.y - prediction.y)) +
+           wr2 * dyaw * dyaw;
+  };
+  double best = -1e300;
   Pose2 best_pose = prediction;
   std::vector<double> window(static_cast<size_t>(2 * lin + 1) * (2 * lin + 1));
   for (int a = -ang; a <= ang; ++a) {
     const double yaw = prediction.yaw + a * step;
+    const double rotation_cost = wr2 * (a * step) * (a * step);
     const double c = std::cos(yaw), s = std::sin(yaw);
     for (size_t i = 0; i < pts.size(); ++i) {
       cells[i] = map.cell_of({prediction.x + c * pts[i].x - s * pts[i].y, prediction.y + s * pts[i].x + c * pts[i].y});
@@ -98,7 +108,8 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
         const double score = sum / static_cast<double>(cells.size());
         // Ties go to the pose nearest the prediction: the order of the
         // loops would otherwise decide.
-        const double penalty = 1e-6 * (dx * dx + dy * dy + a * a);
+        const double penalty = 1e-6 * (dx * dx + dy * dy + a * a) + rotation_cost +
+                               wt2 * res * res * static_cast<double>(dx * dx + dy * dy);
         if (score - penalty > best) {
           best = score - penalty;
           best_pose = {prediction.x + dx * res, prediction.y + dy * res, wrap_angle(yaw)};
@@ -107,8 +118,10 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
     }
   }
 
-  // 2. Gauss-Newton refinement (Hector SLAM, Eq. 12-13).
+  // 2. Gauss-Newton refinement (Hector SLAM, Eq. 12-13), each return's
+  // residual weighted 1/N, plus the prior's residuals (wt dx, wt dy, wr dyaw).
   Pose2 xi = best_pose;
+  const double inv_n = 1.0 / static_cast<double>(pts.size());
   for (int it = 0; it < o.refine_iterations; ++it) {
     Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
@@ -122,7 +135,15 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
       H += J * J.transpose();
       g += J * (1.0 - m);
     }
-    if (H.determinant() < 1e-12) break;
+    H *= inv_n;
+    g *= inv_n;
+    H(0, 0) += wt2;
+    H(1, 1) += wt2;
+    H(2, 2) += wr2;
+    g(0) -= wt2 * (xi.x - prediction.x);
+    g(1) -= wt2 * (xi.y - prediction.y);
+    g(2) -= wr2 * wrap_angle(xi.yaw - prediction.yaw);
+    if (H.determinant() < 1e-12 * inv_n * inv_n * inv_n) break;
     const Eigen::Vector3d d = H.ldlt().solve(g);
     // A step larger than the search resolution means the linearisation is
     // off: keep the search's answer.
@@ -130,7 +151,8 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
     xi = {xi.x + d(0), xi.y + d(1), wrap_angle(xi.yaw + d(2))};
     if (std::hypot(d(0), d(1)) < 1e-4 && std::fabs(d(2)) < 1e-5) break;
   }
-  // The refined pose is kept only if it scores at least as well.
+  // The refined pose is kept only if its cost is no higher; the score
+  // reported (and held against min_score) is the fit alone.
   auto score_at = [&](const Pose2& q) {
     const double c = std::cos(q.yaw), s = std::sin(q.yaw);
     double sum = 0.0;
@@ -141,8 +163,9 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
     return sum / static_cast<double>(pts.size());
   };
   const double refined = score_at(xi), searched = score_at(best_pose);
-  out.pose = refined >= searched ? xi : best_pose;
-  out.score = std::max(refined, searched);
+  const bool take_refined = refined - prior(xi) >= searched - prior(best_pose);
+  out.pose = take_refined ? xi : best_pose;
+  out.score = take_refined ? refined : searched;
   out.ok = out.score >= o.min_score;
   if (!out.ok) out.pose = prediction;
   return out;

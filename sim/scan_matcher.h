@@ -13,6 +13,15 @@
 //  2. Refinement: Gauss-Newton on sum_i (1 - M(S_i(xi)))^2, M the bilinear
 //     interpolation of the occupancy probability and S_i the i-th return
 //     under pose xi (Hector's Eq. 7-13), from the best search pose.
+// Both stages weigh the fit against the distance from the prediction, as
+// Cartographer's scan matchers do (translation and rotation residuals of
+// its CeresScanMatcher2D, the delta cost of its correlative matcher):
+//     cost(xi) = 1/N sum_i (1 - M(S_i(xi)))^2
+//              + (w_t |t(xi) - t_pred|)^2 + (w_r (yaw(xi) - yaw_pred))^2
+// and the search ranks its poses by mean M minus the same two terms. A
+// scan whose returns fit equally well along a direction (a straight
+// corridor, a long wall) then stays where the odometry put it instead of
+// sliding along it, scan after scan, through the map it has just drawn.
 // A return lies half a cell behind the measured surface, where the mapper
 // puts its hit.
 #pragma once
@@ -32,6 +41,14 @@ struct ScanMatcherOptions {
   double max_range_m = 10.0;        // returns beyond are not used (the mapper's range) (m)
   // A match whose score (mean probability, 0..1) is below this is refused.
   double min_score = 0.55;
+  // The prior toward the prediction (see above): w_t = prior_weight /
+  // position_sigma_m and w_r = prior_weight / heading_sigma_rad, the
+  // sigmas being how far the odometry may have drifted since the last match
+  // (Odometry::*_sigma; floored at half a cell and a quarter degree), so a
+  // deviation of one sigma costs prior_weight^2. 0: the map alone.
+  double prior_weight = 0.1;
+  double position_sigma_m = 0.05;
+  double heading_sigma_rad = 0.01;
 };
 
 struct ScanMatch {

@@ -9,3 +9,5 @@ scan_matching:
   refine_iterations: 8      # Gauss-Newton steps
   min_returns: 40           # fewer usable returns: the odometry stands
   min_score: 0.55           # a worse mean occupancy probability: refused
+  prior_weight: 0.1         # pull toward the odometry, per sigma of its drift since the last match
+                            #   (0.1 measured against 0, 0.03 and 0.3 on the maze: README)

@@ -83,5 +83,22 @@ TEST(Odometry, TheSameSeedGivesTheSameDriftAndAnotherSeedAnother) {
   EXPECT_GT(std::hypot(a.back().x - c.back().x, a.back().y - c.back().y), 1e-3);
 }
 
+// The drift the robot expects (the scan matcher's prior) follows the
+// model's variances: 1 m straight in 50 steps with alpha2 = 0.2 gives a
+// heading variance of 50 x 2 x 0.2 x 0.02^2 = 0.008 rad^2, and the
+// position one adds D^2 var / 3; a correction starts both from zero.
+TEST(Odometry, ExpectedDriftFollowsTheModelAndResetsOnACorrection) {
+  OdometryOptions o;
+  o.alpha2 = 0.2;
+  o.alpha3 = 0.1;
+  Odometry odo(o, 1, Pose2{});
+  for (int i = 0; i < 50; ++i) odo.step({0.02 * i, 0, 0}, {0.02 * (i + 1), 0, 0});
+  EXPECT_NEAR(odo.heading_sigma_rad(), std::sqrt(0.008), 1e-9);
+  EXPECT_NEAR(odo.position_sigma_m(), std::sqrt(50 * 0.1 * 0.02 * 0.02 + 0.008 / 3.0), 1e-9);
+  odo.correct(odo.estimate());
+  EXPECT_EQ(odo.heading_sigma_rad(), 0.0);
+  EXPECT_EQ(odo.position_sigma_m(), 0.0);
+}
+
 }  // namespace
 }  // namespace hphs

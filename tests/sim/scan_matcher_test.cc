@@ -40,11 +40,42 @@ TEST(ScanMatcher, RecoversAKnownOffsetOnAMappedRoom) {
   }
   lidar.scan(physics, truth, &scan);  // a new scan, new noise
   const Pose2 prediction{truth.x + 0.17, truth.y - 0.12, truth.yaw + deg_to_rad(3.0)};
-  ScanMatch m = match_scan(room.mapper.grid(), scan, prediction, ScanMatcherOptions{});
+  // The odometry says it may be that far off: its prior does not hold the
+  // match back.
+  ScanMatcherOptions o;
+  o.position_sigma_m = 0.2;
+  o.heading_sigma_rad = deg_to_rad(3.0);
+  ScanMatch m = match_scan(room.mapper.grid(), scan, prediction, o);
   ASSERT_TRUE(m.ok) << m.score;
   EXPECT_LT(std::hypot(m.pose.x - truth.x, m.pose.y - truth.y), 0.03);
   EXPECT_LT(std::fabs(rad_to_deg(wrap_angle(m.pose.yaw - truth.yaw))), 0.5);
   EXPECT_GT(m.score, 0.8);
+}
+
+// Where the odometry is sure of itself (a small sigma since the last
+// match) the prior outweighs the map: the match stays near the prediction.
+// Without the prior the same scan moves the pose to the map's fit.
+TEST(ScanMatcher, TheOdometryPriorHoldsTheMatchNearThePrediction) {
+  MappedRoom room;
+  Physics physics(room.world, RobotOptions{}, 0.02);
+  Lidar lidar(LidarOptions{}, 1);
+  Scan scan;
+  const Pose2 truth{0.2, -0.3, 0.4};
+  for (int i = 0; i < 10; ++i) {
+    lidar.scan(physics, truth, &scan);
+    room.mapper.insert(scan);
+  }
+  lidar.scan(physics, truth, &scan);
+  const Pose2 prediction{truth.x + 0.15, truth.y, truth.yaw};
+  ScanMatcherOptions o;
+  o.position_sigma_m = 0.01;
+  o.heading_sigma_rad = deg_to_rad(0.25);
+  o.prior_weight = 1.0;
+  const ScanMatch held = match_scan(room.mapper.grid(), scan, prediction, o);
+  EXPECT_LT(distance(held.pose.position(), prediction.position()), 0.03);
+  o.prior_weight = 0.0;
+  const ScanMatch free = match_scan(room.mapper.grid(), scan, prediction, o);
+  EXPECT_LT(distance(free.pose.position(), truth.position()), 0.03);
 }
 
 TEST(ScanMatcher, TooFewReturnsLeaveThePredictionStanding) {
