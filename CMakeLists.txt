@@ -35,73 +35,33 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_compile_options(-Wall -Wextra)
 include(GNUInstallDirs)
 
-# The libraries a plugin links (planner/plugin.h) are shared, so that a
-# plugin and hphs-sim share one registry and one copy of each helper. Calls
-# inside a library stay direct and inlinable, as in an executable.
+# One library per source folder, dependencies one way (README, Layout):
+#   sim/core -> sim/truth, sim/mapping -> planner/navigation -> planner/common
+#   -> planner/<each planner> -> app
+# A folder's library is an OBJECT library (hphs_object_library below). The
+# libraries a plugin links (planner/common/plugin.h) are shared and made of
+# them: libhphs_sim (sim/core, sim/truth, sim/mapping) and libhphs_planner
+# (planner/navigation, planner/common, every built-in planner), so that a
+# plugin and hphs-sim share one registry and one copy of each helper.
+# Calls inside a library stay direct and inlinable, as in an executable.
 set(HPHS_LIB_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+function(hphs_object_library target)
+  add_library(${target} OBJECT ${ARGN})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${target} PRIVATE ${HPHS_LIB_OPTIONS})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+endfunction()
 function(hphs_shared_library target export_name)
   set_target_properties(${target} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-    EXPORT_NAME ${export_name} INSTALL_RPATH "$ORIGIN")
-  target_compile_options(${target} PRIVATE ${HPHS_LIB_OPTIONS})
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    EXPORT_NAME ${export_name} INSTALL_RPATH "$ORIGIN" LINKER_LANGUAGE CXX LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hphs_sim>)
 endfunction()
 
-# sim/: world, physics, LiDAR, mapper, ground truth. Produces data.
-add_library(hphs_sim SHARED
-  sim/yaml_reader.cc
-  sim/file_io.cc
-  sim/world.cc
-  sim/physics.cc
-  sim/lidar.cc
-  sim/occupancy_grid.cc
-  sim/mapper.cc
-  sim/odometry.cc
-  sim/scan_matcher.cc
-  sim/sensor_faults.cc
-  sim/ground_truth.cc
-  sim/generate.cc)
-hphs_shared_library(hphs_sim sim)
-target_link_libraries(hphs_sim PUBLIC yaml-cpp PRIVATE box2d::box2d Eigen3::Eigen)
-
-# sim/import/: other scene formats (map_server, SDF with its model folders
-# and meshes) turned into worlds. Assimp reads the meshes.
-add_library(hphs_import STATIC
-  sim/import/map_server.cc
-  sim/import/model_path.cc
-  sim/import/mesh.cc
-  sim/import/sdf.cc
-  sim/import/scene.cc)
-target_link_libraries(hphs_import PUBLIC hphs_sim PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen assimp::assimp opencv_core
-  opencv_imgproc stb)
-target_include_directories(hphs_import SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-
-# planner/: consumes a map, a pose and a scan; never includes Box2D. Each
-# planner registers itself in its *registration.cc (planner/registry.h):
-# a new built-in planner is its files and one line here.
-add_library(hphs_planner SHARED
-  planner/registry.cc
-  planner/costmap.cc
-  planner/grid_search.cc
-  planner/navigation.cc
-  planner/frontier_planner.cc
-  planner/oracle_planner.cc
-  planner/tdle_planner.cc
-  planner/tare_planner.cc
-  planner/common/tour.cc
-  planner/common/coverage.cc
-  planner/common/dtw.cc
-  planner/common/frontier_rules.cc
-  planner/common/look_backlog.cc
-  planner/hphs/sampling.cc
-  planner/hphs/arrangement.cc
-  planner/hphs/path_field.cc
-  planner/hphs/hphs_planner.cc
-  planner/frontier_registration.cc planner/tdle_registration.cc planner/tare_registration.cc
-  planner/oracle_registration.cc planner/hphs/registration.cc)
-hphs_shared_library(hphs_planner planner)
-target_link_libraries(hphs_planner PUBLIC hphs_sim PRIVATE opencv_core opencv_imgproc)
-target_include_directories(hphs_planner SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# sim/: the shared types, the simulated truth and the robot's map. Produces data.
+add_subdirectory(sim)
+# planner/: consumes a map, a pose and a scan; never includes Box2D.
+add_subdirectory(planner)
 
 # app/: the runner that wires them, outputs and the command line.
 add_library(hphs_app STATIC

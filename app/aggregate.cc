@@ -11,9 +11,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/registry.h"
-#include "sim/file_io.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/registry.h"
+#include "sim/core/file_io.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

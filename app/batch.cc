@@ -20,10 +20,10 @@
 #include "app/python_planners.h"
 #include "app/robot_profile.h"
 #include "app/runner.h"
-#include "planner/registry.h"
-#include "sim/import/scene.h"
-#include "sim/world.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/registry.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/world.h"
+#include "sim/core/yaml_reader.h"
 
 extern char** environ;
 

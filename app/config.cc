@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/yaml_reader.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 
@@ -164,7 +164,7 @@ void read_config(MapReader r, RunConfig* c) {
     f.get("views", &c->phantom.views, Range::closed(1, 255));
     f.finish();
   }
-  // Each planner's section, read by its registration (planner/registry.h).
+  // Each planner's section, read by its registration (planner/common/registry.h).
   for (const PlannerEntry* e : planner_registry().entries()) {
     if (!r.has(e->name)) continue;
     MapReader section = r.child_map(e->name);

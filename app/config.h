@@ -6,15 +6,15 @@
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
-#include "planner/navigation.h"
-#include "planner/registry.h"
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/odometry.h"
-#include "sim/scan_matcher.h"
-#include "sim/sensor_faults.h"
-#include "sim/physics.h"
-#include "sim/world.h"
+#include "planner/navigation/navigation.h"
+#include "planner/common/registry.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/odometry.h"
+#include "sim/mapping/scan_matcher.h"
+#include "sim/truth/sensor_faults.h"
+#include "sim/truth/physics.h"
+#include "sim/truth/world.h"
 
 namespace YAML {
 class Node;
@@ -37,9 +37,9 @@ struct SimOptions {
 
 // Imperfect localisation, opt-in (the paper's setting is perfect
 // localisation). With odometry on, the robot's pose estimate (wheel
-// odometry with drift, sim/odometry.h) is what the mapper, the planners
+// odometry with drift, sim/truth/odometry.h) is what the mapper, the planners
 // and navigation see; physics, ground truth and the metrics keep the true
-// pose. Scan matching (sim/scan_matcher.h) corrects the estimate against
+// pose. Scan matching (sim/mapping/scan_matcher.h) corrects the estimate against
 // the robot's own map at every scan; it needs odometry on.
 struct OdometryConfig {
   bool enabled = false;

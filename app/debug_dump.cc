@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "app/render/map_render.h"
-#include "sim/file_io.h"
-#include "sim/yaml_reader.h"
+#include "sim/core/file_io.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

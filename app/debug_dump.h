@@ -18,7 +18,7 @@
 
 #include "app/output_dir.h"
 #include "app/runner.h"
-#include "sim/world.h"
+#include "sim/truth/world.h"
 
 namespace hphs {
 

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <functional>
 
-#include "planner/frontier_planner.h"
+#include "planner/frontier/frontier_planner.h"
 #include "planner/hphs/hphs_planner.h"
-#include "planner/oracle_planner.h"
-#include "planner/tare_planner.h"
-#include "planner/tdle_planner.h"
-#include "sim/yaml_reader.h"
+#include "planner/oracle/oracle_planner.h"
+#include "planner/tare/tare_planner.h"
+#include "planner/tdle/tdle_planner.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

@@ -11,7 +11,7 @@
 //   hphs-sim convert IN OUT [--start x,y[,yaw]] [--overwrite]
 //
 // --world and convert's IN take a world YAML, a ROS map_server map.yaml or
-// a Gazebo SDF .world (sim/import/scene.h). Outputs follow
+// a Gazebo SDF .world (sim/truth/import/scene.h). Outputs follow
 // app/output_dir.h: nothing a user had is replaced unless --overwrite
 // says so, and then only what hphs-sim wrote itself. Exit codes:
 // app/exit_codes.h.
@@ -42,12 +42,12 @@
 #include "app/render/map_render.h"
 #include "app/runner.h"
 #include "app/video.h"
-#include "planner/registry.h"
-#include "sim/file_io.h"
-#include "sim/generate.h"
-#include "sim/import/scene.h"
-#include "sim/world.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/registry.h"
+#include "sim/core/file_io.h"
+#include "sim/truth/generate.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/world.h"
+#include "sim/core/yaml_reader.h"
 
 namespace {
 
@@ -81,7 +81,7 @@ int exit_code_for(const std::string& status) {
   return exit_code(ExitCode::kError);
 }
 
-// A CLI11 validator from one of the strict parsers of sim/yaml_reader.h:
+// A CLI11 validator from one of the strict parsers of sim/core/yaml_reader.h:
 // the parser's own message, without its "what: " prefix.
 CLI::Validator parsed_by(const std::function<void(const std::string&)>& parse, const std::string& description) {
   return CLI::Validator(
@@ -300,7 +300,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--start", run.start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
   run_cmd->add_option("--model-path", run.model_paths, kModelPathHelp)->allow_extra_args(false);
   run_cmd->add_option("--plugin", run.plugins,
-                      "planner plugin (a shared library, planner/plugin.h) whose planners --planner may name (repeatable)")
+                      "planner plugin (a shared library, planner/common/plugin.h) whose planners --planner may name (repeatable)")
       ->allow_extra_args(false);
   run_cmd->add_option("--planner", run.planner,
                       "planner: " + hphs::planner_registry().names_text() +

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/file_io.h"
-#include "sim/yaml_reader.h"
+#include "sim/core/file_io.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

@@ -12,7 +12,7 @@
 
 #include "app/output_dir.h"
 #include "app/render/map_render.h"
-#include "sim/file_io.h"
+#include "sim/core/file_io.h"
 
 namespace hphs {
 

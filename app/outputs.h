@@ -8,7 +8,7 @@
 #include <string>
 
 #include "app/runner.h"
-#include "sim/world.h"
+#include "sim/truth/world.h"
 
 namespace hphs {
 

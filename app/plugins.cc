@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "planner/plugin.h"
-#include "planner/registry.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/plugin.h"
+#include "planner/common/registry.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 
@@ -53,7 +53,7 @@ void load_plugin(const std::string& file, const std::string& what) {
   auto version = reinterpret_cast<int (*)()>(dlsym(lib, HPHS_PLUGIN_VERSION_SYMBOL));
   if (version == nullptr) {
     refuse("not an hphs-sim plugin: it exports no " HPHS_PLUGIN_VERSION_SYMBOL
-           "() (declare its entry point with HPHS_PLUGIN from planner/plugin.h)");
+           "() (declare its entry point with HPHS_PLUGIN from planner/common/plugin.h)");
   }
   const int v = version();
   if (v != HPHS_PLUGIN_API_VERSION) {
@@ -63,7 +63,7 @@ void load_plugin(const std::string& file, const std::string& what) {
   auto entry = reinterpret_cast<void (*)(PluginRegistrar*)>(dlsym(lib, HPHS_PLUGIN_ENTRY_SYMBOL));
   if (entry == nullptr) {
     refuse("not an hphs-sim plugin: it exports no registration entry point " HPHS_PLUGIN_ENTRY_SYMBOL
-           "() (declare it with HPHS_PLUGIN from planner/plugin.h)");
+           "() (declare it with HPHS_PLUGIN from planner/common/plugin.h)");
   }
   PluginRegistrar registrar;
   try {

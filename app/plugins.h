@@ -1,4 +1,4 @@
-// Loading planner plugins (planner/plugin.h) into the registry.
+// Loading planner plugins (planner/common/plugin.h) into the registry.
 #pragma once
 
 #include <string>

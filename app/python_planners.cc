@@ -7,7 +7,7 @@
 #include <map>
 #include <vector>
 
-#include "sim/yaml_reader.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

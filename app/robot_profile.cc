@@ -5,7 +5,7 @@
 #include <map>
 
 #include "app/derived_params.h"
-#include "sim/yaml_reader.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

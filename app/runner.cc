@@ -9,13 +9,13 @@
 #include <cstdlib>
 
 #include "app/session.h"
-#include "planner/navigation.h"
-#include "planner/registry.h"
-#include "sim/ground_truth.h"
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/physics.h"
-#include "sim/yaml_reader.h"
+#include "planner/navigation/navigation.h"
+#include "planner/common/registry.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/physics.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

@@ -10,14 +10,14 @@
 #include <vector>
 
 #include "app/config.h"
-#include "planner/planner.h"
-#include "sim/ground_truth.h"
-#include "sim/occupancy_grid.h"
-#include "sim/world.h"
+#include "planner/common/planner.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/core/occupancy_grid.h"
+#include "sim/truth/world.h"
 
 namespace hphs {
 
-// Names accepted by --planner: the registry's (planner/registry.h).
+// Names accepted by --planner: the registry's (planner/common/registry.h).
 std::vector<std::string> planner_names();
 // Throws InputError for an unknown name.
 void check_planner_name(const std::string& name);
@@ -43,7 +43,7 @@ struct RunSummary {
   std::string robot = "paper";         // the robot preset's name (app/robot_profile.h)
   uint64_t seed = 0;
   // gt_area_m2 and completion: against the observable region (what a robot
-  // of this size and sensor could ever map, sim/ground_truth.h);
+  // of this size and sensor could ever map, sim/truth/ground_truth.h);
   // free_area_m2 and completion_free: against all free space connected to
   // the start (the old reference).
   double sim_time_s = 0, distance_m = 0, explored_area_m2 = 0, gt_area_m2 = 0, completion = 0;

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "sim/yaml_reader.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

@@ -26,15 +26,15 @@
 
 #include "app/config.h"
 #include "app/runner.h"
-#include "planner/navigation.h"
-#include "planner/planner.h"
-#include "sim/ground_truth.h"
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/odometry.h"
-#include "sim/sensor_faults.h"
-#include "sim/physics.h"
-#include "sim/world.h"
+#include "planner/navigation/navigation.h"
+#include "planner/common/planner.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/odometry.h"
+#include "sim/truth/sensor_faults.h"
+#include "sim/truth/physics.h"
+#include "sim/truth/world.h"
 
 namespace hphs {
 

@@ -12,8 +12,8 @@
 #include "app/output_dir.h"
 #include "app/render/map_render.h"
 #include "app/video_module.h"
-#include "sim/file_io.h"
-#include "sim/yaml_reader.h"
+#include "sim/core/file_io.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 

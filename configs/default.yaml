@@ -112,7 +112,7 @@ navigation:
                             #   line crossing unknown cells (behind a slit, through a window); 0: off (m)
 
 odometry:                   # imperfect localisation, opt-in (configs/noise/): the robot's pose estimate from wheel
-                            #   odometry with drift (sim/odometry.h, Probabilistic Robotics Table 5.6) is what the
+                            #   odometry with drift (sim/truth/odometry.h, Probabilistic Robotics Table 5.6) is what the
                             #   mapper, planners and navigation see; physics, ground truth and metrics keep the truth
   enabled: false            # off: perfect localisation (the paper's setting)
   alpha1: 0.0               # rotation noise from rotation (variance weight; AMCL's odom_alpha1, default there 0.2)
@@ -120,7 +120,7 @@ odometry:                   # imperfect localisation, opt-in (configs/noise/): t
   alpha3: 0.0               # translation noise from translation
   alpha4: 0.0               # translation noise from rotation
 
-scan_matching:              # scan-matching front end (sim/scan_matcher.h): each scan matched against the robot's
+scan_matching:              # scan-matching front end (sim/mapping/scan_matcher.h): each scan matched against the robot's
                             #   own map around the odometry's prediction; no loop closure. Needs odometry.enabled
   enabled: false
   linear_window_m: 0.3      # +- search window in x and y (m)
@@ -130,7 +130,7 @@ scan_matching:              # scan-matching front end (sim/scan_matcher.h): each
   min_returns: 40           # fewer usable returns: the odometry stands
   min_score: 0.55           # a match with a lower mean occupancy probability is refused
 
-sensor_faults:              # LiDAR faults beyond range noise, opt-in (sim/sensor_faults.h), seeded by --seed
+sensor_faults:              # LiDAR faults beyond range noise, opt-in (sim/truth/sensor_faults.h), seeded by --seed
   angular_noise_deg: 0.0    # per-column azimuth noise, standard deviation (deg)
   dropout_fraction: 0.0     # fraction of columns with no return
   spurious_fraction: 0.0    # fraction of columns with a false short return

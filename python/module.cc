@@ -26,14 +26,14 @@
 #include "app/robot_profile.h"
 #include "app/runner.h"
 #include "app/session.h"
-#include "planner/costmap.h"
-#include "planner/registry.h"
+#include "planner/navigation/costmap.h"
+#include "planner/common/registry.h"
 #include "python/py_planner.h"
-#include "sim/file_io.h"
-#include "sim/generate.h"
-#include "sim/import/scene.h"
-#include "sim/world.h"
-#include "sim/yaml_reader.h"
+#include "sim/core/file_io.h"
+#include "sim/truth/generate.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/world.h"
+#include "sim/core/yaml_reader.h"
 
 namespace py = pybind11;
 

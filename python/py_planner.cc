@@ -7,8 +7,8 @@
 #include <cstring>
 #include <limits>
 
-#include "planner/registry.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/registry.h"
+#include "sim/core/yaml_reader.h"
 
 namespace py = pybind11;
 

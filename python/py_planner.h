@@ -1,4 +1,4 @@
-// Planners written in Python, in the planner registry (planner/registry.h)
+// Planners written in Python, in the planner registry (planner/common/registry.h)
 // beside the C++ ones, and the numpy views of the map they and Simulation
 // hand out.
 //
@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/costmap.h"
-#include "planner/planner.h"
-#include "sim/occupancy_grid.h"
+#include "planner/navigation/costmap.h"
+#include "planner/common/planner.h"
+#include "sim/core/occupancy_grid.h"
 
 namespace hphs {
 

@@ -47,7 +47,7 @@ gtest_discover_tests(hphs_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVER
 gtest_discover_tests(hphs_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   TEST_FILTER "${HPHS_COMMITTED_FIGURE_TESTS}" PROPERTIES TIMEOUT 900 LABELS regression)
 
-# Planner plugins for the tests (planner/plugin.h): the example's planner
+# Planner plugins for the tests (planner/common/plugin.h): the example's planner
 # built in the tree, and broken ones for every refusal.
 set(HPHS_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
 function(hphs_test_plugin target output)

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/costmap.h"
-#include "sim/occupancy_grid.h"
-#include "sim/world.h"
+#include "planner/navigation/costmap.h"
+#include "sim/core/occupancy_grid.h"
+#include "sim/truth/world.h"
 
 namespace hphs::test {
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "sim/geometry.h"
+#include "sim/core/geometry.h"
 
 namespace hphs {
 

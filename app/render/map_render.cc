@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "sim/file_io.h"
+#include "sim/core/file_io.h"
 
 // The PNG writer compiled here, private to this file (static): the shared
 // libstb's symbols resolve to whichever loaded library exports them first

@@ -12,9 +12,9 @@
 
 #include "app/render/canvas.h"
 #include "app/runner.h"
-#include "planner/planner.h"
-#include "sim/occupancy_grid.h"
-#include "sim/world.h"
+#include "planner/common/planner.h"
+#include "sim/core/occupancy_grid.h"
+#include "sim/truth/world.h"
 
 namespace hphs {
 
@@ -45,7 +45,7 @@ struct RenderOptions {
 
 Image render_frame(const FrameContent& content, const RenderOptions& options = {});
 
-// Writes an image as PNG, atomically (sim/file_io.h). Throws OutputError.
+// Writes an image as PNG, atomically (sim/core/file_io.h). Throws OutputError.
 void write_png(const Image& image, const std::string& path);
 
 // The frame of one planner cycle (videos, --debug-dir): the map so far, the

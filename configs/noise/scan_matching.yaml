@@ -1,4 +1,4 @@
-# The scan-matching front end (sim/scan_matcher.h) on top of a noise level:
+# The scan-matching front end (sim/mapping/scan_matcher.h) on top of a noise level:
 # each scan matched against the robot's own map around the odometry's
 # prediction (correlative search, then Gauss-Newton), no loop closure.
 scan_matching:

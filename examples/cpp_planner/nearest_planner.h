@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
-#include "planner/frontier_planner.h"
-#include "planner/planner.h"
+#include "planner/common/frontier_cells.h"
+#include "planner/common/planner.h"
 
 namespace nearest {
 
@@ -43,7 +43,7 @@ class NearestPlanner : public hphs::Planner {
 
  private:
   NearestOptions options_;
-  hphs::FrontierOptions cells_;        // what update_frontier_cells reads
+  hphs::FrontierCellOptions cells_;      // what update_frontier_cells reads
   hphs::PhantomFrontiers phantom_;
   int generation_ = -1;
   std::vector<uint8_t> flags_, live_;  // frontier cells; without phantoms

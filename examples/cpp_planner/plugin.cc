@@ -1,7 +1,7 @@
 // The plugin's one entry point: registers the planner "nearest" with its
 // options (defaults in NearestOptions, the reader below) and its factory.
 #include "nearest_planner.h"
-#include "planner/plugin.h"
+#include "planner/common/plugin.h"
 
 namespace nearest {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "sim/geometry.h"
+#include "sim/core/geometry.h"
 
 namespace hphs {
 

@@ -20,8 +20,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/geometry.h"
-#include "sim/occupancy_grid.h"
+#include "sim/core/geometry.h"
+#include "sim/core/occupancy_grid.h"
 
 namespace hphs {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "planner/common/dtw.h"
-#include "sim/geometry.h"
+#include "sim/core/geometry.h"
 
 namespace hphs {
 

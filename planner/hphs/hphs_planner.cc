@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "planner/frontier_planner.h"
+#include "planner/common/frontier_cells.h"
 
 namespace hphs {
 
@@ -186,7 +186,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   const int w = map.width(), h = map.height();
   std::vector<uint8_t> flags(static_cast<size_t>(w) * h, 0);
-  FrontierOptions dense;
+  FrontierCellOptions dense;
   detect_frontier_cells(map, {map.origin_x(), map.origin_y()}, {map.origin_x() + w - 1, map.origin_y() + h - 1},
                         dense, &flags);
   std::vector<int> group_of, sizes;

@@ -16,8 +16,8 @@
 #include "planner/hphs/path_field.h"
 #include "planner/hphs/arrangement.h"
 #include "planner/hphs/sampling.h"
-#include "planner/known_bounds.h"
-#include "planner/planner.h"
+#include "planner/common/known_bounds.h"
+#include "planner/common/planner.h"
 
 namespace hphs {
 

@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "planner/costmap.h"
-#include "sim/geometry.h"
+#include "planner/navigation/costmap.h"
+#include "sim/core/geometry.h"
 
 namespace hphs {
 

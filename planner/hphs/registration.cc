@@ -1,6 +1,6 @@
 // HPHS (the paper's method) and its tour variant in the planner registry.
 #include "planner/hphs/hphs_planner.h"
-#include "planner/registry.h"
+#include "planner/common/registry.h"
 
 namespace hphs {
 

@@ -12,9 +12,9 @@
 
 #include <vector>
 
-#include "sim/geometry.h"
-#include "sim/lidar.h"
-#include "sim/occupancy_grid.h"
+#include "sim/core/geometry.h"
+#include "sim/core/scan.h"
+#include "sim/core/occupancy_grid.h"
 
 namespace hphs {
 

@@ -10,8 +10,8 @@
 #include "app/aggregate.h"
 #include "app/batch.h"
 #include "app/config.h"
-#include "sim/import/scene.h"
-#include "sim/yaml_reader.h"
+#include "sim/truth/import/scene.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 namespace {

@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "app/aggregate.h"
-#include "sim/yaml_reader.h"
+#include "sim/core/yaml_reader.h"
 #include "test_util.h"
 
 extern char** environ;

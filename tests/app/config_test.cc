@@ -8,13 +8,13 @@
 #include <fstream>
 #include <utility>
 
-#include "planner/frontier_planner.h"
+#include "planner/frontier/frontier_planner.h"
 #include "planner/hphs/hphs_planner.h"
-#include "planner/registry.h"
-#include "planner/tare_planner.h"
-#include "planner/tdle_planner.h"
-#include "sim/world.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/registry.h"
+#include "planner/tare/tare_planner.h"
+#include "planner/tdle/tdle_planner.h"
+#include "sim/truth/world.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 namespace {

@@ -10,8 +10,8 @@
 #include "app/outputs.h"
 #include "app/runner.h"
 #include "app/session.h"
-#include "sim/import/scene.h"
-#include "sim/sensor_faults.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/sensor_faults.h"
 #include "test_util.h"
 
 namespace hphs {

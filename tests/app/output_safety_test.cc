@@ -20,8 +20,8 @@
 #include "app/config.h"
 #include "app/output_dir.h"
 #include "app/render/map_render.h"
-#include "sim/import/scene.h"
-#include "sim/yaml_reader.h"
+#include "sim/truth/import/scene.h"
+#include "sim/core/yaml_reader.h"
 #include "test_util.h"
 
 namespace hphs {

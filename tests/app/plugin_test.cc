@@ -1,4 +1,4 @@
-// Planner plugins (planner/plugin.h, app/plugins.h): the example's planner
+// Planner plugins (planner/common/plugin.h, app/plugins.h): the example's planner
 // loads and runs; every kind of bad plugin is refused with one line naming
 // the file, exit code 2, nothing run and no output folder made.
 #include "app/plugins.h"
@@ -11,9 +11,9 @@
 
 #include "app/batch.h"
 #include "app/config.h"
-#include "planner/plugin.h"
-#include "planner/registry.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/plugin.h"
+#include "planner/common/registry.h"
+#include "sim/core/yaml_reader.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "sim/yaml_reader.h"
+#include "sim/core/yaml_reader.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -10,10 +10,10 @@
 
 #include "app/config.h"
 #include "app/outputs.h"
-#include "sim/generate.h"
-#include "sim/import/scene.h"
-#include "sim/world.h"
-#include "sim/yaml_reader.h"
+#include "sim/truth/generate.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/world.h"
+#include "sim/core/yaml_reader.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -4,8 +4,8 @@
 
 #include "app/outputs.h"
 #include "app/runner.h"
-#include "planner/registry.h"
-#include "sim/import/scene.h"
+#include "planner/common/registry.h"
+#include "sim/truth/import/scene.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -9,16 +9,16 @@
 
 #include "app/config.h"
 #include "app/runner.h"
-#include "planner/costmap.h"
-#include "planner/frontier_planner.h"
-#include "planner/grid_search.h"
+#include "planner/navigation/costmap.h"
+#include "planner/frontier/frontier_planner.h"
+#include "planner/navigation/grid_search.h"
 #include "planner/hphs/hphs_planner.h"
 #include "planner/hphs/sampling.h"
-#include "sim/ground_truth.h"
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/physics.h"
-#include "sim/scan_matcher.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/physics.h"
+#include "sim/mapping/scan_matcher.h"
 
 namespace hphs {
 namespace {
@@ -115,7 +115,7 @@ void BM_ScanMatch(benchmark::State& st) {
 }
 BENCHMARK(BM_ScanMatch)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
-// The observable-area reference, once per run (sim/ground_truth.h).
+// The observable-area reference, once per run (sim/truth/ground_truth.h).
 void BM_GroundTruthObservable(benchmark::State& st) {
   World w = scene(static_cast<int>(st.range(0)));
   GroundTruthOptions o;

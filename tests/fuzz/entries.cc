@@ -9,13 +9,13 @@
 #include "app/batch.h"
 #include "app/config.h"
 #include "app/output_dir.h"
-#include "sim/file_io.h"
-#include "sim/ground_truth.h"
-#include "sim/import/map_server.h"
-#include "sim/import/scene.h"
-#include "sim/import/sdf.h"
-#include "sim/physics.h"
-#include "sim/yaml_reader.h"
+#include "sim/core/file_io.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/truth/import/map_server.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/import/sdf.h"
+#include "sim/truth/physics.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs::fuzz {
 

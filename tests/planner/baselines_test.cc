@@ -10,7 +10,7 @@
 #include "app/runner.h"
 #include "planner/common/coverage.h"
 #include "planner/common/tour.h"
-#include "planner/tdle_planner.h"
+#include "planner/tdle/tdle_planner.h"
 #include "test_util.h"
 
 namespace hphs {

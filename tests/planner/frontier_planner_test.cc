@@ -1,8 +1,8 @@
-#include "planner/frontier_planner.h"
+#include "planner/frontier/frontier_planner.h"
 
 #include <gtest/gtest.h>
 
-#include "planner/costmap.h"
+#include "planner/navigation/costmap.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -1,11 +1,11 @@
-#include "planner/grid_search.h"
+#include "planner/navigation/grid_search.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "planner/navigation.h"
+#include "planner/navigation/navigation.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -9,14 +9,14 @@
 #include <random>
 #include <string>
 
-#include "planner/costmap.h"
-#include "planner/frontier_planner.h"
+#include "planner/navigation/costmap.h"
+#include "planner/frontier/frontier_planner.h"
 #include "planner/hphs/path_field.h"
-#include "planner/known_bounds.h"
-#include "sim/generate.h"
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/physics.h"
+#include "planner/common/known_bounds.h"
+#include "sim/truth/generate.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/physics.h"
 
 namespace hphs {
 namespace {

@@ -2,7 +2,7 @@
 // or newer hphs-sim): refused before its entry point runs.
 #include <cstdlib>
 
-#include "planner/plugin.h"
+#include "planner/common/plugin.h"
 
 extern "C" __attribute__((visibility("default"))) int hphs_plugin_api_version() { return HPHS_PLUGIN_API_VERSION + 41; }
 extern "C" __attribute__((visibility("default"))) void hphs_plugin_register(hphs::PluginRegistrar*) {

@@ -1,6 +1,6 @@
 // A plugin whose second planner takes a built-in planner's name: refused,
 // and its first planner is not registered either (all or none).
-#include "planner/plugin.h"
+#include "planner/common/plugin.h"
 
 namespace {
 

@@ -12,12 +12,12 @@
 
 #include "app/config.h"
 #include "app/runner.h"
-#include "sim/generate.h"
-#include "sim/import/mesh.h"
-#include "sim/import/model_path.h"
-#include "sim/import/scene.h"
-#include "sim/import/sdf.h"
-#include "sim/yaml_reader.h"
+#include "sim/truth/generate.h"
+#include "sim/truth/import/mesh.h"
+#include "sim/truth/import/model_path.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/import/sdf.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/generate.h"
+#include "sim/truth/generate.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "app/runner.h"
-#include "sim/ground_truth.h"
-#include "sim/yaml_reader.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 namespace {

@@ -1,13 +1,13 @@
-#include "sim/ground_truth.h"
+#include "sim/truth/ground_truth.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/physics.h"
-#include "sim/world.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/physics.h"
+#include "sim/truth/world.h"
 #include "test_util.h"
 
 namespace hphs {

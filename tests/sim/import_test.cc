@@ -7,11 +7,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "sim/ground_truth.h"
-#include "sim/import/map_server.h"
-#include "sim/import/scene.h"
-#include "sim/import/sdf.h"
-#include "sim/yaml_reader.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/truth/import/map_server.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/import/sdf.h"
+#include "sim/core/yaml_reader.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -1,4 +1,4 @@
-#include "sim/lidar.h"
+#include "sim/truth/lidar.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <tuple>
 
-#include "sim/physics.h"
-#include "sim/world.h"
+#include "sim/truth/physics.h"
+#include "sim/truth/world.h"
 #include "test_util.h"
 
 namespace hphs {

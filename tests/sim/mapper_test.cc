@@ -1,10 +1,11 @@
-#include "sim/mapper.h"
+#include "sim/mapping/mapper.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/physics.h"
+#include "sim/truth/lidar.h"
+#include "sim/truth/physics.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -1,12 +1,12 @@
-#include "sim/scan_matcher.h"
+#include "sim/mapping/scan_matcher.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/physics.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/physics.h"
 #include "test_util.h"
 
 namespace hphs {

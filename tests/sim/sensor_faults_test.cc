@@ -1,4 +1,4 @@
-#include "sim/sensor_faults.h"
+#include "sim/truth/sensor_faults.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/world.h"
+#include "sim/truth/world.h"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/generate.h"
-#include "sim/physics.h"
-#include "sim/ground_truth.h"
-#include "sim/yaml_reader.h"
+#include "sim/truth/generate.h"
+#include "sim/truth/physics.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/core/yaml_reader.h"
 #include "test_util.h"
 
 namespace hphs {

@@ -1,0 +1,85 @@
+#include "planner/common/frontier_cells.h"
+
+#include <algorithm>
+
+namespace hphs {
+
+void detect_frontier_cells(const OccupancyGrid& map, CellIndex lo, CellIndex hi,
+                           const FrontierCellOptions& o, std::vector<uint8_t>* flags) {
+  const int w = map.width(), h = map.height();
+  int x0 = std::max(0, lo.x - map.origin_x()), y0 = std::max(0, lo.y - map.origin_y());
+  int x1 = std::min(w - 1, hi.x - map.origin_x()), y1 = std::min(h - 1, hi.y - map.origin_y());
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      int i = y * w + x;
+      uint8_t f = 0;
+      if (map.state_at(i) == CellState::kUnknown && x > 0 && y > 0 && x < w - 1 && y < h - 1) {
+        int unknown = 0, free = 0;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (dx == 0 && dy == 0) continue;
+            CellState s = map.state_at(i + dy * w + dx);
+            unknown += s == CellState::kUnknown;
+            free += s == CellState::kFree;
+          }
+        }
+        f = unknown >= o.min_unknown_neighbours && free >= o.min_free_neighbours;
+      }
+      (*flags)[i] = f;
+    }
+  }
+}
+
+void update_frontier_cells(const PlannerInput& in, const FrontierCellOptions& o, int* generation,
+                           std::vector<uint8_t>* flags) {
+  const OccupancyGrid& map = *in.map;
+  if (*generation != map.generation() || flags->size() != static_cast<size_t>(map.width()) * map.height()) {
+    *generation = map.generation();
+    flags->assign(static_cast<size_t>(map.width()) * map.height(), 0);
+    detect_frontier_cells(map, {map.origin_x(), map.origin_y()},
+                          {map.origin_x() + map.width() - 1, map.origin_y() + map.height() - 1}, o, flags);
+  } else if (in.changes != nullptr) {
+    // A cell's predicate depends on its 3 x 3 block: revisit around each change.
+    for (const CellChange& c : *in.changes) {
+      detect_frontier_cells(map, {c.cell.x - 1, c.cell.y - 1}, {c.cell.x + 1, c.cell.y + 1}, o, flags);
+    }
+  } else {
+    detect_frontier_cells(map, {in.dirty_lo.x - 1, in.dirty_lo.y - 1}, {in.dirty_hi.x + 1, in.dirty_hi.y + 1}, o,
+                          flags);
+  }
+}
+
+int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int radius, std::vector<int>* group_of,
+                         std::vector<int>* sizes) {
+  group_of->assign(flags.size(), -1);
+  sizes->clear();
+  std::vector<int> stack;
+  for (int i = 0; i < w * h; ++i) {
+    if (!flags[i] || (*group_of)[i] >= 0) continue;
+    const int g = static_cast<int>(sizes->size());
+    int n = 0;
+    stack.assign(1, i);
+    (*group_of)[i] = g;
+    while (!stack.empty()) {
+      int j = stack.back();
+      stack.pop_back();
+      ++n;
+      int x = j % w, y = j / w;
+      for (int dy = -radius; dy <= radius; ++dy) {
+        for (int dx = -radius; dx <= radius; ++dx) {
+          int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+          int k = yy * w + xx;
+          if (flags[k] && (*group_of)[k] < 0) {
+            (*group_of)[k] = g;
+            stack.push_back(k);
+          }
+        }
+      }
+    }
+    sizes->push_back(n);
+  }
+  return static_cast<int>(sizes->size());
+}
+
+}  // namespace hphs

@@ -1,0 +1,62 @@
+// The frontier-based baseline (Orsulic et al. 2019 detection, Yamauchi's
+// goal choice; see ../shared/paper/baselines.md).
+//
+// Dense frontier cells: unknown cells with at least min_unknown unknown and
+// min_free free 8-neighbours, kept incrementally: after each scan only the
+// changed box (dilated by one cell) is re-evaluated. Goal: the frontier
+// group (8-connected up to one-cell gaps, at least min_group_cells) nearest by path distance;
+// groups reached without clearing, found unreachable or without progress
+// are blacklisted. Done when no reachable frontier group is left for
+// done_confirm_cycles cycles in a row.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/common/frontier_cells.h"
+#include "planner/common/frontier_rules.h"
+#include "planner/navigation/grid_search.h"
+#include "planner/common/planner.h"
+
+namespace hphs {
+
+// The dense predicate and the grouping (min_unknown_neighbours,
+// min_free_neighbours, group_radius_cells, min_group_cells) are the shared
+// frontier cells' (planner/common/frontier_cells.h).
+struct FrontierOptions : FrontierCellOptions {
+  double blacklist_radius_m = 1.0;  // frontier cells this close to a blacklisted goal are ignored
+  double progress_timeout_s = 30.0; // a goal held this long is blacklisted (explore_lite default)
+  double goal_check_radius_m = 0.5; // the goal stays valid while a frontier cell lies this close
+  int done_confirm_cycles = 10;     // done only after this many cycles in a row without a goal
+  PhantomOptions phantom;           // the shared rule: no frontier where repeated looks saw nothing
+};
+
+class FrontierPlanner : public Planner {
+ public:
+  explicit FrontierPlanner(const FrontierOptions& options) : options_(options) {}
+  PlannerDecision plan(const PlannerInput& input) override;
+  PlannerDebug debug() const override { return debug_; }
+
+  // The current frontier flags, phantoms removed (for tests and rendering).
+  const std::vector<uint8_t>& frontier_flags() const { return live_; }
+
+ private:
+  FrontierOptions options_;
+  std::vector<uint8_t> flags_;  // the dense predicate, kept incrementally
+  std::vector<uint8_t> live_;   // ... without phantoms (PhantomFrontiers), each cycle
+  PhantomFrontiers phantom_{options_.phantom};
+  int generation_ = -1;  // the map window's, when flags_ was last sized
+  std::vector<Vec2> blacklist_;
+  bool has_goal_ = false;
+  Vec2 goal_;
+  double goal_since_s_ = 0.0;
+  GridSearch search_;
+  PlannerDebug debug_;
+  std::vector<int> group_of_;
+  int idle_cycles_ = 0;
+
+  bool blacklisted(Vec2 p) const;
+  bool goal_still_frontier(const OccupancyGrid& map) const;
+};
+
+}  // namespace hphs

@@ -1,0 +1,92 @@
+// TARE (Cao et al., RSS 2021) reduced to 2-D: a hierarchy of a coarse
+// global plan over subspaces and a detailed local plan over viewpoints
+// (facts in ../shared/paper/baselines.md).
+//
+// Targets: "surface" cells (occupied cells bordering known free space) not
+// yet observed from within coverage_range_m, and dense frontier cells
+// (planner/frontier_planner's predicate), one per 2 x 2 block.
+// Global: a grid of cell_m subspaces, each UNSEEN (nothing known), EXPLORING
+// (more than covered_max_targets targets) or COVERED. An open tour from the
+// robot over the EXPLORING subspaces outside the local horizon, by nearest
+// neighbour, 2-opt and Or-opt (planner/common/tour.h); the robot's leg by
+// path distance, the others Euclidean.
+// Local: in the square horizon of horizon_m around the robot, viewpoints on
+// a viewpoint_spacing_m lattice of reachable known-free cells cover the
+// targets they see in line of sight within coverage_range_m, if at least
+// min_view_gain; targets no such viewpoint sees are given up. Randomised
+// greedy set cover (one of the top_k by gain), then an open tour from the
+// robot that ends at the first global subspace (the stitch); repeated
+// cover_rounds times, the shortest kept. The robot goes to the first
+// viewpoint of the local tour, or to the first global subspace when the
+// horizon holds nothing to cover. Replans every replan_period_s and when a
+// goal is reached or unreachable. Done when no target is left to cover;
+// targets no viewpoint covers (behind a slit, seen at a grazing angle) are
+// first looked at once each from a view point, as every planner here does.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <unordered_set>
+#include <vector>
+
+#include "planner/common/frontier_rules.h"
+#include "planner/common/look_backlog.h"
+#include "planner/navigation/grid_search.h"
+#include "planner/common/planner.h"
+
+namespace hphs {
+
+struct TareOptions {
+  double cell_m = 6.0;
+  int covered_max_targets = 3;
+  double horizon_m = 20.0;
+  double viewpoint_spacing_m = 0.6;
+  double coverage_range_m = 10.0;   // the mapper's free-space trace range
+  int min_view_gain = 3;            // a viewpoint must cover this many targets ("enough new surface")
+  int top_k = 3;
+  int cover_rounds = 10;
+  double replan_period_s = 1.0;
+  double blacklist_radius_m = 0.5;  // targets this close to an unreachable goal are dropped
+  uint64_t seed = 1;
+  PhantomOptions phantom;  // the shared rule (set from frontier_rules)
+  // Ours: before "done" while targets are left that no viewpoint covers,
+  // each is looked at once from a view point (planner/common/look_backlog.h).
+  bool look_at_unreachable = true;
+  LookBacklogOptions look = {.max_distance_m = 5.0};  // derived = 0.5 E
+};
+
+enum class SubspaceState : uint8_t { kUnseen, kExploring, kCovered };
+
+class TarePlanner : public Planner {
+ public:
+  explicit TarePlanner(const TareOptions& options) : options_(options), rng_(options.seed) {}
+  PlannerDecision plan(const PlannerInput& input) override;
+  PlannerDebug debug() const override { return debug_; }
+
+ private:
+  TareOptions options_;
+  std::mt19937_64 rng_;
+  int generation_ = -1;
+  std::vector<uint8_t> frontier_;           // per map cell: the dense frontier predicate
+  PhantomFrontiers phantom_{options_.phantom};  // the shared rule: no frontier where repeated looks saw nothing
+  bool live_frontier(int i) const { return frontier_[i] && !phantom_.phantom_at(i); }
+  std::unordered_set<uint64_t> covered_;      // global cells of surface observed from close by
+  std::unordered_set<uint64_t> abandoned_;    // targets no reachable viewpoint covers
+  std::vector<CellIndex> goal_targets_;      // what the pursued viewpoint should cover
+  std::vector<Vec2> blacklist_;
+  LookBacklog looks_{options_.look};
+  bool looking_ = false;  // the goal is the backlog's, handed over as a look
+  int known_before_look_ = 0;
+  bool has_goal_ = false;
+  Vec2 goal_;
+  double last_plan_s_ = -1e9;
+  GridSearch search_;
+  PlannerDebug debug_;
+
+  void observe(const PlannerInput& in);
+  std::vector<CellIndex> targets(const OccupancyGrid& map) const;
+  // Done, unless a target still borders unknown space and gets a look.
+  PlannerDecision done_or_look(const OccupancyGrid& map, Vec2 robot);
+};
+
+}  // namespace hphs

@@ -1,0 +1,394 @@
+#include "planner/tdle/tdle_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "planner/common/dtw.h"
+#include "planner/common/look_backlog.h"
+#include "planner/navigation/costmap.h"
+#include "planner/common/frontier_cells.h"
+
+namespace hphs {
+
+double tdle_order_score(const std::vector<int>& order, const TdleRegionOrderInput& in) {
+  if (order.empty()) return 0.0;
+  std::vector<Vec2> seq;
+  for (int k : order) seq.push_back(in.indices[k]);
+  const double n = static_cast<double>(seq.size()), m = static_cast<double>(in.previous.size());
+  double L = 0.0;
+  for (size_t i = 1; i < seq.size(); ++i) {
+    Vec2 d = seq[i] - seq[i - 1];
+    L += d.x * d.x + d.y * d.y;
+  }
+  Vec2 c0 = in.centres[order[0]];
+  double l1 = std::fabs(c0.x - in.robot.x) + std::fabs(c0.y - in.robot.y);
+  return 7.0 * std::exp(-dtw(seq, in.previous) / (n + m)) - L / (n + 1.0) - 2.0 * l1;
+}
+
+std::vector<int> tdle_order(const TdleRegionOrderInput& in, int exact_below) {
+  const int n = static_cast<int>(in.centres.size());
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  if (n < 2) return order;
+  if (n < exact_below) {
+    std::vector<int> best = order;
+    double best_score = tdle_order_score(order, in);
+    while (std::next_permutation(order.begin(), order.end())) {
+      double s = tdle_order_score(order, in);
+      if (s > best_score) {
+        best_score = s;
+        best = order;
+      }
+    }
+    return best;
+  }
+  // Nearest neighbour by L1 distance, from the robot.
+  std::vector<int> out;
+  std::vector<bool> used(n, false);
+  Vec2 at = in.robot;
+  for (int k = 0; k < n; ++k) {
+    int pick = -1;
+    double best = 1e18;
+    for (int j = 0; j < n; ++j) {
+      double d = std::fabs(in.centres[j].x - at.x) + std::fabs(in.centres[j].y - at.y);
+      if (!used[j] && d < best) {
+        best = d;
+        pick = j;
+      }
+    }
+    used[pick] = true;
+    out.push_back(pick);
+    at = in.centres[pick];
+  }
+  return out;
+}
+
+int tdle_edge(const OccupancyGrid& map, Vec2 a, Vec2 b) {
+  int result = 2;
+  walk_line(map.cell_of(a), map.cell_of(b), [&](CellIndex c) {
+    CellState s = map.state(c);
+    if (s == CellState::kOccupied) {
+      result = 0;
+      return false;
+    }
+    if (s == CellState::kUnknown) result = 1;  // keep walking: an obstacle behind still rejects
+    return true;
+  });
+  return result;
+}
+
+void TdlePlanner::add_point(Vec2 p) {
+  for (const Vec2& b : blacklist_) {
+    if (distance(p, b) < options_.blacklist_radius_m) return;
+  }
+  for (const Vec2& q : points_) {
+    if (distance(p, q) < options_.min_spacing_m) return;
+  }
+  points_.push_back(p);
+  if (static_cast<int>(points_.size()) > options_.max_points) points_.erase(points_.begin());
+}
+
+namespace {
+uint64_t bucket_key(int bx, int by) { return cell_key({bx, by}); }
+int bucket(double v) { return static_cast<int>(std::floor(v)); }  // 1 m buckets
+}  // namespace
+
+void TdlePlanner::Tree::reset(Vec2 root) {
+  nodes.clear();
+  buckets.clear();
+  add(root);
+}
+
+void TdlePlanner::Tree::add(Vec2 p) {
+  buckets[bucket_key(bucket(p.x), bucket(p.y))].push_back(static_cast<int>(nodes.size()));
+  nodes.push_back(p);
+}
+
+size_t TdlePlanner::Tree::nearest(Vec2 p) const {
+  // Rings of buckets outward until the ring is farther than the best node.
+  const int bx = bucket(p.x), by = bucket(p.y);
+  size_t best = 0;
+  double best_d = 1e18;
+  for (int ring = 0;; ++ring) {
+    for (int dy = -ring; dy <= ring; ++dy) {
+      for (int dx = -ring; dx <= ring; ++dx) {
+        if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+        auto it = buckets.find(bucket_key(bx + dx, by + dy));
+        if (it == buckets.end()) continue;
+        for (int i : it->second) {
+          double d = distance(nodes[i], p);
+          if (d < best_d || (d == best_d && static_cast<size_t>(i) < best)) {
+            best_d = d;
+            best = static_cast<size_t>(i);
+          }
+        }
+      }
+    }
+    // Every node in a farther ring is at least `ring` metres away.
+    if (best_d <= ring || ring > 4096) return best;
+  }
+}
+
+void TdlePlanner::grow(Tree* tree, const OccupancyGrid& map, const Box2& box, bool local, Vec2 robot) {
+  std::uniform_real_distribution<double> ux(box.min_x, box.max_x), uy(box.min_y, box.max_y);
+  Vec2 sample{ux(rng_), uy(rng_)};
+  Vec2 from = tree->nodes[tree->nearest(sample)];
+  double best = distance(from, sample);
+  if (best < 1e-9) return;
+  Vec2 to = best <= options_.stride_m ? sample : from + (options_.stride_m / best) * (sample - from);
+  int edge = tdle_edge(map, from, to);
+  if (edge == 0) return;
+  if (edge == 1) {
+    add_point(to);
+    if (local) tree->reset(robot);  // the local tree restarts at the robot
+    return;
+  }
+  tree->add(to);
+}
+
+bool TdlePlanner::keep_point(const OccupancyGrid& map, const Costmap& costmap, Vec2 p) const {
+  CellIndex c = map.cell_of(p);
+  if (map.contains(c)) {
+    int i = map.index(c);
+    if (map.state_at(i) == CellState::kOccupied) return false;
+    if (costmap.lethal_at(i)) return false;  // next to an obstacle, known or not
+    if (costmap.extra_cost_at(i) > options_.max_extra_cost) return false;
+  }
+  // The shared rule: nothing repeated looks could see into.
+  if (phantom_.phantom_point(map, p, 0.3)) return false;
+  // Information check: enough unknown cells among the samples around it.
+  const int k = options_.info_samples / 2, step = options_.info_spacing_cells;
+  int unknown = 0;
+  for (int dy = -k; dy <= k; ++dy) {
+    for (int dx = -k; dx <= k; ++dx) {
+      unknown += map.state({c.x + dx * step, c.y + dy * step}) == CellState::kUnknown;
+    }
+  }
+  return unknown >= options_.min_unknown_samples;
+}
+
+bool TdlePlanner::sweep_frontier_cells(const PlannerInput& in, Vec2* out) {
+  const OccupancyGrid& map = *in.map;
+  const FrontierCellOptions fo;
+  update_frontier_cells(in, fo, &frontier_generation_, &frontier_cells_);
+  std::vector<int> group_of, sizes;
+  group_frontier_cells(frontier_cells_, map.width(), map.height(), fo.group_radius_cells, &group_of, &sizes);
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < frontier_cells_.size(); ++i) {
+    if (!frontier_cells_[i] || sizes[group_of[i]] < fo.min_group_cells) continue;
+    const Vec2 p = map.center_of(map.cell_at(static_cast<int>(i)));
+    const double d = distance(p, in.pose.position());
+    // Not keep_point's inflation and information filters: what the trees
+    // missed lies in pockets and behind slits, where navigation snaps the
+    // goal to a free cell or looks at it from a view point.
+    if (d >= best || phantom_.phantom_point(map, p, 0.3)) continue;
+    bool dropped = false;
+    for (const Vec2& b : blacklist_) dropped = dropped || distance(p, b) < options_.blacklist_radius_m;
+    if (dropped) continue;
+    best = d;
+    *out = p;
+  }
+  return std::isfinite(best);
+}
+
+PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
+  const Vec2 robot = in.pose.position();
+  if (!started_) {
+    started_ = true;
+    global_tree_.reset(robot);
+    local_tree_.reset(robot);
+    last_time_ = last_found_s_ = in.time_s;
+  }
+  phantom_.update(map, robot);
+  if (!known_.update(in)) return PlannerDecision::keep();
+  const double res = map.resolution();
+  const CellIndex lo = known_.lo(), hi = known_.hi();
+  Box2 box{lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res};
+
+  // Grow both trees by the iterations this much simulated time allows.
+  iteration_credit_ += options_.iterations_per_s * (in.time_s - last_time_);
+  last_time_ = in.time_s;
+  for (; iteration_credit_ >= 1.0; iteration_credit_ -= 1.0) {
+    grow(&global_tree_, map, box, false, robot);
+    grow(&local_tree_, map, box, true, robot);
+  }
+
+  auto is_swept = [&](Vec2 p) {
+    return std::any_of(swept_.begin(), swept_.end(), [&](Vec2 q) { return distance(q, p) < 1e-9; });
+  };
+  for (const NavEvent& e : in.events) {
+    if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
+    if (is_swept(goal_)) {
+      // A sweep's point is tried once: reached (or looked at) or not,
+      // the sweep will name what is still left. A try that mapped next
+      // to nothing is a strike; after max_sweep_strikes the sweeps stop
+      // (what is left is slivers no view resolves).
+      blacklist_.push_back(goal_);
+      if (known_cell_count(map) - sweep_known_before_ < options_.sweep_min_gain_cells) ++sweep_strikes_;
+      has_goal_ = false;
+      continue;
+    }
+    // Unreachable: never again. Reached while it still looks like a
+    // frontier: dropped, and never again the second time (an unknown
+    // pocket no view reaches), so a doorway seen badly once stays open.
+    if (e.kind == NavEvent::Kind::kUnreachable) {
+      blacklist_.push_back(goal_);
+    } else if (keep_point(map, *in.costmap, goal_)) {
+      bool again = std::any_of(reached_.begin(), reached_.end(),
+                               [&](Vec2 q) { return distance(q, goal_) < options_.blacklist_radius_m; });
+      if (again) blacklist_.push_back(goal_);
+      reached_.push_back(goal_);
+      points_.erase(std::remove_if(points_.begin(), points_.end(),
+                                   [&](Vec2 p) { return distance(p, goal_) < 1e-9; }),
+                    points_.end());
+    }
+    has_goal_ = false;
+  }
+  const Costmap& cm = *in.costmap;
+  points_.erase(std::remove_if(points_.begin(), points_.end(),
+                               [&](Vec2 p) {
+                                 for (const Vec2& b : blacklist_) {
+                                   if (distance(p, b) < options_.blacklist_radius_m) return true;
+                                 }
+                                 if (is_swept(p)) return !borders_unknown(map, map.cell_of(p));
+                                 if (!keep_point(map, cm, p)) return true;
+                                 for (const Vec2& b : blacklist_) {
+                                   if (distance(p, b) < options_.blacklist_radius_m) return true;
+                                 }
+                                 return false;
+                               }),
+                points_.end());
+  if (points_.empty() && in.time_s - last_found_s_ >= options_.idle_done_s &&
+      sweep_strikes_ < options_.max_sweep_strikes) {
+    // Before the exploration is declared done, a sweep of the map's
+    // frontier cells: random trees can miss a corridor for idle_done_s,
+    // and "done" must not depend on the sampling's luck. The nearest cell
+    // the filter keeps becomes a frontier point.
+    Vec2 p;
+    if (sweep_frontier_cells(in, &p)) {
+      points_.push_back(p);
+      swept_.push_back(p);
+    }
+  }
+  debug_.frontiers = points_;
+  if (points_.empty()) {
+    // Done once the trees have found nothing that survives the filter for
+    // idle_done_s.
+    debug_.has_target = false;
+    has_goal_ = false;
+    if (in.time_s - last_found_s_ >= options_.idle_done_s) return PlannerDecision::done();
+    return PlannerDecision::keep();
+  }
+  last_found_s_ = in.time_s;
+  // The pursued goal is re-sent, not re-chosen, while it is still a
+  // frontier point; a new target is chosen when it is reached, found
+  // unreachable or dropped by the filter (checked every resend period).
+  if (has_goal_ && in.navigating) {
+    bool alive = std::any_of(points_.begin(), points_.end(), [&](Vec2 p) { return distance(p, goal_) < 1e-9; });
+    if (alive || in.time_s - last_goal_s_ < options_.resend_period_s) return PlannerDecision::keep();
+  }
+
+  // Regions: 3 x 3 over the known box.
+  const int g = options_.region_cells;
+  const double cw = (box.max_x - box.min_x) / g, ch = (box.max_y - box.min_y) / g;
+  std::vector<int> count(g * g, 0);
+  auto region_of = [&](Vec2 p) {
+    int cx = std::clamp(static_cast<int>((p.x - box.min_x) / cw), 0, g - 1);
+    int cy = std::clamp(static_cast<int>((p.y - box.min_y) / ch), 0, g - 1);
+    return cy * g + cx;
+  };
+  for (const Vec2& p : points_) ++count[region_of(p)];
+  TdleRegionOrderInput ord;
+  ord.robot = robot;
+  ord.previous = previous_order_;
+  std::vector<int> ids;
+  debug_.regions.clear();
+  debug_.region_states.assign(g * g, 0);
+  for (int r = 0; r < g * g; ++r) {
+    int cx = r % g, cy = r / g;
+    Box2 rb{box.min_x + cx * cw, box.min_y + cy * ch, box.min_x + (cx + 1) * cw, box.min_y + (cy + 1) * ch};
+    debug_.regions.push_back(rb);
+    bool take = count[r] >= options_.region_min_points;
+    if (!take) {
+      // Mostly unknown: sample its area on a coarse lattice.
+      int unknown = 0, total = 0;
+      for (double y = rb.min_y + 0.25; y < rb.max_y; y += 0.5) {
+        for (double x = rb.min_x + 0.25; x < rb.max_x; x += 0.5) {
+          ++total;
+          unknown += map.state(map.cell_of({x, y})) == CellState::kUnknown;
+        }
+      }
+      take = total > 0 && unknown > options_.region_unknown_share * total;
+    }
+    if (!take) continue;
+    ids.push_back(r);
+    ord.centres.push_back({0.5 * (rb.min_x + rb.max_x), 0.5 * (rb.min_y + rb.max_y)});
+    ord.indices.push_back({static_cast<double>(cx), static_cast<double>(cy)});
+  }
+  std::vector<int> order = tdle_order(ord, options_.exact_below);
+  previous_order_.clear();
+  debug_.order.clear();
+  for (int k : order) {
+    previous_order_.push_back(ord.indices[k]);
+    debug_.order.push_back(ids[k]);
+    debug_.region_states[ids[k]] = 1;
+  }
+  // The first region in the order that holds points, and the next one's centre.
+  size_t first = 0;
+  while (first < order.size() && count[ids[order[first]]] == 0) ++first;
+  int region = first < order.size() ? ids[order[first]] : region_of(points_.front());
+  Vec2 toward = first + 1 < order.size() ? ord.centres[order[first + 1]] : robot;
+  if (first < order.size()) debug_.region_states[region] = 2;
+
+  std::vector<Vec2> cand;
+  for (const Vec2& p : points_) {
+    if (region_of(p) == region) cand.push_back(p);
+  }
+  if (cand.empty()) cand = points_;
+  std::vector<double> G, IG, M;
+  for (const Vec2& p : cand) {
+    G.push_back(-distance(p, toward));
+    int n = 0;
+    for (const Vec2& q : points_) {
+      n += std::fabs(q.x - p.x) <= options_.ig_radius_m && std::fabs(q.y - p.y) <= options_.ig_radius_m;
+    }
+    IG.push_back(n);
+    double bearing = std::fabs(wrap_angle(std::atan2(p.y - robot.y, p.x - robot.x) - in.pose.yaw));
+    M.push_back(std::exp(2.0 * (2.0 * bearing / M_PI - 1.0)));
+  }
+  auto z = [](std::vector<double> v) {
+    double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size(), var = 0.0;
+    for (double x : v) var += (x - mean) * (x - mean);
+    double sd = std::sqrt(var / v.size());
+    for (double& x : v) x = sd > 1e-12 ? (x - mean) / sd : 0.0;
+    return v;
+  };
+  std::vector<double> zg = z(G), zi = z(IG);
+  size_t best = 0;
+  double best_score = -1e18;
+  for (size_t k = 0; k < cand.size(); ++k) {
+    double s = 0.5 * zg[k] + 0.5 * zi[k] - M[k];
+    if (s > best_score) {
+      best_score = s;
+      best = k;
+    }
+  }
+  last_goal_s_ = in.time_s;
+  debug_.has_target = true;
+  debug_.target = cand[best];
+  // Re-choosing the goal it already pursues changes nothing: navigation
+  // keeps its path, its replanning and its unreachable verdict.
+  if (has_goal_ && in.navigating && distance(cand[best], goal_) < 1e-9) return PlannerDecision::keep();
+  has_goal_ = true;
+  goal_ = cand[best];
+  // A point only the sweep found may lie behind an opening narrower than
+  // the robot: navigation may look at it from a view point.
+  if (!is_swept(goal_)) return PlannerDecision::go(goal_);
+  sweep_known_before_ = known_cell_count(map);
+  return PlannerDecision::look_at(goal_);
+}
+
+}  // namespace hphs

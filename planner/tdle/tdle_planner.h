@@ -1,0 +1,128 @@
+// TDLE (Zhao et al., CASE 2023) in 2-D: RRT frontier detection, a 3 x 3
+// regional division ordered by permutation with DTW, and a target chosen
+// inside the first region (facts in ../shared/paper/baselines.md).
+//
+// Detection: a global tree rooted at the start that keeps growing over the
+// known map's bounding box, and a local tree rooted at the robot, reset
+// after each frontier it finds; iterations_per_s per tree of simulated
+// time, stride_m per step. An edge is walked cell by cell: an occupied cell
+// rejects it, an unknown cell makes its end a frontier point, otherwise
+// the end joins the tree.
+// Filter: a point is added only if none lies within min_spacing_m; at most
+// max_points (the oldest dropped); points on inflated cost or with fewer
+// than min_unknown_samples unknown cells among info_samples^2 samples
+// spaced info_spacing_cells apart are removed each cycle.
+// Regions: a fixed 3 x 3 grid over the known map's bounding box; a region
+// takes part with at least region_min_points points or a mostly unknown
+// area. With fewer than 7 regions every order is scored,
+//   7 exp(-DTW(order, previous) / (n + m)) - L / (n + 1) - 2 |robot - c_0|_1,
+// L the sum of squared index distances between consecutive regions (DTW
+// over region indices); with 7 or more, nearest neighbour by L1 distance
+// (the published code's annealing branch never runs).
+// Target: among the points of the first region that has points, the
+// maximum of 0.5 z(G) + 0.5 z(IG) - M, z a standard score, G minus the
+// distance to the next region's centre, IG the points within +-1 m,
+// M = exp(2 (2 |bearing| / pi - 1)). The goal is re-sent every 0.7 s: it is
+// kept while it is still a frontier point, and a new target is chosen when
+// it is reached, found unreachable or dropped by the filter (our reading;
+// re-choosing it every 0.7 s makes the robot cycle between regions as the
+// L1 term of the order score follows it).
+// Done when no point has been left for idle_done_s.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/common/frontier_rules.h"
+#include "planner/common/known_bounds.h"
+#include "planner/common/planner.h"
+
+namespace hphs {
+
+struct TdleOptions {
+  double stride_m = 0.5;
+  int iterations_per_s = 150;     // per tree, per second of simulated time
+  double min_spacing_m = 0.5;
+  int max_points = 200;
+  double max_extra_cost = 2.0;    // costmap soft cost above this (near walls) drops a point
+  int info_samples = 5;           // 5 x 5 samples ...
+  int info_spacing_cells = 2;     // ... spaced 2 cells apart
+  int min_unknown_samples = 5;
+  int region_cells = 3;           // 3 x 3 regions
+  int region_min_points = 2;
+  double region_unknown_share = 0.5;
+  int exact_below = 7;            // permutations scored below this many regions
+  double ig_radius_m = 1.0;
+  double resend_period_s = 0.7;
+  double blacklist_radius_m = 0.5;  // points this close to an unreachable goal are dropped
+  double idle_done_s = 20.0;
+  uint64_t seed = 1;              // the trees' sampling
+  PhantomOptions phantom;         // the shared rule (set from frontier_rules)
+  int sweep_min_gain_cells = 50;  // a swept goal that maps fewer new cells than this is a strike ...
+  int max_sweep_strikes = 3;      // ... and after this many the sweeps stop
+};
+
+struct TdleRegionOrderInput {
+  std::vector<Vec2> centres;   // participating regions' centres (m)
+  std::vector<Vec2> indices;   // their (column, row) in the 3 x 3 grid
+  std::vector<Vec2> previous;  // the previous order's indices
+  Vec2 robot;
+};
+
+// The best order (indices into centres) by TDLE's score; exposed for tests.
+std::vector<int> tdle_order(const TdleRegionOrderInput& in, int exact_below);
+double tdle_order_score(const std::vector<int>& order, const TdleRegionOrderInput& in);
+
+// The RRT edge test: walks the cells from a to b. Returns 0 if an occupied
+// cell blocks it, 1 if an unknown cell lies on it (b is a frontier point),
+// 2 if it runs through free cells only.
+int tdle_edge(const OccupancyGrid& map, Vec2 a, Vec2 b);
+
+class TdlePlanner : public Planner {
+ public:
+  explicit TdlePlanner(const TdleOptions& options) : options_(options), rng_(options.seed) {}
+  PlannerDecision plan(const PlannerInput& input) override;
+  PlannerDebug debug() const override { return debug_; }
+
+ private:
+  TdleOptions options_;
+  std::mt19937_64 rng_;
+  // An RRT's nodes with a 1 m bucket grid for nearest-node queries.
+  struct Tree {
+    std::vector<Vec2> nodes;
+    std::unordered_map<uint64_t, std::vector<int>> buckets;
+    void reset(Vec2 root);
+    void add(Vec2 p);
+    size_t nearest(Vec2 p) const;
+  };
+  Tree global_tree_, local_tree_;
+  std::vector<Vec2> points_;  // frontier points, oldest first
+  PhantomFrontiers phantom_{options_.phantom};  // the shared rule: no frontier where repeated looks saw nothing
+  std::vector<Vec2> blacklist_;
+  std::vector<Vec2> reached_;  // goals reached while still frontier points
+  std::vector<Vec2> previous_order_;
+  bool started_ = false;
+  double last_time_ = 0.0, last_found_s_ = 0.0, last_goal_s_ = -1e9;
+  double iteration_credit_ = 0.0;
+  bool has_goal_ = false;
+  Vec2 goal_;
+  PlannerDebug debug_;
+  KnownBounds known_;
+
+  void grow(Tree* tree, const OccupancyGrid& map, const Box2& box, bool local, Vec2 robot);
+  void add_point(Vec2 p);
+  // The nearest frontier cell of the whole map, in a group of the frontier
+  // baseline's minimum size, not a phantom, that no blacklisted goal
+  // covers; false if none.
+  bool sweep_frontier_cells(const PlannerInput& in, Vec2* out);
+  std::vector<uint8_t> frontier_cells_;
+  std::vector<Vec2> swept_;  // the points the sweep added
+  int sweep_known_before_ = 0;  // known cells when the last swept goal was sent
+  int sweep_strikes_ = 0;       // swept goals that mapped next to nothing
+  int frontier_generation_ = -1;
+  bool keep_point(const OccupancyGrid& map, const Costmap& costmap, Vec2 p) const;
+};
+
+}  // namespace hphs

@@ -1,0 +1,176 @@
+#include "sim/mapping/mapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+namespace hphs {
+
+Mapper::Mapper(const MapperOptions& options)
+    : options_(options),
+      grid_(options.resolution_m, options.free_prob, options.occupied_prob),
+      hit_(prob_to_log_odds(options.hit_prob)),
+      miss_(prob_to_log_odds(options.miss_prob)),
+      min_(prob_to_log_odds(options.min_prob)),
+      max_(prob_to_log_odds(options.max_prob)) {}
+
+// Lays the per-cell hit heights out for the grid's current window, keeping
+// what was known.
+void Mapper::remap_heights() {
+  const int w = grid_.width(), h = grid_.height();
+  std::vector<float> lo(static_cast<size_t>(w) * h, std::numeric_limits<float>::infinity());
+  std::vector<float> hi(lo.size(), -std::numeric_limits<float>::infinity());
+  for (int y = 0; y < hz_h_; ++y) {
+    for (int x = 0; x < hz_w_; ++x) {
+      const size_t i = static_cast<size_t>(y) * hz_w_ + x;
+      if (!(hit_lo_[i] <= hit_hi_[i])) continue;
+      const int j = grid_.index({hz_ox_ + x, hz_oy_ + y});
+      lo[j] = hit_lo_[i];
+      hi[j] = hit_hi_[i];
+    }
+  }
+  hit_lo_.swap(lo);
+  hit_hi_.swap(hi);
+  hz_ox_ = grid_.origin_x();
+  hz_oy_ = grid_.origin_y();
+  hz_w_ = w;
+  hz_h_ = h;
+}
+
+void Mapper::insert(const Scan& scan) {
+  const int nk = scan.columns();
+  const int nc = scan.channels();
+  const Vec2 o = scan.pose.position();
+  const double range = options_.mapping_range_m;
+  const double res = options_.resolution_m;
+  const double h0 = scan.mount_height_m;
+  const double bmin = scan.band_min_m, bmax = scan.band_max_m;
+  const CellIndex c0 = grid_.cell_of(o);
+
+  // Per beam: its in-band planar interval up to its return (or the range),
+  // and its hit if the return lies in the band. Endpoints first, so the
+  // window can grow once for the whole scan.
+  hits_.clear();
+  segs_.resize(static_cast<size_t>(nk) * nc);
+  seg_end_.assign(nk, -1.0f);
+  // Each channel's slope and each column's direction, once per scan: both
+  // loops below use them for every beam.
+  chan_.resize(nc);
+  for (int c = 0; c < nc; ++c) {
+    const double e = scan.elevation_rad[c];
+    chan_[c] = {std::tan(e), std::cos(e), std::sin(e)};
+  }
+  dir_.resize(nk);
+  for (int k = 0; k < nk; ++k) {
+    const double a = scan.pose.yaw + scan.azimuth_rad[k];
+    dir_[k] = {std::cos(a), std::sin(a)};
+  }
+  CellIndex lo = c0, hi = c0;
+  auto widen = [&](CellIndex e) {
+    lo = {std::min(lo.x, e.x), std::min(lo.y, e.y)};
+    hi = {std::max(hi.x, e.x), std::max(hi.y, e.y)};
+  };
+  for (int k = 0; k < nk; ++k) {
+    const double ca = dir_[k].x, sa = dir_[k].y;
+    for (int c = 0; c < nc; ++c) {
+      const double t = chan_[c].tan_e;
+      const float r = scan.range(c, k);
+      double end = range;
+      if (r != Scan::kNoReturn) {
+        const double planar = r * chan_[c].cos_e;
+        const double z = h0 + r * chan_[c].sin_e;
+        if (planar <= range) {
+          end = planar;
+          if (z >= bmin && z <= bmax) {
+            end = planar + 0.5 * res;  // the hit lands half a cell behind the surface
+            CellIndex hc = grid_.cell_of({o.x + end * ca, o.y + end * sa});
+            hits_.push_back({hc, static_cast<float>(z)});
+            widen(hc);
+          }
+        }
+      }
+      // Where z(d) = h0 + d t lies in [bmin, bmax].
+      double d0 = 0.0, d1 = end;
+      if (t > 0) {
+        d0 = std::max(d0, (bmin - h0) / t);
+        d1 = std::min(d1, (bmax - h0) / t);
+      } else if (t < 0) {
+        d0 = std::max(d0, (bmax - h0) / t);
+        d1 = std::min(d1, (bmin - h0) / t);
+      } else if (h0 < bmin || h0 > bmax) {
+        d1 = -1.0;
+      }
+      Segment& sg = segs_[static_cast<size_t>(k) * nc + c];
+      sg = {static_cast<float>(d0), static_cast<float>(d1), static_cast<float>(t)};
+      if (d1 > d0 && d1 > seg_end_[k]) seg_end_[k] = static_cast<float>(d1);
+    }
+    if (seg_end_[k] > 0) widen(grid_.cell_of({o.x + seg_end_[k] * ca, o.y + seg_end_[k] * sa}));
+  }
+  grid_.ensure_contains(lo, hi);
+  last_lo_ = lo;
+  last_hi_ = hi;
+  if (stamp_generation_ != grid_.generation()) {
+    stamp_.assign(static_cast<size_t>(grid_.width()) * grid_.height(), 0);
+    stamp_generation_ = grid_.generation();
+    scan_id_ = 0;
+    remap_heights();
+  }
+  ++scan_id_;
+  const uint32_t miss_stamp = 2 * scan_id_;
+  const uint32_t hit_stamp = 2 * scan_id_ + 1;
+  float* data = grid_.data();
+
+  changes_.clear();
+  auto update = [&](CellIndex c, int i, float value) {
+    CellState before = grid_.classify(data[i]);
+    data[i] = value;
+    CellState after = grid_.classify(value);
+    if (before != after) changes_.push_back({c, before, after});
+  };
+  for (const Hit& h : hits_) {
+    const int i = grid_.index(h.cell);
+    hit_lo_[i] = std::min(hit_lo_[i], h.z);
+    hit_hi_[i] = std::max(hit_hi_[i], h.z);
+    if (stamp_[i] == hit_stamp) continue;
+    stamp_[i] = hit_stamp;
+    update(h.cell, i, std::min(max_, data[i] + hit_));
+  }
+  // Bresenham from the sensor cell to the farthest in-band end of each
+  // column; a cell gets a miss if some channel's in-band interval covers it
+  // and, if the cell was ever hit, that channel crossed it at the heights of
+  // those hits (a beam over or under an obstacle says nothing about it).
+  const double half = 0.5 * res;
+  const double height_tol = 0.02;  // m, beyond the beam's rise across a cell
+  for (int k = 0; k < nk; ++k) {
+    if (seg_end_[k] <= 0) continue;
+    const double ca = dir_[k].x, sa = dir_[k].y;
+    const double far = seg_end_[k];
+    const CellIndex end = grid_.cell_of({o.x + far * ca, o.y + far * sa});
+    const Segment* sg = &segs_[static_cast<size_t>(k) * nc];
+    walk_line(c0, end, [&](CellIndex c) {
+      const int i = grid_.index(c);
+      if (stamp_[i] >= miss_stamp) return true;  // missed or hit already this scan
+      const double d = ((c.x + 0.5) * res - o.x) * ca + ((c.y + 0.5) * res - o.y) * sa;
+      const bool ever_hit = hit_lo_[i] <= hit_hi_[i];
+      bool clear = false;
+      for (int ch = 0; ch < nc && !clear; ++ch) {
+        if (!(sg[ch].hi > sg[ch].lo) || d < sg[ch].lo - half || d > sg[ch].hi + half) continue;
+        if (!ever_hit) {
+          clear = true;
+          break;
+        }
+        const double z = h0 + d * sg[ch].tan_elev;
+        const double spread = 0.75 * res * std::abs(sg[ch].tan_elev) + height_tol;
+        clear = z + spread >= hit_lo_[i] && z - spread <= hit_hi_[i];
+      }
+      if (clear) {
+        stamp_[i] = miss_stamp;
+        update(c, i, std::max(min_, data[i] + miss_));
+      }
+      return true;
+    });
+  }
+}
+
+}  // namespace hphs

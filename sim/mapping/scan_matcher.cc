@@ -1,0 +1,151 @@
+#include "sim/mapping/scan_matcher.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace hphs {
+
+namespace {
+
+// The occupancy probabilities of the map's cells around the robot,
+// computed once per match (the search reads each cell dozens of times);
+// a never-observed cell (log-odds 0) and anything outside is 0.5, as in
+// Hector SLAM's map.
+class Patch {
+ public:
+  Patch(const OccupancyGrid& map, CellIndex lo, CellIndex hi) : lo_(lo), w_(hi.x - lo.x + 1), h_(hi.y - lo.y + 1) {
+    p_.resize(static_cast<size_t>(w_) * h_);
+    for (int y = 0; y < h_; ++y) {
+      for (int x = 0; x < w_; ++x) {
+        const float l = map.log_odds({lo.x + x, lo.y + y});
+        p_[static_cast<size_t>(y) * w_ + x] = static_cast<float>(1.0 - 1.0 / (1.0 + std::exp(static_cast<double>(l))));
+      }
+    }
+  }
+  double operator()(CellIndex c) const {
+    const int x = c.x - lo_.x, y = c.y - lo_.y;
+    if (x < 0 || y < 0 || x >= w_ || y >= h_) return 0.5;
+    return p_[static_cast<size_t>(y) * w_ + x];
+  }
+
+ private:
+  CellIndex lo_;
+  int w_, h_;
+  std::vector<float> p_;
+};
+
+// Bilinear interpolation of the probability at p (metres) and its
+// gradient (Hector SLAM, Eq. 4-6), on the lattice of cell centres.
+double interpolate(const Patch& probability, double res, Vec2 p, Eigen::Vector2d* grad) {
+  const double gx = p.x / res - 0.5, gy = p.y / res - 0.5;
+  const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
+  const double fx = gx - x0, fy = gy - y0;
+  const double m00 = probability({x0, y0}), m10 = probability({x0 + 1, y0});
+  const double m01 = probability({x0, y0 + 1}), m11 = probability({x0 + 1, y0 + 1});
+  const double value = (1 - fy) * ((1 - fx) * m00 + fx * m10) + fy * ((1 - fx) * m01 + fx * m11);
+  (*grad)(0) = ((1 - fy) * (m10 - m00) + fy * (m11 - m01)) / res;
+  (*grad)(1) = ((1 - fx) * (m01 - m00) + fx * (m11 - m10)) / res;
+  return value;
+}
+
+}  // namespace
+
+ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& prediction,
+                     const ScanMatcherOptions& o) {
+  ScanMatch out;
+  out.pose = prediction;
+  // The returns in the sensor frame, half a cell behind the surface.
+  std::vector<Vec2> pts;
+  const double half = 0.5 * map.resolution();
+  for (int k = 0; k < scan.columns(); ++k) {
+    const float r = scan.band_range_m[k];
+    if (r == Scan::kNoReturn || r > o.max_range_m) continue;
+    const double d = r + half, a = scan.azimuth_rad[k];
+    pts.push_back({d * std::cos(a), d * std::sin(a)});
+  }
+  out.returns = static_cast<int>(pts.size());
+  if (out.returns < o.min_returns || map.width() == 0) return out;
+
+  // 1. Correlative search over a window of poses.
+  const double res = map.resolution();
+  const int lin = static_cast<int>(std::ceil(o.linear_window_m / res));
+  double reach = 0.0;
+  for (const Vec2& p : pts) reach = std::max(reach, norm(p));
+  reach += o.linear_window_m + 2.0 * res;
+  const CellIndex c0 = map.cell_of(prediction.position());
+  const int rc = static_cast<int>(std::ceil(reach / res));
+  const Patch probability(map, {c0.x - rc, c0.y - rc}, {c0.x + rc, c0.y + rc});
+  const int ang = static_cast<int>(std::ceil(o.angular_window_deg / o.angular_step_deg));
+  const double step = deg_to_rad(o.angular_step_deg);
+  std::vector<CellIndex> cells(pts.size());
+  double best = -1.0;
+  Pose2 best_pose = prediction;
+  std::vector<double> window(static_cast<size_t>(2 * lin + 1) * (2 * lin + 1));
+  for (int a = -ang; a <= ang; ++a) {
+    const double yaw = prediction.yaw + a * step;
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    for (size_t i = 0; i < pts.size(); ++i) {
+      cells[i] = map.cell_of({prediction.x + c * pts[i].x - s * pts[i].y, prediction.y + s * pts[i].x + c * pts[i].y});
+    }
+    std::fill(window.begin(), window.end(), 0.0);
+    for (int dy = -lin; dy <= lin; ++dy) {
+      for (int dx = -lin; dx <= lin; ++dx) {
+        double sum = 0.0;
+        for (const CellIndex& cell : cells) sum += probability({cell.x + dx, cell.y + dy});
+        const double score = sum / static_cast<double>(cells.size());
+        // Ties go to the pose nearest the prediction: the order of the
+        // loops would otherwise decide.
+        const double penalty = 1e-6 * (dx * dx + dy * dy + a * a);
+        if (score - penalty > best) {
+          best = score - penalty;
+          best_pose = {prediction.x + dx * res, prediction.y + dy * res, wrap_angle(yaw)};
+        }
+      }
+    }
+  }
+
+  // 2. Gauss-Newton refinement (Hector SLAM, Eq. 12-13).
+  Pose2 xi = best_pose;
+  for (int it = 0; it < o.refine_iterations; ++it) {
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    const double c = std::cos(xi.yaw), s = std::sin(xi.yaw);
+    for (const Vec2& p : pts) {
+      const Vec2 w{xi.x + c * p.x - s * p.y, xi.y + s * p.x + c * p.y};
+      Eigen::Vector2d grad;
+      const double m = interpolate(probability, res, w, &grad);
+      // dS/dxi = [1 0 -sin(yaw) px - cos(yaw) py; 0 1 cos(yaw) px - sin(yaw) py]
+      Eigen::Vector3d J(grad(0), grad(1), grad(0) * (-s * p.x - c * p.y) + grad(1) * (c * p.x - s * p.y));
+      H += J * J.transpose();
+      g += J * (1.0 - m);
+    }
+    if (H.determinant() < 1e-12) break;
+    const Eigen::Vector3d d = H.ldlt().solve(g);
+    // A step larger than the search resolution means the linearisation is
+    // off: keep the search's answer.
+    if (!d.allFinite() || std::hypot(d(0), d(1)) > 2.0 * res || std::fabs(d(2)) > 2.0 * step) break;
+    xi = {xi.x + d(0), xi.y + d(1), wrap_angle(xi.yaw + d(2))};
+    if (std::hypot(d(0), d(1)) < 1e-4 && std::fabs(d(2)) < 1e-5) break;
+  }
+  // The refined pose is kept only if it scores at least as well.
+  auto score_at = [&](const Pose2& q) {
+    const double c = std::cos(q.yaw), s = std::sin(q.yaw);
+    double sum = 0.0;
+    for (const Vec2& p : pts) {
+      Eigen::Vector2d grad;
+      sum += interpolate(probability, res, {q.x + c * p.x - s * p.y, q.y + s * p.x + c * p.y}, &grad);
+    }
+    return sum / static_cast<double>(pts.size());
+  };
+  const double refined = score_at(xi), searched = score_at(best_pose);
+  out.pose = refined >= searched ? xi : best_pose;
+  out.score = std::max(refined, searched);
+  out.ok = out.score >= o.min_score;
+  if (!out.ok) out.pose = prediction;
+  return out;
+}
+
+}  // namespace hphs

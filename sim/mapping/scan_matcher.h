@@ -1,0 +1,47 @@
+// A scan-matching front end: the pose at which a scan's 2-D slice fits the
+// robot's own map best, near the odometry's prediction. No loop closure:
+// it corrects drift scan to map, as a real robot's SLAM front end does.
+//
+// Two stages, after Olson's real-time correlative scan matching (ICRA
+// 2009; Cartographer's RealTimeCorrelativeScanMatcher follows it) and
+// Hector SLAM's Gauss-Newton refinement (Kohlbrecher et al., SSRR 2011):
+//  1. Correlative search: every pose of a window around the prediction,
+//     one map cell apart in x and y and `angular_step_deg` apart in
+//     heading, scored by the mean occupancy probability of the cells the
+//     scan's returns fall into. Rotating the points once per heading makes
+//     each translation a shift of cell indices.
+//  2. Refinement: Gauss-Newton on sum_i (1 - M(S_i(xi)))^2, M the bilinear
+//     interpolation of the occupancy probability and S_i the i-th return
+//     under pose xi (Hector's Eq. 7-13), from the best search pose.
+// A return lies half a cell behind the measured surface, where the mapper
+// puts its hit.
+#pragma once
+
+#include "sim/core/geometry.h"
+#include "sim/core/scan.h"
+#include "sim/core/occupancy_grid.h"
+
+namespace hphs {
+
+struct ScanMatcherOptions {
+  double linear_window_m = 0.3;     // search +- this in x and y around the prediction (m)
+  double angular_window_deg = 6.0;  // ... and +- this in heading (deg)
+  double angular_step_deg = 0.5;    // heading step of the search (deg)
+  int refine_iterations = 8;        // Gauss-Newton steps after the search
+  int min_returns = 40;             // fewer in-band returns: no match (the prediction stands)
+  double max_range_m = 10.0;        // returns beyond are not used (the mapper's range) (m)
+  // A match whose score (mean probability, 0..1) is below this is refused.
+  double min_score = 0.55;
+};
+
+struct ScanMatch {
+  bool ok = false;
+  Pose2 pose;          // the matched sensor pose (the prediction when !ok)
+  double score = 0.0;  // mean occupancy probability at the returns
+  int returns = 0;     // returns used
+};
+
+ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& prediction,
+                     const ScanMatcherOptions& options);
+
+}  // namespace hphs

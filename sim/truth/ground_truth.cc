@@ -1,0 +1,298 @@
+#include "sim/truth/ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hphs {
+
+namespace {
+
+void set_bounds(const World& world, double res, CellIndex* lo, int* w, int* h) {
+  Box2 b = world.bounds();
+  const double margin = 1.0;
+  *lo = {static_cast<int>(std::floor((b.min_x - margin) / res)), static_cast<int>(std::floor((b.min_y - margin) / res))};
+  CellIndex hi{static_cast<int>(std::floor((b.max_x + margin) / res)),
+               static_cast<int>(std::floor((b.max_y + margin) / res))};
+  *w = hi.x - lo->x + 1;
+  *h = hi.y - lo->y + 1;
+}
+
+}  // namespace
+
+void GroundTruth::rasterise(const World& world, double lo_m, double hi_m, double within_m,
+                            std::vector<uint8_t>* out) const {
+  const double res = resolution_;
+  out->assign(static_cast<size_t>(width_) * height_, 0);
+  // Marks the cells whose centre lies within `within_m` of the footprint.
+  auto mark = [&](const Primitive& p) {
+    Box2 pb = p.bounds();
+    int x0 = std::max(static_cast<int>(std::floor((pb.min_x - within_m) / res)) - lo_.x, 0);
+    int y0 = std::max(static_cast<int>(std::floor((pb.min_y - within_m) / res)) - lo_.y, 0);
+    int x1 = std::min(static_cast<int>(std::floor((pb.max_x + within_m) / res)) - lo_.x, width_ - 1);
+    int y1 = std::min(static_cast<int>(std::floor((pb.max_y + within_m) / res)) - lo_.y, height_ - 1);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        Vec2 c{(lo_.x + x + 0.5) * res, (lo_.y + y + 0.5) * res};
+        if (p.distance_to(c) <= within_m) (*out)[static_cast<size_t>(y) * width_ + x] = 1;
+      }
+    }
+  };
+  for (const Primitive& p : world.primitives) {
+    if (!p.overlaps_height(lo_m, hi_m)) continue;
+    if (p.type != PrimitiveType::kChain) {
+      mark(p);
+      continue;
+    }
+    // Segment by segment: a chain's bounding box may span the whole map.
+    Primitive seg;
+    seg.type = PrimitiveType::kChain;
+    for (size_t i = 0; i < p.vertices.size(); ++i) {
+      seg.vertices = {p.vertices[i], p.vertices[(i + 1) % p.vertices.size()]};
+      mark(seg);
+    }
+  }
+}
+
+GroundTruth::GroundTruth(const World& world, double res, double band_lo, double band_hi) : resolution_(res) {
+  set_bounds(world, res, &lo_, &width_, &height_);
+  rasterise(world, band_lo, band_hi, 0.5 * res, &occ_);
+  flood_free(world);
+  region_mask_ = free_mask_;
+  region_ = free_region_;
+}
+
+GroundTruth::GroundTruth(const World& world, const GroundTruthOptions& o) : resolution_(o.resolution_m) {
+  set_bounds(world, resolution_, &lo_, &width_, &height_);
+  rasterise(world, o.band_lo_m, o.band_hi_m, 0.5 * resolution_, &occ_);
+  flood_free(world);
+  if (o.robot_radius_m <= 0.0) {
+    region_mask_ = free_mask_;
+    region_ = free_region_;
+    return;
+  }
+  sweep(world, o);
+}
+
+void GroundTruth::flood_free(const World& world) {
+  const double res = resolution_;
+  free_mask_.assign(occ_.size(), 0);
+  // 4-connected flood fill of the free space from the start.
+  CellIndex s{static_cast<int>(std::floor(world.start.x / res)) - lo_.x,
+              static_cast<int>(std::floor(world.start.y / res)) - lo_.y};
+  std::vector<int> stack;
+  std::vector<uint8_t> reached(occ_.size(), 0);
+  int si = s.y * width_ + s.x;
+  if (!occ_[si]) {
+    stack.push_back(si);
+    reached[si] = 1;
+  }
+  while (!stack.empty()) {
+    int i = stack.back();
+    stack.pop_back();
+    int x = i % width_, y = i / width_;
+    if (!leaks_ && (x == 0 || y == 0 || x == width_ - 1 || y == height_ - 1)) {
+      leaks_ = true;
+      leak_point_ = {(lo_.x + x + 0.5) * res, (lo_.y + y + 0.5) * res};
+    }
+    const int nx[4] = {x + 1, x - 1, x, x};
+    const int ny[4] = {y, y, y + 1, y - 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nx[k] < 0 || ny[k] < 0 || nx[k] >= width_ || ny[k] >= height_) continue;
+      int j = ny[k] * width_ + nx[k];
+      if (reached[j] || occ_[j]) continue;
+      reached[j] = 1;
+      stack.push_back(j);
+    }
+  }
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      int i = y * width_ + x;
+      bool in = reached[i] != 0;
+      if (!in && occ_[i]) {
+        for (int dy = -1; dy <= 1 && !in; ++dy) {
+          for (int dx = -1; dx <= 1 && !in; ++dx) {
+            int xx = x + dx, yy = y + dy;
+            if (xx >= 0 && yy >= 0 && xx < width_ && yy < height_ && reached[yy * width_ + xx]) in = true;
+          }
+        }
+      }
+      if (in) {
+        free_mask_[i] = 1;
+        free_region_.push_back({lo_.x + x, lo_.y + y});
+      }
+    }
+  }
+}
+
+void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
+  const double res = resolution_;
+  const size_t n = occ_.size();
+  // 1. Configuration space: centres farther than the radius from the body's
+  // obstacles, 4-connected to the start (the robot stands there).
+  std::vector<uint8_t> body;
+  rasterise(world, o.body_lo_m, o.body_hi_m, o.robot_radius_m, &body);
+  reach_mask_.assign(n, 0);
+  CellIndex s{static_cast<int>(std::floor(world.start.x / res)) - lo_.x,
+              static_cast<int>(std::floor(world.start.y / res)) - lo_.y};
+  std::vector<int> stack;
+  const int si = s.y * width_ + s.x;
+  if (!body[si]) {
+    stack.push_back(si);
+    reach_mask_[si] = 1;
+  }
+  while (!stack.empty()) {
+    int i = stack.back();
+    stack.pop_back();
+    ++reachable_cells_;
+    int x = i % width_, y = i / width_;
+    const int nx[4] = {x + 1, x - 1, x, x};
+    const int ny[4] = {y, y, y + 1, y - 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nx[k] < 0 || ny[k] < 0 || nx[k] >= width_ || ny[k] >= height_) continue;
+      int j = ny[k] * width_ + nx[k];
+      if (reach_mask_[j] || body[j]) continue;
+      reach_mask_[j] = 1;
+      stack.push_back(j);
+    }
+  }
+
+  // 2. Viewpoints: a lattice of reachable cells (and optionally the boundary
+  // of the reachable region, where the robot gets closest to gaps and corners).
+  const int step = std::max(1, static_cast<int>(std::lround(o.sweep_spacing_m / res)));
+  std::vector<int> views;
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      int i = y * width_ + x;
+      if (!reach_mask_[i]) continue;
+      bool lattice = x % step == 0 && y % step == 0;
+      bool boundary = false;
+      if (o.sweep_boundary && (x % 2 == 0 || y % 2 == 0)) {
+        boundary = x == 0 || y == 0 || x == width_ - 1 || y == height_ - 1 || !reach_mask_[i - 1] ||
+                   !reach_mask_[i + 1] || !reach_mask_[i - width_] || !reach_mask_[i + width_];
+      }
+      if (lattice || boundary || i == si) views.push_back(i);
+    }
+  }
+  // Rays by exact cell traversal (Amanatides-Woo) from the cell centre, so no
+  // cell along a ray is skipped and none behind a corner is counted. Every
+  // viewpoint is a cell centre, so a ray's cells, as offsets from its
+  // viewpoint, are the same from every one: each direction is walked once,
+  // up to the range, into a table, and the viewpoints only replay it (the
+  // same cells in the same order as walking each ray, at a fraction of the
+  // cost; this sweep was a sixth of a maze run).
+  std::vector<uint8_t> seen(n, 0);
+  const double range = o.mapping_range_m / res;
+  const int rays = std::max(8, o.sweep_rays);
+  struct Step {
+    int dx, dy;
+  };
+  std::vector<Step> steps;
+  std::vector<size_t> ray_first(rays + 1, 0);
+  for (int k = 0; k < rays; ++k) {
+    const double dx = std::cos(2.0 * M_PI * (k + 0.5) / rays), dy = std::sin(2.0 * M_PI * (k + 0.5) / rays);
+    int x = 0, y = 0;
+    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    const double tdx = std::abs(1.0 / dx), tdy = std::abs(1.0 / dy);
+    double tx = 0.5 * tdx, ty = 0.5 * tdy;  // from the centre to the first x / y boundary
+    for (;;) {
+      double t;
+      if (tx < ty) {
+        t = tx;
+        tx += tdx;
+        x += sx;
+      } else {
+        t = ty;
+        ty += tdy;
+        y += sy;
+      }
+      if (t > range) break;
+      steps.push_back({x, y});
+    }
+    ray_first[k + 1] = steps.size();
+  }
+  for (int v : views) {
+    const int vx = v % width_, vy = v / width_;
+    seen[v] = 1;
+    for (int k = 0; k < rays; ++k) {
+      for (size_t q = ray_first[k]; q < ray_first[k + 1]; ++q) {
+        const int x = vx + steps[q].dx, y = vy + steps[q].dy;
+        if (x < 0 || y < 0 || x >= width_ || y >= height_) break;
+        const int i = y * width_ + x;
+        seen[i] = 1;
+        if (occ_[i]) break;
+      }
+    }
+  }
+
+  // 3. Seen cells, plus occupied cells bordering seen free cells.
+  region_mask_.assign(n, 0);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const int i = y * width_ + x;
+      bool in = seen[i] != 0;
+      if (!in && occ_[i]) {
+        for (int dy = -1; dy <= 1 && !in; ++dy) {
+          for (int dx = -1; dx <= 1 && !in; ++dx) {
+            int xx = x + dx, yy = y + dy;
+            if (xx >= 0 && yy >= 0 && xx < width_ && yy < height_) {
+              const int j = yy * width_ + xx;
+              in = seen[j] && !occ_[j];
+            }
+          }
+        }
+      }
+      if (in) {
+        region_mask_[i] = 1;
+        region_.push_back({lo_.x + x, lo_.y + y});
+      }
+    }
+  }
+}
+
+bool GroundTruth::occupied(CellIndex c) const { return mask_at(occ_, c); }
+
+bool GroundTruth::in_region(CellIndex c) const { return mask_at(region_mask_, c); }
+
+int GroundTruth::count_known(const OccupancyGrid& map, const std::vector<CellIndex>& cells) {
+  int n = 0;
+  for (const CellIndex& c : cells) {
+    if (map.contains(c) && map.state_at(map.index(c)) != CellState::kUnknown) ++n;
+  }
+  return n;
+}
+
+MapAccuracy GroundTruth::map_accuracy(const OccupancyGrid& map, double surface_m) const {
+  MapAccuracy a;
+  const int r = static_cast<int>(std::floor(surface_m / resolution_ + 1e-9));
+  const double r2 = (surface_m / resolution_) * (surface_m / resolution_) + 1e-9;
+  auto surface = [&](CellIndex c) {
+    if (!occupied(c)) return false;
+    return !occupied({c.x + 1, c.y}) || !occupied({c.x - 1, c.y}) || !occupied({c.x, c.y + 1}) ||
+           !occupied({c.x, c.y - 1});
+  };
+  int occ_ok = 0, free_ok = 0;
+  const int n = map.width() * map.height();
+  for (int i = 0; i < n; ++i) {
+    const CellState st = map.state_at(i);
+    if (st == CellState::kUnknown) continue;
+    const CellIndex c = map.cell_at(i);
+    if (st == CellState::kFree) {
+      ++a.free_cells;
+      if (!occupied(c)) ++free_ok;
+      continue;
+    }
+    ++a.occupied_cells;
+    bool near = false;
+    for (int dy = -r; dy <= r && !near; ++dy) {
+      for (int dx = -r; dx <= r && !near; ++dx) {
+        if (dx * dx + dy * dy <= r2 && surface({c.x + dx, c.y + dy})) near = true;
+      }
+    }
+    if (near) ++occ_ok;
+  }
+  if (a.occupied_cells > 0) a.occupied = static_cast<double>(occ_ok) / a.occupied_cells;
+  if (a.free_cells > 0) a.free = static_cast<double>(free_ok) / a.free_cells;
+  return a;
+}
+
+}  // namespace hphs
