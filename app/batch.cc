@@ -397,7 +397,7 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& o)
       // A run removes its own partial folder when stopped; one it could
       // not (killed) is removed here, if it is one of ours.
       std::error_code ec;
-      const std::string partial = jobs[r.job].out_dir + ".partial";
+      const std::string partial = partial_path(jobs[r.job].out_dir);
       if (has_marker(partial, OutputKind::kRun)) fs::remove_all(partial, ec);
       fs::remove(jobs[r.job].out_dir + ".log", ec);
     }

@@ -42,7 +42,7 @@ std::string cycle_json(const CycleView& v) {
     json regions = json::array();
     for (size_t r = 0; r < d.regions.size(); ++r) {
       const Box2& b = d.regions[r];
-      int st = r < d.region_states.size() ? d.region_states[r] : 0;
+      const int st = static_cast<int>(r < d.region_states.size() ? d.region_states[r] : RegionState::kFiltered);
       regions.push_back({mm(b.min_x), mm(b.min_y), mm(b.max_x), mm(b.max_y), st});
     }
     j["regions"] = regions;

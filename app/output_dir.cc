@@ -149,7 +149,7 @@ bool OutputLock::held(const std::string& path) {
 OutputDir::OutputDir(const std::string& option, const std::string& path, OutputKind kind, bool overwrite)
     : option_(option),
       target_(precheck(option, path, kind, overwrite)),
-      partial_(target_ + ".partial"),
+      partial_(partial_path(target_)),
       kind_(kind),
       overwrite_(overwrite),
       lock_(option, target_) {

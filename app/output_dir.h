@@ -54,6 +54,10 @@ class OutputLock {
   int fd_ = -1;
 };
 
+// Where the output for `target` is written before it is moved into place:
+// "TARGET.partial" (the one spelling of that name).
+inline std::string partial_path(const std::string& target) { return target + ".partial"; }
+
 class OutputDir {
  public:
   // Validates `path` (see above), takes its lock and creates PATH.partial

@@ -226,7 +226,7 @@ void Session::plan_cycle(double t) {
     status_ = RunStatus::kFailed;
     return;
   }
-  if (decision.kind == PlannerDecision::Kind::kGoal) nav_.set_goal(decision.goal, decision.look);
+  if (decision.kind == PlannerDecision::Kind::kGoal) nav_.set_goal(decision.goal, decision.look, decision.goal_id);
   if (hooks_.on_cycle) {
     PlannerDebug dbg = planner_->debug();
     CycleView view;

@@ -74,8 +74,12 @@ class Session {
   // Acts until the next LiDAR tick has been sensed (one LiDAR period) or
   // the run ends: the unit of Python's step(v, w).
   void run_scan_cycle(const std::optional<DriveCommand>& command = std::nullopt);
-  // Hands a goal to navigation, as a planner's decision would.
-  void set_goal(Vec2 goal, bool look = false) { nav_.set_goal(goal, look); }
+  // Hands a goal to navigation, as a planner's decision would; returns the
+  // id navigation's reports about it (last_events()) carry.
+  uint64_t set_goal(Vec2 goal, bool look = false) {
+    nav_.set_goal(goal, look, ++caller_goal_id_);
+    return caller_goal_id_;
+  }
 
   bool finished() const { return status_ != RunStatus::kRunning; }
   RunStatus status() const { return status_; }
@@ -159,6 +163,7 @@ class Session {
   Scan scan_;
   std::vector<NavEvent> events_;       // navigation's reports since the last scan
   std::vector<NavEvent> last_events_;  // those handed over at the last scan
+  uint64_t caller_goal_id_ = 0;        // the last id set_goal() gave
   std::vector<double> planner_ms_;
   Pose2 pose_;
   double distance_m_ = 0.0;

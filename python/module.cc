@@ -136,13 +136,13 @@ class Simulation {
     if (!(budget_s > 0)) throw InputError("navigate: budget_s must be > 0");
     Session& s = *session_;
     if (s.finished()) return status_name(s.status());
-    s.set_goal(goal, look);
+    const uint64_t id = s.set_goal(goal, look);
     const int64_t end = s.tick() + static_cast<int64_t>(std::llround(budget_s / s.dt()));
     while (!s.finished()) {
       s.run_scan_cycle();
       raise_planner_error();
       for (const NavEvent& e : s.last_events()) {
-        if (e.goal.x == goal.x && e.goal.y == goal.y) {
+        if (e.goal_id == id) {
           return e.kind == NavEvent::Kind::kReached ? "reached" : "unreachable";
         }
       }

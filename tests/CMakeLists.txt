@@ -21,6 +21,7 @@ add_executable(hphs_tests
   planner/baselines_test.cc
   planner/incremental_test.cc
   planner/look_backlog_test.cc
+  planner/goal_tracker_test.cc
   app/config_test.cc
   app/run_test.cc
   app/session_test.cc

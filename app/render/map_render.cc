@@ -146,11 +146,12 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
   const PlannerDebug* d = f.debug;
   if (d != nullptr) {
     for (size_t r = 0; r < d->regions.size(); ++r) {
-      int st = r < d->region_states.size() ? d->region_states[r] : 0;
+      const RegionState st = r < d->region_states.size() ? d->region_states[r] : RegionState::kFiltered;
       std::vector<Vec2> q = box_corners(d->regions[r]);
-      if (st == 1) c.fill(q, kRemaining, 0.18);
-      if (st == 2) c.fill(q, kCurrent, 0.25);
-      c.polyline(q, st == 2 ? kCurrent : (st == 1 ? kRemaining : kOutline), st ? 1.5 : 0.6, true);
+      if (st == RegionState::kRemaining) c.fill(q, kRemaining, 0.18);
+      if (st == RegionState::kVisiting) c.fill(q, kCurrent, 0.25);
+      c.polyline(q, st == RegionState::kVisiting ? kCurrent : (st == RegionState::kRemaining ? kRemaining : kOutline),
+                 st != RegionState::kFiltered ? 1.5 : 0.6, true);
     }
   }
   if (f.has_robot) {
@@ -220,7 +221,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
     }
   }
   if (d != nullptr && d->has_target) legend.push_back({"target", kTarget});
-  if (d != nullptr && std::any_of(d->region_states.begin(), d->region_states.end(), [](int st) { return st > 0; })) {
+  if (d != nullptr && std::any_of(d->region_states.begin(), d->region_states.end(), [](RegionState st) { return st != RegionState::kFiltered; })) {
     legend.push_back({"subregion left", kRemaining});
     legend.push_back({"subregion now", kCurrent});
   }
@@ -323,7 +324,7 @@ RenderWarmUp::RenderWarmUp()
           d.has_target = true;
           d.target = {0.5, 0.5};
           d.regions = {{-2, -2, 0, 0}, {0, 0, 2, 2}};
-          d.region_states = {1, 2};
+          d.region_states = {RegionState::kRemaining, RegionState::kVisiting};
           FrameContent f;
           f.world = &w;
           f.map = &map;

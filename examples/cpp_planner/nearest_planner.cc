@@ -15,13 +15,6 @@ NearestPlanner::NearestPlanner(const NearestOptions& options) : options_(options
   cells_.min_free_neighbours = options.min_free_neighbours;
 }
 
-bool NearestPlanner::blacklisted(Vec2 p) const {
-  for (const Vec2& b : blacklist_) {
-    if (hphs::distance(p, b) < options_.blacklist_radius_m) return true;
-  }
-  return false;
-}
-
 bool NearestPlanner::near_frontier(const OccupancyGrid& map, Vec2 p) const {
   const int r = static_cast<int>(std::ceil(options_.goal_check_radius_m / map.resolution()));
   const CellIndex c = map.cell_of(p);
@@ -35,6 +28,7 @@ bool NearestPlanner::near_frontier(const OccupancyGrid& map, Vec2 p) const {
 }
 
 PlannerDecision NearestPlanner::plan(const hphs::PlannerInput& in) {
+  hphs::check_input(in, "nearest", /*needs_costmap=*/false, /*needs_scan=*/false);
   const OccupancyGrid& map = *in.map;
   const Vec2 robot = in.pose.position();
 
@@ -46,17 +40,18 @@ PlannerDecision NearestPlanner::plan(const hphs::PlannerInput& in) {
     if (live_[i] && phantom_.phantom_at(static_cast<int>(i))) live_[i] = 0;
   }
 
-  // 2. What navigation said about our goal.
+  // 2. What navigation said about our goal (the goal tracker matches its
+  // reports by the id it handed the goal over with).
   for (const NavEvent& e : in.events) {
-    if (!has_goal_ || hphs::distance(e.goal, goal_) > 1e-9) continue;
-    if (e.kind == NavEvent::Kind::kUnreachable || near_frontier(map, goal_)) blacklist_.push_back(goal_);
-    has_goal_ = false;
+    if (!goal_.about(e)) continue;
+    if (e.kind == NavEvent::Kind::kUnreachable || near_frontier(map, goal_.goal())) blacklist_.add(goal_.goal());
+    goal_.drop();
   }
-  if (has_goal_ && in.time_s - goal_since_s_ > options_.progress_timeout_s) {
-    blacklist_.push_back(goal_);
-    has_goal_ = false;
+  if (goal_.active() && in.time_s - goal_.since_s() > options_.progress_timeout_s) {
+    blacklist_.add(goal_.goal());
+    goal_.drop();
   }
-  if (has_goal_ && in.navigating && near_frontier(map, goal_)) return PlannerDecision::keep();
+  if (goal_.active() && in.navigating && near_frontier(map, goal_.goal())) return PlannerDecision::keep();
 
   // 3. Each group's candidate: its cell nearest to the robot.
   const int w = map.width(), h = map.height();
@@ -69,7 +64,7 @@ PlannerDecision NearestPlanner::plan(const hphs::PlannerInput& in) {
     const Vec2 p = map.center_of(map.cell_at(i));
     debug_.frontiers.push_back(p);
     const int g = group_of_[i];
-    if (sizes_[g] < options_.min_group_cells || blacklisted(p)) continue;
+    if (sizes_[g] < options_.min_group_cells || blacklist_.near(p, options_.blacklist_radius_m)) continue;
     const double d = hphs::distance(p, robot);
     if (d < best_d[g]) {
       best_d[g] = d;
@@ -84,7 +79,7 @@ PlannerDecision NearestPlanner::plan(const hphs::PlannerInput& in) {
   }
   if (nearest < 0) {
     debug_.has_target = false;
-    has_goal_ = false;
+    goal_.drop();
     return ++idle_cycles_ >= options_.done_confirm_cycles ? PlannerDecision::done() : PlannerDecision::keep();
   }
   int chosen = nearest;
@@ -92,12 +87,9 @@ PlannerDecision NearestPlanner::plan(const hphs::PlannerInput& in) {
     if (best_d[g] <= best_d[nearest] + options_.tie_margin_m && sizes_[g] > sizes_[chosen]) chosen = g;
   }
   idle_cycles_ = 0;
-  has_goal_ = true;
-  goal_ = best_p[chosen];
-  goal_since_s_ = in.time_s;
   debug_.has_target = true;
-  debug_.target = goal_;
-  return PlannerDecision::go(goal_);
+  debug_.target = best_p[chosen];
+  return goal_.go(best_p[chosen], in.time_s);
 }
 
 }  // namespace nearest

@@ -19,6 +19,7 @@
 
 #include "planner/common/frontier_rules.h"
 #include "planner/common/frontier_cells.h"
+#include "planner/common/goal_tracker.h"
 #include "planner/common/planner.h"
 
 namespace nearest {
@@ -48,14 +49,11 @@ class NearestPlanner : public hphs::Planner {
   int generation_ = -1;
   std::vector<uint8_t> flags_, live_;  // frontier cells; without phantoms
   std::vector<int> group_of_, sizes_;
-  std::vector<hphs::Vec2> blacklist_;
-  bool has_goal_ = false;
-  hphs::Vec2 goal_;
-  double goal_since_s_ = 0.0;
+  hphs::Blacklist blacklist_;    // places given up on
+  hphs::GoalTracker goal_;       // the goal handed to navigation, and its id
   int idle_cycles_ = 0;
   hphs::PlannerDebug debug_;
 
-  bool blacklisted(hphs::Vec2 p) const;
   bool near_frontier(const hphs::OccupancyGrid& map, hphs::Vec2 p) const;
 };
 

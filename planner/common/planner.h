@@ -6,6 +6,8 @@
 // their options; a unit test can drive one from a hand-made grid.
 #pragma once
 
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,14 @@ namespace hphs {
 
 class Costmap;
 
+// What a planner is given each cycle. The pointers stay valid for the call
+// only. Which may be null:
+//   map      never (check_input).
+//   costmap  never in the closed loop; a unit test may leave it null for a
+//            planner that does without (HPHS: straight-line distances).
+//   scan     never in the closed loop (the latest LiDAR revolution); a unit
+//            test may leave it null for a planner that does without.
+//   changes  whenever the cells that changed are not known (see below).
 struct PlannerInput {
   const OccupancyGrid* map = nullptr;
   const Costmap* costmap = nullptr;  // inflated map shared with navigation, up to date
@@ -45,12 +55,20 @@ struct PlannerDecision {
   // it instead (NavigationOptions::view_point_range_m): for a planner whose
   // remaining frontiers lie behind openings narrower than the robot.
   bool look = false;
+  // Handed to navigation with the goal and echoed in its NavEvents
+  // (GoalTracker gives each goal a new one); 0 for planners that match
+  // reports by position.
+  uint64_t goal_id = 0;
   static PlannerDecision keep() { return {}; }
   static PlannerDecision go(Vec2 g) { return {Kind::kGoal, g}; }
   static PlannerDecision look_at(Vec2 g) { return {Kind::kGoal, g, true}; }
   static PlannerDecision done() { return {Kind::kDone, {}}; }
   static PlannerDecision fail() { return {Kind::kFail, {}}; }
 };
+
+// A subregion's state in a planner's drawing (the debug log writes the
+// number).
+enum class RegionState : int { kFiltered = 0, kRemaining = 1, kVisiting = 2 };
 
 // What a planner wants drawn or logged about its last cycle.
 struct PlannerDebug {
@@ -59,12 +77,25 @@ struct PlannerDebug {
   std::vector<std::string> kind_names;  // the name of each label value, indexed by it
   bool has_target = false;
   Vec2 target;
-  // Subregions (HPHS): rectangles, and per rectangle 0 filtered out (no
-  // frontier), 1 remaining, 2 the one being visited.
+  // Subregions (HPHS, TDLE, TARE): rectangles, and per rectangle whether it
+  // is filtered out (no frontier), remaining, or the one being visited.
   std::vector<Box2> regions;
-  std::vector<int> region_states;
+  std::vector<RegionState> region_states;
   std::vector<int> order;  // indices into regions: the arranged visiting order
 };
+
+// plan()'s check on entry: the map, and the costmap and the scan where the
+// planner needs them, are not null. A null one is the caller's bug, not a
+// user's input: the process stops naming the planner and the field.
+inline void check_input(const PlannerInput& in, const char* planner, bool needs_costmap, bool needs_scan) {
+  const char* missing = in.map == nullptr                        ? "map"
+                        : needs_costmap && in.costmap == nullptr ? "costmap"
+                        : needs_scan && in.scan == nullptr       ? "scan"
+                                                                 : nullptr;
+  if (missing == nullptr) return;
+  std::fprintf(stderr, "%s: plan() was given no %s (planner/common/planner.h, PlannerInput)\n", planner, missing);
+  std::abort();
+}
 
 class Planner {
  public:

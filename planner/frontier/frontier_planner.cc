@@ -4,15 +4,8 @@
 
 namespace hphs {
 
-bool FrontierPlanner::blacklisted(Vec2 p) const {
-  for (const Vec2& b : blacklist_) {
-    if (distance(p, b) < options_.blacklist_radius_m) return true;
-  }
-  return false;
-}
-
 bool FrontierPlanner::goal_still_frontier(const OccupancyGrid& map) const {
-  CellIndex c = map.cell_of(goal_);
+  CellIndex c = map.cell_of(goal_.goal());
   int r = static_cast<int>(options_.goal_check_radius_m / map.resolution());
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
@@ -24,6 +17,7 @@ bool FrontierPlanner::goal_still_frontier(const OccupancyGrid& map) const {
 }
 
 PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
+  check_input(in, "frontier", /*needs_costmap=*/true, /*needs_scan=*/false);
   const OccupancyGrid& map = *in.map;
   // Incremental detection: only around what changed.
   update_frontier_cells(in, options_, &generation_, &flags_);
@@ -34,19 +28,19 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   }
 
   for (const NavEvent& e : in.events) {
-    if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
+    if (!goal_.about(e)) continue;
     // Reached but still a frontier (seen from there, nothing more to gain),
     // or unreachable: never again.
     if (e.kind == NavEvent::Kind::kUnreachable || goal_still_frontier(map)) {
-      blacklist_.push_back(goal_);
+      blacklist_.add(goal_.goal());
     }
-    has_goal_ = false;
+    goal_.drop();
   }
-  if (has_goal_ && in.time_s - goal_since_s_ > options_.progress_timeout_s) {
-    blacklist_.push_back(goal_);
-    has_goal_ = false;
+  if (goal_.active() && in.time_s - goal_.since_s() > options_.progress_timeout_s) {
+    blacklist_.add(goal_.goal());
+    goal_.drop();
   }
-  if (has_goal_ && in.navigating && goal_still_frontier(map)) return PlannerDecision::keep();
+  if (goal_.active() && in.navigating && goal_still_frontier(map)) return PlannerDecision::keep();
 
   // Group the frontier cells.
   const int w = map.width(), h = map.height();
@@ -103,17 +97,14 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
     // while its cells collect their second miss, and one scan can leave it
     // without a group big enough.
     debug_.has_target = false;
-    has_goal_ = false;
+    goal_.drop();
     if (++idle_cycles_ >= options_.done_confirm_cycles) return PlannerDecision::done();
     return PlannerDecision::keep();
   }
   idle_cycles_ = 0;
-  has_goal_ = true;
-  goal_ = goal;
-  goal_since_s_ = in.time_s;
   debug_.has_target = true;
   debug_.target = goal;
-  return look ? PlannerDecision::look_at(goal) : PlannerDecision::go(goal);
+  return look ? goal_.look_at(goal, in.time_s) : goal_.go(goal, in.time_s);
 }
 
 }  // namespace hphs

@@ -15,6 +15,7 @@
 
 #include "planner/common/frontier_cells.h"
 #include "planner/common/frontier_rules.h"
+#include "planner/common/goal_tracker.h"
 #include "planner/navigation/grid_search.h"
 #include "planner/common/planner.h"
 
@@ -37,25 +38,20 @@ class FrontierPlanner : public Planner {
   PlannerDecision plan(const PlannerInput& input) override;
   PlannerDebug debug() const override { return debug_; }
 
-  // The current frontier flags, phantoms removed (for tests and rendering).
-  const std::vector<uint8_t>& frontier_flags() const { return live_; }
-
  private:
   FrontierOptions options_;
   std::vector<uint8_t> flags_;  // the dense predicate, kept incrementally
   std::vector<uint8_t> live_;   // ... without phantoms (PhantomFrontiers), each cycle
   PhantomFrontiers phantom_{options_.phantom};
   int generation_ = -1;  // the map window's, when flags_ was last sized
-  std::vector<Vec2> blacklist_;
-  bool has_goal_ = false;
-  Vec2 goal_;
-  double goal_since_s_ = 0.0;
+  Blacklist blacklist_;
+  GoalTracker goal_;
   GridSearch search_;
   PlannerDebug debug_;
   std::vector<int> group_of_;
   int idle_cycles_ = 0;
 
-  bool blacklisted(Vec2 p) const;
+  bool blacklisted(Vec2 p) const { return blacklist_.near(p, options_.blacklist_radius_m); }
   bool goal_still_frontier(const OccupancyGrid& map) const;
 };
 

@@ -1,6 +1,7 @@
 #include "planner/hphs/hphs_planner.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -77,7 +78,7 @@ void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const O
     // A point at the robot's feet is being seen to already; taken as a
     // goal it would be visited at once and sampled again next cycle.
     bool skip = distance(s.p, robot) < options_.min_sample_distance_m;
-    for (const Vec2& u : unreachable_) skip = skip || distance(u, s.p) < options_.unreachable_radius_m;
+    skip = skip || unreachable_.near(s.p, options_.unreachable_radius_m);
     if (global) skip = skip || near_visited(s.p);
     // A point the per-cycle recheck would drop at once is not added either:
     // it would only shadow a better one through the duplicate tests.
@@ -110,7 +111,7 @@ void HphsPlanner::add_samples(const std::vector<FrontierPoint>& samples, const O
 void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
   const Vec2 robot = pose.position();
   auto gone = [&](const Frontier& f) {
-    bool is_goal = has_goal_ && distance(f.p, goal_) < 1e-9;
+    bool is_goal = goal_.holds(f.p);
     double visited = is_goal ? options_.visited_goal_radius_m : options_.visited_radius_m;
     if (!f.global && distance(f.p, robot) < visited) {
       visited_.push_back(f.p);  // the termination searches do not send the robot back
@@ -207,7 +208,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
     if (!flags[i] || sizes[group_of[i]] < options_.dense_check_min_cells || phantom_.phantom_at(i)) continue;
     Vec2 p = map.center_of(map.cell_at(i));
     bool dead = near_visited(p);
-    for (const Vec2& u : unreachable_) dead = dead || distance(u, p) < options_.unreachable_radius_m;
+    dead = dead || unreachable_.near(p, options_.unreachable_radius_m);
     if (dead) continue;
     double line = distance(p, in.pose.position());
     if (line < best_line) {
@@ -225,36 +226,37 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
       {std::isfinite(best) ? pick : pick_line, FrontierKind::kImage, /*global=*/true, /*dense=*/true, now_s_});
 }
 
-PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
+void HphsPlanner::take_events(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
-  const Pose2& pose = in.pose;
   for (const NavEvent& e : in.events) {
-    if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
+    if (!goal_.about(e)) continue;
+    const Vec2 goal = goal_.goal();
     if (looking_) {
       looks_.looked(e.kind == NavEvent::Kind::kReached, known_cell_count(map) - known_before_look_);
       looking_ = false;
-      has_goal_ = false;
+      goal_.drop();
       continue;
     }
     // Reached and still a frontier (the robot stood there and it did not
     // clear), or unreachable: deleted, and the place remembered.
     bool still_there = std::any_of(frontiers_.begin(), frontiers_.end(),
-                                   [&](const Frontier& f) { return distance(f.p, goal_) < 1e-9; });
+                                   [&](const Frontier& f) { return same_point(f.p, goal); });
     if (e.kind == NavEvent::Kind::kUnreachable || still_there) {
-      unreachable_.push_back(goal_);
-      if (e.kind == NavEvent::Kind::kUnreachable) looks_.add(goal_);
+      unreachable_.add(goal);
+      if (e.kind == NavEvent::Kind::kUnreachable) looks_.add(goal);
       frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(),
                                       [&](const Frontier& f) {
-                                        return distance(f.p, goal_) < options_.unreachable_radius_m;
+                                        return distance(f.p, goal) < options_.unreachable_radius_m;
                                       }),
                        frontiers_.end());
     }
-    has_goal_ = false;
+    goal_.drop();
   }
-  now_s_ = in.time_s;
-  phantom_.update(map, pose.position());
-  if (map.state(map.cell_of(pose.position())) != CellState::kFree) return PlannerDecision::keep();
+}
 
+void HphsPlanner::sample(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
+  const Pose2& pose = in.pose;
   // Hybrid sampling, filter.
   if (options_.lidar_sampling) add_samples(sample_lidar_frontiers(*in.scan, options_.lidar), map, pose.position());
   if (options_.image_sampling) {
@@ -262,48 +264,51 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
                 pose.position());
   }
   prune(map, pose);
-  if (frontiers_.empty()) {
-    // Algorithm 1's termination, as the published code: one global search
-    // (and our dense check). The first scans leave a speckled edge (cells
-    // waiting for their second hit) and can leave no frontier at all, so
-    // the verdict must hold for done_confirm_cycles cycles in a row; the
-    // costly searches run on the first and the last of them.
-    ++idle_cycles_;
-    if (idle_cycles_ == 1 || idle_cycles_ >= options_.done_confirm_cycles) {
-      add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
-                  map, pose.position(), /*global=*/true);
-      prune(map, pose);
-      if (frontiers_.empty() && options_.dense_check_min_cells > 0) add_dense_frontier(in);
-    }
-    if (frontiers_.empty() && looking_ && in.navigating) return PlannerDecision::keep();
-    if (frontiers_.empty() && options_.look_at_unreachable && idle_cycles_ >= options_.done_confirm_cycles) {
-      // Only at the verdict: what a look would show is often seen later
-      // on the way, and a look mid-run is a detour.
-      Vec2 p;
-      looking_ = false;
-      if (looks_.next(map, pose.position(), &p)) {
-        looking_ = has_goal_ = true;
-        goal_ = p;
-        goal_since_s_ = in.time_s;
-        known_before_look_ = known_cell_count(map);
-        idle_cycles_ = 0;
-        return PlannerDecision::look_at(p);
-      }
-    }
-    if (frontiers_.empty()) {
-      // Keep the last subregion grid for the result map, all filtered out.
-      debug_.frontiers.clear();
-      debug_.frontier_kinds.clear();
-      debug_.has_target = false;
-      debug_.order.clear();
-      for (int& st : debug_.region_states) st = 0;
-      if (idle_cycles_ >= options_.done_confirm_cycles) return PlannerDecision::done();
-      return PlannerDecision::keep();
+}
+
+std::optional<PlannerDecision> HphsPlanner::terminate(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
+  const Pose2& pose = in.pose;
+  // Algorithm 1's termination, as the published code: one global search
+  // (and our dense check). The first scans leave a speckled edge (cells
+  // waiting for their second hit) and can leave no frontier at all, so
+  // the verdict must hold for done_confirm_cycles cycles in a row; the
+  // costly searches run on the first and the last of them.
+  ++idle_cycles_;
+  if (idle_cycles_ == 1 || idle_cycles_ >= options_.done_confirm_cycles) {
+    add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
+                map, pose.position(), /*global=*/true);
+    prune(map, pose);
+    if (frontiers_.empty() && options_.dense_check_min_cells > 0) add_dense_frontier(in);
+  }
+  if (frontiers_.empty() && looking_ && in.navigating) return PlannerDecision::keep();
+  if (frontiers_.empty() && options_.look_at_unreachable && idle_cycles_ >= options_.done_confirm_cycles) {
+    // Only at the verdict: what a look would show is often seen later
+    // on the way, and a look mid-run is a detour.
+    Vec2 p;
+    looking_ = false;
+    if (looks_.next(map, pose.position(), &p)) {
+      looking_ = true;
+      known_before_look_ = known_cell_count(map);
+      idle_cycles_ = 0;
+      return goal_.look_at(p, in.time_s);
     }
   }
-  idle_cycles_ = 0;
-  looking_ = false;
+  if (frontiers_.empty()) {
+    // Keep the last subregion grid for the result map, all filtered out.
+    debug_.frontiers.clear();
+    debug_.frontier_kinds.clear();
+    debug_.has_target = false;
+    debug_.order.clear();
+    for (RegionState& st : debug_.region_states) st = RegionState::kFiltered;
+    if (idle_cycles_ >= options_.done_confirm_cycles) return PlannerDecision::done();
+    return PlannerDecision::keep();
+  }
+  return std::nullopt;  // the searches found a frontier: on with it
+}
 
+void HphsPlanner::segment_known(const PlannerInput& in, std::vector<int>* region_of_out) {
+  const OccupancyGrid& map = *in.map;
   // Subregions over the known map's bounding box; the grid grows with it.
   // Known bounds, kept incrementally from the map's changes (a full scan
   // only when the map's window moved).
@@ -320,7 +325,8 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
     subregions_ = segment(bounds, 1, 1);
   }
   const int nw = options_.subregions ? n_w_ : 1, nh = options_.subregions ? n_h_ : 1;
-  std::vector<int> region_of(frontiers_.size());
+  std::vector<int>& region_of = *region_of_out;
+  region_of.assign(frontiers_.size(), 0);
   for (size_t i = 0; i < frontiers_.size(); ++i) {
     const Vec2 p = frontiers_[i].p;
     int cx = std::clamp(static_cast<int>((p.x - bounds.min_x) / (bounds.max_x - bounds.min_x) * nw), 0, nw - 1);
@@ -328,9 +334,13 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
     region_of[i] = cy * nw + cx;
     ++subregions_[region_of[i]].frontiers;
   }
+}
+
+std::vector<double> HphsPlanner::reachable_travel(const PlannerInput& in, std::vector<int>* region_of_io) {
   // Path distances; frontiers no path reaches sit this cycle out (unless
   // none is reachable: then Euclidean for all, and navigation decides).
   std::vector<double> travel;
+  std::vector<int>& region_of = *region_of_io;
   none_reachable_ = false;
   if (options_.path_distances && in.costmap != nullptr) {
     travel = path_distances(in);
@@ -363,7 +373,13 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
       travel.clear();
     }
   }
-  std::vector<int> active;
+  return travel;
+}
+
+std::vector<int> HphsPlanner::arrange_subregions(const Pose2& pose, const std::vector<int>& region_of,
+                                                 const std::vector<double>& travel, std::vector<int>* active_out) {
+  std::vector<int>& active = *active_out;
+  active.clear();
   std::vector<Vec2> centres;
   std::vector<double> first_leg;
   for (size_t r = 0; r < subregions_.size(); ++r) {
@@ -383,8 +399,14 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   previous_order_.clear();
   for (int k : order) previous_order_.push_back(centres[k]);
   selected_ = active[order[0]];
+  return order;
+}
 
-  // Frontier selection inside the chosen subregion (Eq. 5-8).
+PlannerDecision HphsPlanner::select(const PlannerInput& in, const std::vector<int>& region_of,
+                                    const std::vector<double>& travel, const std::vector<int>& order,
+                                    const std::vector<int>& active) {
+  const OccupancyGrid& map = *in.map;
+  const Pose2& pose = in.pose;
   std::vector<Vec2> cand;
   std::vector<double> cand_travel;
   for (size_t i = 0; i < frontiers_.size(); ++i) {
@@ -394,49 +416,77 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   }
   std::vector<double> gain = gains(cand, map, pose, cand_travel);
   size_t best = static_cast<size_t>(std::max_element(gain.begin(), gain.end()) - gain.begin());
-  if (has_goal_ && in.navigating) {
+  if (goal_.active() && in.navigating) {
     for (size_t j = 0; j < cand.size(); ++j) {
-      if (distance(cand[j], goal_) < 1e-9 && gain[best] - gain[j] < options_.switch_margin) best = j;
+      if (goal_.holds(cand[j]) && gain[best] - gain[j] < options_.switch_margin) best = j;
     }
   }
   Vec2 target = cand[best];
 
   debug_ = {};
   // FrontierKind's values, then the two termination searches' finds.
+  enum class Label : int { kGap, kOpenSector, kImage, kGlobalSearch, kDenseCheck };
+  static_assert(static_cast<int>(Label::kImage) == static_cast<int>(FrontierKind::kImage));
   debug_.kind_names = {"gap", "open sector", "image", "global search", "dense check"};
   for (const Frontier& f : frontiers_) {
+    const Label label = f.dense ? Label::kDenseCheck : (f.global ? Label::kGlobalSearch : static_cast<Label>(f.kind));
     debug_.frontiers.push_back(f.p);
-    debug_.frontier_kinds.push_back(f.dense ? 4 : (f.global ? 3 : static_cast<int>(f.kind)));
+    debug_.frontier_kinds.push_back(static_cast<int>(label));
   }
   debug_.has_target = true;
   debug_.target = target;
   for (size_t r = 0; r < subregions_.size(); ++r) {
     debug_.regions.push_back(subregions_[r].box);
-    debug_.region_states.push_back(static_cast<int>(r) == selected_ ? 2 : (subregions_[r].frontiers > 0 ? 1 : 0));
+    debug_.region_states.push_back(static_cast<int>(r) == selected_
+                                       ? RegionState::kVisiting
+                                       : (subregions_[r].frontiers > 0 ? RegionState::kRemaining : RegionState::kFiltered));
   }
   for (int k : order) debug_.order.push_back(active[k]);
-  if (has_goal_ && in.navigating && distance(target, goal_) < 1e-9) return PlannerDecision::keep();
+  if (goal_.holds(target) && in.navigating) return PlannerDecision::keep();
   // Commitment: a goal that still stands is kept for min_commit_s, so the
   // target cannot flip between subregions faster than the robot can act.
-  if (has_goal_ && in.navigating && in.time_s - goal_since_s_ < options_.min_commit_s) {
+  if (goal_.active() && in.navigating && in.time_s - goal_.since_s() < options_.min_commit_s) {
     bool alive = false;
     for (size_t i = 0; i < frontiers_.size(); ++i) {
-      if (distance(frontiers_[i].p, goal_) < 1e-9 && region_of[i] >= 0) alive = true;
+      if (goal_.holds(frontiers_[i].p) && region_of[i] >= 0) alive = true;
     }
     if (alive) {
-      debug_.target = goal_;
+      debug_.target = goal_.goal();
       return PlannerDecision::keep();
     }
   }
-  has_goal_ = true;
-  goal_ = target;
-  goal_since_s_ = in.time_s;
   // When all that is left is the dense check's find and no path reaches
   // it, it is looked at from a view point (behind a slit), and each look
   // leaves the next dense check another cell of what is still unknown;
   // earlier, an unreachable frontier is dropped, as the paper does.
   const bool only_dense = std::all_of(frontiers_.begin(), frontiers_.end(), [](const Frontier& f) { return f.dense; });
-  return none_reachable_ && only_dense ? PlannerDecision::look_at(target) : PlannerDecision::go(target);
+  return none_reachable_ && only_dense ? goal_.look_at(target, in.time_s) : goal_.go(target, in.time_s);
+}
+
+PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
+  check_input(in, "hphs", /*needs_costmap=*/false, /*needs_scan=*/options_.lidar_sampling);
+  const OccupancyGrid& map = *in.map;
+  const Pose2& pose = in.pose;
+  take_events(in);
+  now_s_ = in.time_s;
+  phantom_.update(map, pose.position());
+  if (map.state(map.cell_of(pose.position())) != CellState::kFree) return PlannerDecision::keep();
+
+  // Algorithm 1: hybrid sampling and the filter; termination when no
+  // frontier is left; segmentation into subregions; their arrangement
+  // (Eq. 3, 4); the frontier selection inside the first one (Eq. 5-8).
+  sample(in);
+  if (frontiers_.empty()) {
+    if (std::optional<PlannerDecision> verdict = terminate(in)) return *verdict;
+  }
+  idle_cycles_ = 0;
+  looking_ = false;
+  std::vector<int> region_of;
+  segment_known(in, &region_of);
+  const std::vector<double> travel = reachable_travel(in, &region_of);
+  std::vector<int> active;
+  const std::vector<int> order = arrange_subregions(pose, region_of, travel, &active);
+  return select(in, region_of, travel, order, active);
 }
 
 }  // namespace hphs

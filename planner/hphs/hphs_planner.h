@@ -9,9 +9,11 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
+#include "planner/common/goal_tracker.h"
 #include "planner/common/look_backlog.h"
 #include "planner/hphs/path_field.h"
 #include "planner/hphs/arrangement.h"
@@ -139,7 +141,7 @@ class HphsPlanner : public Planner {
   HphsOptions options_;
   std::vector<Frontier> frontiers_;
   std::array<std::vector<Vec2>, 3> memory_;  // every point ever added, per kind
-  std::vector<Vec2> unreachable_;
+  Blacklist unreachable_;
   // No frontier had a path this cycle (see plan(): with only the
   // termination search's find left, the goal is then looked at).
   bool none_reachable_ = false;
@@ -154,9 +156,7 @@ class HphsPlanner : public Planner {
   std::vector<Subregion> subregions_;
   int n_w_ = 0, n_h_ = 0;
   int selected_ = -1;
-  bool has_goal_ = false;
-  Vec2 goal_;
-  double goal_since_s_ = 0.0;
+  GoalTracker goal_;
   PlannerDebug debug_;
   PathField field_;
   double field_time_s_ = -1e9;
@@ -166,6 +166,24 @@ class HphsPlanner : public Planner {
   PhantomFrontiers phantom_{options_.phantom};
   std::vector<double> path_distances(const PlannerInput& in);
   void add_dense_frontier(const PlannerInput& in);
+  // The stages of plan(), Algorithm 1's, in order.
+  // Events: navigation's reports about the goal (a look's result, an unreachable or uncleared frontier).
+  void take_events(const PlannerInput& in);
+  // Hybrid sampling (LiDAR, image) and the filter.
+  void sample(const PlannerInput& in);
+  // No frontier left: the termination searches; a verdict (done, keep, a
+  // look), or none if they found a frontier.
+  std::optional<PlannerDecision> terminate(const PlannerInput& in);
+  // Segmentation: the subregion grid over the known bounds, and each frontier's subregion.
+  void segment_known(const PlannerInput& in, std::vector<int>* region_of);
+  // Path distances (Eq. 4's first leg, Eq. 5); unreachable frontiers leave their subregion (-1).
+  std::vector<double> reachable_travel(const PlannerInput& in, std::vector<int>* region_of);
+  // Arrangement (Eq. 3): the visiting order of the subregions holding frontiers (indices into *active).
+  std::vector<int> arrange_subregions(const Pose2& pose, const std::vector<int>& region_of,
+                                      const std::vector<double>& travel, std::vector<int>* active);
+  // Selection (Eq. 5-8) inside the first subregion, the debug view, hysteresis and commitment.
+  PlannerDecision select(const PlannerInput& in, const std::vector<int>& region_of, const std::vector<double>& travel,
+                         const std::vector<int>& order, const std::vector<int>& active);
 
   void add_samples(const std::vector<FrontierPoint>& samples, const OccupancyGrid& map, Vec2 robot,
                    bool global = false);

@@ -33,11 +33,6 @@ void PathField::rebuild(const Costmap& cm, int cx0, int cy0, int cx1, int cy1) {
   }
 }
 
-void PathField::compute(const Costmap& cm, Vec2 from, int factor, const std::vector<CellChange>* changes) {
-  update(cm, factor, changes);
-  expand(from);
-}
-
 void PathField::update(const Costmap& cm, int factor, const std::vector<CellChange>* changes) {
   const OccupancyGrid& map = cm.map();
   if (changes == nullptr || &map != map_ || map.generation() != generation_ || factor != factor_) {

@@ -18,15 +18,13 @@ namespace hphs {
 
 class PathField {
  public:
-  // Brings the coarse grid up to date with the costmap and expands from
-  // `from`. With `changes` (the map cells whose class changed since the
-  // last call) only the coarse cells they can affect are rebuilt; without,
-  // or when the map's window or the factor changed, all of them.
-  void compute(const Costmap& costmap, Vec2 from, int factor, const std::vector<CellChange>* changes = nullptr);
-  // The two halves of compute(): keep the coarse grid current (cheap, every
-  // cycle, since changes come per cycle) and expand from `from` (the
-  // Dijkstra, which a caller may run less often).
+  // Brings the coarse grid up to date with the costmap (cheap, every
+  // cycle, since changes come per cycle). With `changes` (the map cells
+  // whose class changed since the last call) only the coarse cells they can
+  // affect are rebuilt; without, or when the map's window or the factor
+  // changed, all of them.
   void update(const Costmap& costmap, int factor, const std::vector<CellChange>* changes);
+  // Expands from `from` (the Dijkstra, which a caller may run less often).
   void expand(Vec2 from);
 
   // Path distance (m) from `from` to p's coarse cell, or to its nearest

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 namespace hphs {
 
 Navigation::Navigation(const NavigationOptions& options)
     : options_(options), costmap_(options.costmap) {}
 
-void Navigation::set_goal(Vec2 goal, bool look) {
+void Navigation::set_goal(Vec2 goal, bool look, uint64_t goal_id) {
   // Being wedged is the robot's state, not the goal's. A goal that replaces
   // another while driving keeps the stuck window, the recovery count (until
   // the robot has moved away from where the last recovery began) and a
@@ -22,6 +23,7 @@ void Navigation::set_goal(Vec2 goal, bool look) {
     history_.clear();
   }
   goal_ = goal;
+  goal_id_ = goal_id;
   active_ = true;
   need_plan_ = true;
   look_ = look;
@@ -233,7 +235,7 @@ bool Navigation::segment_clear(Vec2 a, Vec2 b) const {
 }
 
 void Navigation::fail(std::vector<NavEvent>* events) {
-  events->push_back({NavEvent::Kind::kUnreachable, goal_});
+  events->push_back({NavEvent::Kind::kUnreachable, goal_, goal_id_});
   clear_goal();
 }
 
@@ -252,31 +254,56 @@ DriveCommand Navigation::command(const Pose2& pose, double t, std::vector<NavEve
   if (!active_) return {};
   const Vec2 p = pose.position();
   last_pos_ = p;
-  const Vec2 end = path_.empty() ? goal_ : path_.back();
-  if (distance(p, goal_) < options_.goal_tolerance_m ||
-      (!path_.empty() && distance(p, end) < 0.5 * options_.goal_tolerance_m)) {
-    events->push_back({NavEvent::Kind::kReached, goal_});
+  if (at_goal(p)) {
+    events->push_back({NavEvent::Kind::kReached, goal_, goal_id_});
     clear_goal();
     return {};
   }
-  const double w_max = deg_to_rad(options_.max_yaw_rate_dps);
+  // A recovery under way, then the path (re-planned when due, and the
+  // progress watchdog), then the stuck check; else follow the path.
+  if (std::optional<DriveCommand> c = recovery_step(pose, t)) return *c;
+  if (std::optional<DriveCommand> c = keep_path(pose, t, events)) return *c;
+  if (std::optional<DriveCommand> c = stuck_check(p, t, events)) return *c;
+  return follow(pose);
+}
 
+bool Navigation::at_goal(Vec2 p) const {
+  const Vec2 end = path_.empty() ? goal_ : path_.back();
+  return distance(p, goal_) < options_.goal_tolerance_m ||
+         (!path_.empty() && distance(p, end) < 0.5 * options_.goal_tolerance_m);
+}
+
+DriveCommand Navigation::begin_recovery(Vec2 p, double t) {
+  recovery_pos_ = p;
+  mode_ = Mode::kBackOff;
+  mode_until_s_ = t + options_.recovery_backoff_s;
+  turn_sign_ = (recoveries_ % 2 == 1) ? 1.0 : -1.0;
+  history_.clear();
+  return {-options_.recovery_speed_mps, 0.0};
+}
+
+std::optional<DriveCommand> Navigation::recovery_step(const Pose2& pose, double t) {
+  const Vec2 p = pose.position();
   if (mode_ == Mode::kBackOff) {
     // Backing off blindly could press the back into a mapped wall.
     if (t < mode_until_s_ &&
         arc_safe(pose, -options_.recovery_speed_mps, 0.0, clearance(p, 1.0), options_.safety_margin_m)) {
-      return {-options_.recovery_speed_mps, 0.0};
+      return DriveCommand{-options_.recovery_speed_mps, 0.0};
     }
     mode_ = Mode::kTurn;
     mode_until_s_ = t + options_.recovery_turn_s;
   }
   if (mode_ == Mode::kTurn) {
-    if (t < mode_until_s_) return {0.0, turn_sign_ * w_max};
+    if (t < mode_until_s_) return DriveCommand{0.0, turn_sign_ * deg_to_rad(options_.max_yaw_rate_dps)};
     mode_ = Mode::kFollow;
     need_plan_ = true;
     history_.clear();
   }
+  return std::nullopt;
+}
 
+std::optional<DriveCommand> Navigation::keep_path(const Pose2& pose, double t, std::vector<NavEvent>* events) {
+  const Vec2 p = pose.position();
   const bool period = t - last_plan_s_ >= options_.replan_period_s;
   bool replan = need_plan_ || (period && options_.periodic_replan);
   if (!replan && blocked_check_) replan = path_blocked();
@@ -291,7 +318,7 @@ DriveCommand Navigation::command(const Pose2& pose, double t, std::vector<NavEve
     last_plan_s_ = t;
     if (!progress_ok(remaining_m(p), t)) {
       fail(events);
-      return {};
+      return DriveCommand{};
     }
   }
   if (replan) {
@@ -302,25 +329,23 @@ DriveCommand Navigation::command(const Pose2& pose, double t, std::vector<NavEve
       for (size_t i = 1; i < path_.size(); ++i) remaining += distance(path_[i - 1], path_[i]);
       if (!progress_ok(remaining, t)) {
         fail(events);
-        return {};
+        return DriveCommand{};
       }
     }
     if (!planned) {
       // Wedged into a spot the search cannot leave: try a recovery first.
       if (start_boxed_ && recoveries_ < options_.max_recoveries) {
         ++recoveries_;
-        recovery_pos_ = p;
-        mode_ = Mode::kBackOff;
-        mode_until_s_ = t + options_.recovery_backoff_s;
-        turn_sign_ = (recoveries_ % 2 == 1) ? 1.0 : -1.0;
-        history_.clear();
-        return {-options_.recovery_speed_mps, 0.0};
+        return begin_recovery(p, t);
       }
       fail(events);
-      return {};
+      return DriveCommand{};
     }
   }
+  return std::nullopt;
+}
 
+std::optional<DriveCommand> Navigation::stuck_check(Vec2 p, double t, std::vector<NavEvent>* events) {
   // Stuck: commanded to move but the position did not change enough.
   history_.push_back({t, p});
   while (history_.size() > 1 && t - history_[1].first >= options_.stuck_window_s) history_.pop_front();
@@ -330,18 +355,12 @@ DriveCommand Navigation::command(const Pose2& pose, double t, std::vector<NavEve
     if (moved < options_.stuck_distance_m) {
       if (++recoveries_ > options_.max_recoveries) {
         fail(events);
-        return {};
+        return DriveCommand{};
       }
-      recovery_pos_ = p;
-      mode_ = Mode::kBackOff;
-      mode_until_s_ = t + options_.recovery_backoff_s;
-      turn_sign_ = (recoveries_ % 2 == 1) ? 1.0 : -1.0;
-      history_.clear();
-      return {-options_.recovery_speed_mps, 0.0};
+      return begin_recovery(p, t);
     }
   }
-
-  return follow(pose);
+  return std::nullopt;
 }
 
 double Navigation::clearance(Vec2 p, double cap) const {

@@ -8,7 +8,9 @@
 // drop it.
 #pragma once
 
+#include <cstdint>
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "planner/navigation/costmap.h"
@@ -91,8 +93,9 @@ class Navigation {
   explicit Navigation(const NavigationOptions& options);
 
   // look: if no path reaches the goal, drive to a view point of it (see
-  // view_point_range_m) instead of reporting it unreachable.
-  void set_goal(Vec2 goal, bool look = false);
+  // view_point_range_m) instead of reporting it unreachable. goal_id comes
+  // back in every NavEvent about this goal.
+  void set_goal(Vec2 goal, bool look = false, uint64_t goal_id = 0);
   void clear_goal();
   bool active() const { return active_; }
   Vec2 goal() const { return goal_; }
@@ -119,6 +122,7 @@ class Navigation {
   bool need_plan_ = false;
   bool blocked_check_ = false;
   Vec2 goal_;
+  uint64_t goal_id_ = 0;
   std::vector<Vec2> path_;
   size_t path_index_ = 0;
   double last_plan_s_ = -1e9;
@@ -168,6 +172,15 @@ class Navigation {
   // The arc driven with (v, w) from pose keeps the required clearance.
   bool arc_safe(const Pose2& pose, double v, double w, double start_clearance, double margin_m) const;
   DriveCommand command(const Pose2& pose, double t, std::vector<NavEvent>* events);
+  // command()'s stages: the goal reached; a recovery under way (back off,
+  // then turn); the path kept (re-planned when due, the progress
+  // watchdog); the stuck check. Each returns the command if it decides it.
+  bool at_goal(Vec2 p) const;
+  std::optional<DriveCommand> recovery_step(const Pose2& pose, double t);
+  std::optional<DriveCommand> keep_path(const Pose2& pose, double t, std::vector<NavEvent>* events);
+  std::optional<DriveCommand> stuck_check(Vec2 p, double t, std::vector<NavEvent>* events);
+  // The back-off recovery, begun from p at t (the one place that starts it).
+  DriveCommand begin_recovery(Vec2 p, double t);
   DriveCommand follow(const Pose2& pose);
   DriveCommand track(const Pose2& pose, Vec2 target, double clearance, bool* rotate) const;
   bool path_blocked() const;

@@ -274,17 +274,18 @@ Vec2 OraclePlanner::goal_toward(int c, const PlannerInput& in) {
 void OraclePlanner::pop_front() {
   order_.erase(order_.begin());
   tour_.erase(tour_.begin());
-  has_goal_ = false;
+  goal_.drop();
 }
 
 PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
+  check_input(in, "oracle", /*needs_costmap=*/true, /*needs_scan=*/false);
   if (!prepared_) prepare();
   const OccupancyGrid& map = *in.map;
   for (const NavEvent& e : in.events) {
-    if (!has_goal_ || distance(e.goal, goal_) > 1e-9 || order_.empty()) continue;
-    has_goal_ = false;
+    if (!goal_.about(e) || order_.empty()) continue;
+    goal_.drop();
     const int c = order_.front();
-    const bool at_viewpoint = distance(goal_, raster_center(cand_[c])) < 1e-9;
+    const bool at_viewpoint = same_point(goal_.goal(), raster_center(cand_[c]));
     if (e.kind == NavEvent::Kind::kUnreachable) {
       ++fails_[c];
       need_plan_ = true;
@@ -307,7 +308,7 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   if (need_plan_) {
     replan(in.pose.position(), map);
     need_plan_ = false;
-    has_goal_ = false;
+    goal_.drop();
   }
   debug_.frontiers = tour_;
   if (order_.empty()) {
@@ -331,7 +332,7 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   // the viewpoint counts as unreachable from here.
   for (int guard = 0; guard < 4 && !order_.empty(); ++guard) {
     const int c = order_.front();
-    if (distance(g, raster_center(cand_[c])) < 1e-9 || distance(g, in.pose.position()) > 0.6) break;
+    if (same_point(g, raster_center(cand_[c])) || distance(g, in.pose.position()) > 0.6) break;
     ++fails_[c];
     pop_front();
     if (order_.empty()) return PlannerDecision::keep();  // re-planned next cycle
@@ -339,10 +340,8 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   }
   debug_.has_target = true;
   debug_.target = g;
-  if (has_goal_ && in.navigating && distance(g, goal_) < 1.0) return PlannerDecision::keep();
-  has_goal_ = true;
-  goal_ = g;
-  return PlannerDecision::go(g);
+  if (goal_.active() && in.navigating && distance(g, goal_.goal()) < 1.0) return PlannerDecision::keep();
+  return goal_.go(g, in.time_s);
 }
 
 }  // namespace hphs

@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "planner/common/goal_tracker.h"
 #include "planner/common/planner.h"
 #include "sim/truth/ground_truth.h"
 
@@ -92,8 +93,7 @@ class OraclePlanner : public Planner {
   static constexpr int kMaxLowGainReplans = 3;
   int min_gain_now_ = 1;  // the last cover's min_gain_cells (the skip rule uses the same)
   bool need_plan_ = true;
-  bool has_goal_ = false;
-  Vec2 goal_;
+  GoalTracker goal_;
   PlannerDebug debug_;
 
   void prepare();

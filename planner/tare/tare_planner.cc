@@ -15,6 +15,8 @@ namespace {
 
 uint64_t key(CellIndex c) { return cell_key(c); }
 
+bool inside(const Box2& b, Vec2 p) { return p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y; }
+
 // Line of sight from a (free) to b through free cells; b itself may be
 // anything (a wall cell, a frontier cell).
 bool line_of_sight(const OccupancyGrid& map, CellIndex a, CellIndex b) {
@@ -69,30 +71,27 @@ std::vector<CellIndex> TarePlanner::targets(const OccupancyGrid& map) const {
       CellIndex b{c.x >> 1, c.y >> 1};
       if (!blocks.insert(key(b)).second) continue;  // one per 2 x 2 block
       Vec2 p = map.center_of(c);
-      bool black = false;
-      for (const Vec2& q : blacklist_) black = black || distance(p, q) < options_.blacklist_radius_m;
-      if (!black) out.push_back(c);
+      if (!blacklist_.near(p, options_.blacklist_radius_m)) out.push_back(c);
     }
   }
   return out;
 }
 
-PlannerDecision TarePlanner::plan(const PlannerInput& in) {
+bool TarePlanner::take_events(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
-  const Costmap& cm = *in.costmap;
-  observe(in);
   bool replan = false;
   for (const NavEvent& e : in.events) {
-    if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
+    if (!goal_.about(e)) continue;
     if (looking_) {
       looks_.looked(e.kind == NavEvent::Kind::kReached, known_cell_count(map) - known_before_look_);
-      looking_ = has_goal_ = false;
+      looking_ = false;
+      goal_.drop();
       replan = true;
       continue;
     }
     if (e.kind == NavEvent::Kind::kUnreachable) {
-      blacklist_.push_back(goal_);
-      looks_.add(goal_);
+      blacklist_.add(goal_.goal());
+      looks_.add(goal_.goal());
     }
     // What the viewpoint was to cover and still is not: no view of it.
     std::vector<CellIndex> remaining = goal_targets_;
@@ -102,54 +101,41 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
                    (map.state(c) == CellState::kOccupied && !covered_.count(key(c)));
       if (still && e.kind == NavEvent::Kind::kReached) abandoned_.insert(key(c));
     }
-    has_goal_ = false;
+    goal_.drop();
     replan = true;
   }
-  // The viewpoint being driven to is kept until it is reached or what it
-  // was chosen for is covered on the way (its tour is then replanned).
-  if (!replan && has_goal_ && in.navigating) {
-    bool left = goal_targets_.empty();
-    for (const CellIndex& c : goal_targets_) {
-      if (!map.contains(c)) continue;
-      left = left || live_frontier(map.index(c)) ||
-             (map.state(c) == CellState::kOccupied && !covered_.count(key(c)) && !abandoned_.count(key(c)));
-    }
-    if (left || in.time_s - last_plan_s_ < options_.replan_period_s) return PlannerDecision::keep();
-  }
-  last_plan_s_ = in.time_s;
+  return replan;
+}
 
-  // Until the robot's own surroundings are mapped there is nothing to judge.
-  const Vec2 robot = in.pose.position();
-  CellIndex start = map.cell_of(robot);
-  if (!map.contains(start) || map.state(start) != CellState::kFree) return PlannerDecision::keep();
-  std::vector<CellIndex> T = targets(map);
-  debug_.frontiers.clear();
-  for (const CellIndex& c : T) debug_.frontiers.push_back(map.center_of(c));
-  if (T.empty()) return done_or_look(map, robot);
-  // Path distances from the robot over the known free space.
-  if (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
-    return PlannerDecision::keep();
+bool TarePlanner::keep_viewpoint(const PlannerInput& in) const {
+  const OccupancyGrid& map = *in.map;
+  bool left = goal_targets_.empty();
+  for (const CellIndex& c : goal_targets_) {
+    if (!map.contains(c)) continue;
+    left = left || live_frontier(map.index(c)) ||
+           (map.state(c) == CellState::kOccupied && !covered_.count(key(c)) && !abandoned_.count(key(c)));
   }
-  search_.dijkstra(cm, start, 1e9, [](CellIndex, double) { return true; }, true);
-  // A target's path distance: that of a settled free cell next to it.
-  auto reach = [&](CellIndex c) {
-    double best = -1.0;
-    for (int dy = -2; dy <= 2; ++dy) {
-      for (int dx = -2; dx <= 2; ++dx) {
-        CellIndex q{c.x + dx, c.y + dy};
-        if (!map.contains(q)) continue;
-        double d = search_.settled_distance(cm, q);
-        if (d >= 0 && (best < 0 || d < best)) best = d;
-      }
-    }
-    return best;
-  };
+  return left || in.time_s - last_plan_s_ < options_.replan_period_s;
+}
 
-  // Global level: subspaces and their states.
+double TarePlanner::reach(const Costmap& cm, CellIndex c) const {
+  const OccupancyGrid& map = cm.map();
+  double best = -1.0;
+  for (int dy = -2; dy <= 2; ++dy) {
+    for (int dx = -2; dx <= 2; ++dx) {
+      CellIndex q{c.x + dx, c.y + dy};
+      if (!map.contains(q)) continue;
+      double d = search_.settled_distance(cm, q);
+      if (d >= 0 && (best < 0 || d < best)) best = d;
+    }
+  }
+  return best;
+}
+
+bool TarePlanner::global_exit(const Costmap& cm, const std::vector<CellIndex>& T, const Box2& horizon, Vec2 robot,
+                              Vec2* exit) {
+  const OccupancyGrid& map = cm.map();
   const double cs = options_.cell_m;
-  const double half = 0.5 * options_.horizon_m;
-  Box2 horizon{robot.x - half, robot.y - half, robot.x + half, robot.y + half};
-  auto inside = [&](Vec2 p) { return p.x >= horizon.min_x && p.x <= horizon.max_x && p.y >= horizon.min_y && p.y <= horizon.max_y; };
   std::map<std::pair<int, int>, std::vector<int>> by_cell;
   for (size_t i = 0; i < T.size(); ++i) {
     Vec2 p = map.center_of(T[i]);
@@ -166,14 +152,14 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
     Box2 b{cell.first * cs, cell.second * cs, (cell.first + 1) * cs, (cell.second + 1) * cs};
     bool exploring = static_cast<int>(members.size()) > options_.covered_max_targets;
     debug_.regions.push_back(b);
-    debug_.region_states.push_back(exploring ? 1 : 0);
+    debug_.region_states.push_back(exploring ? RegionState::kRemaining : RegionState::kFiltered);
     Vec2 centre{0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y)};
-    if (!exploring || inside(centre)) continue;
+    if (!exploring || inside(horizon, centre)) continue;
     // The subspace's reachable target nearest to its centre stands for it.
     int pick = -1;
     double pick_d = 1e18, pick_path = -1;
     for (int m : members) {
-      double r = reach(T[m]);
+      double r = reach(cm, T[m]);
       double d = distance(map.center_of(T[m]), centre);
       if (r >= 0 && d < pick_d) {
         pick_d = d;
@@ -194,18 +180,19 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
     global_order = plan_tour(d);
   }
   const bool has_exit = global_order.size() > 1;
-  const Vec2 exit = has_exit ? nodes[global_order[1] - 1].p : robot;
+  *exit = has_exit ? nodes[global_order[1] - 1].p : robot;
+  return has_exit;
+}
 
-  // Local level: viewpoints in the horizon and what each covers.
-  std::vector<int> local;
+TarePlanner::LocalViews TarePlanner::local_views(const Costmap& cm, const std::vector<CellIndex>& T,
+                                                 const Box2& horizon) {
+  const OccupancyGrid& map = cm.map();
+  LocalViews lv;
   for (size_t i = 0; i < T.size(); ++i) {
-    if (inside(map.center_of(T[i]))) local.push_back(static_cast<int>(i));
+    if (inside(horizon, map.center_of(T[i]))) lv.local.push_back(static_cast<int>(i));
   }
-  std::vector<Vec2> views;
-  std::vector<double> view_path;
-  std::vector<std::vector<int>> sets;
   const double range = options_.coverage_range_m;
-  for (double y = horizon.min_y; y <= horizon.max_y && !local.empty(); y += options_.viewpoint_spacing_m) {
+  for (double y = horizon.min_y; y <= horizon.max_y && !lv.local.empty(); y += options_.viewpoint_spacing_m) {
     for (double x = horizon.min_x; x <= horizon.max_x; x += options_.viewpoint_spacing_m) {
       CellIndex c = map.cell_of({x, y});
       // A lattice point in the inflation moves to the nearest traversable
@@ -220,43 +207,45 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
       double path = search_.settled_distance(cm, c);
       if (path < 0) continue;
       std::vector<int> seen;
-      for (int k = 0; k < static_cast<int>(local.size()); ++k) {
-        const CellIndex& t = T[local[k]];
+      for (int k = 0; k < static_cast<int>(lv.local.size()); ++k) {
+        const CellIndex& t = T[lv.local[k]];
         if (distance(map.center_of(t), map.center_of(c)) > range) continue;
         if (line_of_sight(map, c, t)) seen.push_back(k);
       }
       if (static_cast<int>(seen.size()) < options_.min_view_gain) continue;
-      views.push_back(map.center_of(c));
-      view_path.push_back(path);
-      sets.push_back(std::move(seen));
+      lv.views.push_back(map.center_of(c));
+      lv.view_path.push_back(path);
+      lv.sets.push_back(std::move(seen));
     }
   }
   // Local targets no viewpoint sees are given up: nothing can cover them.
-  std::vector<uint8_t> coverable(local.size(), 0);
-  for (const auto& s : sets) {
-    for (int k : s) coverable[k] = 1;
+  std::vector<uint8_t> coverable(lv.local.size(), 0);
+  for (const auto& set : lv.sets) {
+    for (int k : set) coverable[k] = 1;
   }
-  for (size_t k = 0; k < local.size(); ++k) {
-    if (!coverable[k]) abandoned_.insert(key(T[local[k]]));
+  for (size_t k = 0; k < lv.local.size(); ++k) {
+    if (!coverable[k]) abandoned_.insert(key(T[lv.local[k]]));
   }
+  return lv;
+}
 
-  std::vector<int> best_tour;
-  std::vector<int> best_chosen;
+void TarePlanner::local_tour(const LocalViews& lv, Vec2 robot, bool has_exit, Vec2 exit, std::vector<int>* best_tour,
+                             std::vector<int>* best_chosen) {
   double best_len = 1e18;
-  for (int round = 0; round < options_.cover_rounds && !sets.empty(); ++round) {
-    std::vector<int> chosen = greedy_cover(sets, static_cast<int>(local.size()), options_.min_view_gain, 1.0,
+  for (int round = 0; round < options_.cover_rounds && !lv.sets.empty(); ++round) {
+    std::vector<int> chosen = greedy_cover(lv.sets, static_cast<int>(lv.local.size()), options_.min_view_gain, 1.0,
                                            round == 0 ? 1 : options_.top_k, &rng_);
     const int n = static_cast<int>(chosen.size());
     const int end = has_exit ? n + 1 : -1;
     DistanceMatrix d(n + 1 + (has_exit ? 1 : 0), std::vector<double>(n + 1 + (has_exit ? 1 : 0), 0.0));
-    auto pos = [&](int k) { return k == 0 ? robot : (k <= n ? views[chosen[k - 1]] : exit); };
+    auto pos = [&](int k) { return k == 0 ? robot : (k <= n ? lv.views[chosen[k - 1]] : exit); };
     for (int a = 0; a < static_cast<int>(d.size()); ++a) {
       for (int b = 0; b < static_cast<int>(d.size()); ++b) {
         if (a == b) continue;
         if (a == 0 && b >= 1 && b <= n) {
-          d[a][b] = view_path[chosen[b - 1]];
+          d[a][b] = lv.view_path[chosen[b - 1]];
         } else if (b == 0 && a >= 1 && a <= n) {
-          d[a][b] = view_path[chosen[a - 1]];
+          d[a][b] = lv.view_path[chosen[a - 1]];
         } else {
           d[a][b] = distance(pos(a), pos(b));
         }
@@ -266,33 +255,71 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
     double len = tour_length(tour, d);
     if (len < best_len) {
       best_len = len;
-      best_tour = tour;
-      best_chosen = chosen;
+      *best_tour = tour;
+      *best_chosen = chosen;
     }
   }
+}
+
+PlannerDecision TarePlanner::plan(const PlannerInput& in) {
+  check_input(in, "tare", /*needs_costmap=*/true, /*needs_scan=*/false);
+  const OccupancyGrid& map = *in.map;
+  const Costmap& cm = *in.costmap;
+  observe(in);
+  // The viewpoint being driven to is kept until it is reached or what it
+  // was chosen for is covered on the way (its tour is then replanned).
+  const bool replan = take_events(in);
+  if (!replan && goal_.active() && in.navigating && keep_viewpoint(in)) return PlannerDecision::keep();
+  last_plan_s_ = in.time_s;
+
+  // Targets: until the robot's own surroundings are mapped there is nothing to judge.
+  const Vec2 robot = in.pose.position();
+  CellIndex start = map.cell_of(robot);
+  if (!map.contains(start) || map.state(start) != CellState::kFree) return PlannerDecision::keep();
+  std::vector<CellIndex> T = targets(map);
+  debug_.frontiers.clear();
+  for (const CellIndex& c : T) debug_.frontiers.push_back(map.center_of(c));
+  if (T.empty()) return done_or_look(map, robot, in.time_s);
+  // Path distances from the robot over the known free space.
+  if (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
+    return PlannerDecision::keep();
+  }
+  search_.dijkstra(cm, start, 1e9, [](CellIndex, double) { return true; }, true);
+
+  // Global level: subspaces, their states and the tour's exit from the horizon.
+  const double half = 0.5 * options_.horizon_m;
+  const Box2 horizon{robot.x - half, robot.y - half, robot.x + half, robot.y + half};
+  Vec2 exit;
+  const bool has_exit = global_exit(cm, T, horizon, robot, &exit);
+
+  // Local level: viewpoints in the horizon, what each covers, the best of
+  // cover_rounds randomised covers and their tours.
+  const LocalViews lv = local_views(cm, T, horizon);
+  std::vector<int> best_tour, best_chosen;
+  local_tour(lv, robot, has_exit, exit, &best_tour, &best_chosen);
+
+  // Selection: the tour's first viewpoint, else the exit.
   Vec2 goal;
   goal_targets_.clear();
   if (best_tour.size() > 1 && best_tour[1] >= 1 && best_tour[1] <= static_cast<int>(best_chosen.size())) {
     int v = best_chosen[best_tour[1] - 1];
-    goal = views[v];
-    for (int k : sets[v]) goal_targets_.push_back(T[local[k]]);
+    goal = lv.views[v];
+    for (int k : lv.sets[v]) goal_targets_.push_back(T[lv.local[k]]);
   } else if (has_exit) {
     goal = exit;
   } else {
     // Nothing to cover within reach: what is left cannot be reached.
-    return done_or_look(map, robot);
+    return done_or_look(map, robot, in.time_s);
   }
   debug_.order.clear();
   debug_.has_target = true;
   debug_.target = goal;
-  if (has_goal_ && in.navigating && distance(goal, goal_) < 1e-9) return PlannerDecision::keep();
-  has_goal_ = true;
+  if (goal_.holds(goal) && in.navigating) return PlannerDecision::keep();
   looking_ = false;
-  goal_ = goal;
-  return PlannerDecision::go(goal);
+  return goal_.go(goal, in.time_s);
 }
 
-PlannerDecision TarePlanner::done_or_look(const OccupancyGrid& map, Vec2 robot) {
+PlannerDecision TarePlanner::done_or_look(const OccupancyGrid& map, Vec2 robot, double t) {
   debug_.has_target = false;
   if (!options_.look_at_unreachable) return PlannerDecision::done();
   // Every frontier cell left (given up, blacklisted or out of every
@@ -304,13 +331,12 @@ PlannerDecision TarePlanner::done_or_look(const OccupancyGrid& map, Vec2 robot) 
   }
   Vec2 p;
   if (!looks_.next(map, robot, &p)) return PlannerDecision::done();
-  looking_ = has_goal_ = true;
-  goal_ = p;
+  looking_ = true;
   goal_targets_.clear();
   known_before_look_ = known_cell_count(map);
   debug_.has_target = true;
   debug_.target = p;
-  return PlannerDecision::look_at(p);
+  return goal_.look_at(p, t);
 }
 
 }  // namespace hphs

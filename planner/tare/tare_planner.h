@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
+#include "planner/common/goal_tracker.h"
 #include "planner/common/look_backlog.h"
 #include "planner/navigation/grid_search.h"
 #include "planner/common/planner.h"
@@ -73,20 +74,40 @@ class TarePlanner : public Planner {
   std::unordered_set<uint64_t> covered_;      // global cells of surface observed from close by
   std::unordered_set<uint64_t> abandoned_;    // targets no reachable viewpoint covers
   std::vector<CellIndex> goal_targets_;      // what the pursued viewpoint should cover
-  std::vector<Vec2> blacklist_;
+  Blacklist blacklist_;
   LookBacklog looks_{options_.look};
   bool looking_ = false;  // the goal is the backlog's, handed over as a look
   int known_before_look_ = 0;
-  bool has_goal_ = false;
-  Vec2 goal_;
+  GoalTracker goal_;
   double last_plan_s_ = -1e9;
   GridSearch search_;
   PlannerDebug debug_;
 
+  // The stages of plan(), in order.
+  // Events: navigation's reports about the goal; true if the tour must be re-planned.
+  bool take_events(const PlannerInput& in);
+  // The viewpoint pursued still has something to cover (or the re-plan period has not passed).
+  bool keep_viewpoint(const PlannerInput& in) const;
+  // Targets: surface cells not yet covered, and frontier cells.
   void observe(const PlannerInput& in);
   std::vector<CellIndex> targets(const OccupancyGrid& map) const;
+  // A target's path distance: that of a settled free cell next to it (after search_'s Dijkstra).
+  double reach(const Costmap& cm, CellIndex c) const;
+  // Global level: subspaces outside the horizon, their tour, and its first stop (the exit).
+  bool global_exit(const Costmap& cm, const std::vector<CellIndex>& T, const Box2& horizon, Vec2 robot, Vec2* exit);
+  // Local level: the viewpoint lattice in the horizon and the local targets each sees.
+  struct LocalViews {
+    std::vector<int> local;             // indices into the targets: those in the horizon
+    std::vector<Vec2> views;            // viewpoints
+    std::vector<double> view_path;      // their path distance from the robot
+    std::vector<std::vector<int>> sets; // per viewpoint, the local targets (indices into local) it sees
+  };
+  LocalViews local_views(const Costmap& cm, const std::vector<CellIndex>& T, const Box2& horizon);
+  // The shortest local tour of cover_rounds randomised set covers.
+  void local_tour(const LocalViews& lv, Vec2 robot, bool has_exit, Vec2 exit, std::vector<int>* best_tour,
+                  std::vector<int>* best_chosen);
   // Done, unless a target still borders unknown space and gets a look.
-  PlannerDecision done_or_look(const OccupancyGrid& map, Vec2 robot);
+  PlannerDecision done_or_look(const OccupancyGrid& map, Vec2 robot, double t);
 };
 
 }  // namespace hphs

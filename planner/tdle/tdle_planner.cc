@@ -80,9 +80,7 @@ int tdle_edge(const OccupancyGrid& map, Vec2 a, Vec2 b) {
 }
 
 void TdlePlanner::add_point(Vec2 p) {
-  for (const Vec2& b : blacklist_) {
-    if (distance(p, b) < options_.blacklist_radius_m) return;
-  }
+  if (blacklist_.near(p, options_.blacklist_radius_m)) return;
   for (const Vec2& q : points_) {
     if (distance(p, q) < options_.min_spacing_m) return;
   }
@@ -184,83 +182,76 @@ bool TdlePlanner::sweep_frontier_cells(const PlannerInput& in, Vec2* out) {
     // missed lies in pockets and behind slits, where navigation snaps the
     // goal to a free cell or looks at it from a view point.
     if (d >= best || phantom_.phantom_point(map, p, 0.3)) continue;
-    bool dropped = false;
-    for (const Vec2& b : blacklist_) dropped = dropped || distance(p, b) < options_.blacklist_radius_m;
-    if (dropped) continue;
+    if (blacklist_.near(p, options_.blacklist_radius_m)) continue;
     best = d;
     *out = p;
   }
   return std::isfinite(best);
 }
 
-PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
-  const OccupancyGrid& map = *in.map;
-  const Vec2 robot = in.pose.position();
-  if (!started_) {
-    started_ = true;
-    global_tree_.reset(robot);
-    local_tree_.reset(robot);
-    last_time_ = last_found_s_ = in.time_s;
-  }
-  phantom_.update(map, robot);
-  if (!known_.update(in)) return PlannerDecision::keep();
-  const double res = map.resolution();
-  const CellIndex lo = known_.lo(), hi = known_.hi();
-  Box2 box{lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res};
+bool TdlePlanner::swept(Vec2 p) const {
+  return std::any_of(swept_.begin(), swept_.end(), [&](Vec2 q) { return same_point(q, p); });
+}
 
+void TdlePlanner::grow_trees(const OccupancyGrid& map, const Box2& box, Vec2 robot, double t) {
   // Grow both trees by the iterations this much simulated time allows.
-  iteration_credit_ += options_.iterations_per_s * (in.time_s - last_time_);
-  last_time_ = in.time_s;
+  iteration_credit_ += options_.iterations_per_s * (t - last_time_);
+  last_time_ = t;
   for (; iteration_credit_ >= 1.0; iteration_credit_ -= 1.0) {
     grow(&global_tree_, map, box, false, robot);
     grow(&local_tree_, map, box, true, robot);
   }
 
-  auto is_swept = [&](Vec2 p) {
-    return std::any_of(swept_.begin(), swept_.end(), [&](Vec2 q) { return distance(q, p) < 1e-9; });
-  };
+}
+
+void TdlePlanner::take_events(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
   for (const NavEvent& e : in.events) {
-    if (!has_goal_ || distance(e.goal, goal_) > 1e-9) continue;
-    if (is_swept(goal_)) {
+    if (!goal_.about(e)) continue;
+    const Vec2 goal = goal_.goal();
+    if (swept(goal)) {
       // A sweep's point is tried once: reached (or looked at) or not,
       // the sweep will name what is still left. A try that mapped next
       // to nothing is a strike; after max_sweep_strikes the sweeps stop
       // (what is left is slivers no view resolves).
-      blacklist_.push_back(goal_);
+      blacklist_.add(goal);
       if (known_cell_count(map) - sweep_known_before_ < options_.sweep_min_gain_cells) ++sweep_strikes_;
-      has_goal_ = false;
+      goal_.drop();
       continue;
     }
     // Unreachable: never again. Reached while it still looks like a
     // frontier: dropped, and never again the second time (an unknown
     // pocket no view reaches), so a doorway seen badly once stays open.
     if (e.kind == NavEvent::Kind::kUnreachable) {
-      blacklist_.push_back(goal_);
-    } else if (keep_point(map, *in.costmap, goal_)) {
+      blacklist_.add(goal);
+    } else if (keep_point(map, *in.costmap, goal)) {
       bool again = std::any_of(reached_.begin(), reached_.end(),
-                               [&](Vec2 q) { return distance(q, goal_) < options_.blacklist_radius_m; });
-      if (again) blacklist_.push_back(goal_);
-      reached_.push_back(goal_);
+                               [&](Vec2 q) { return distance(q, goal) < options_.blacklist_radius_m; });
+      if (again) blacklist_.add(goal);
+      reached_.push_back(goal);
       points_.erase(std::remove_if(points_.begin(), points_.end(),
-                                   [&](Vec2 p) { return distance(p, goal_) < 1e-9; }),
+                                   [&](Vec2 p) { return same_point(p, goal); }),
                     points_.end());
     }
-    has_goal_ = false;
+    goal_.drop();
   }
+}
+
+void TdlePlanner::filter_points(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
   const Costmap& cm = *in.costmap;
   points_.erase(std::remove_if(points_.begin(), points_.end(),
                                [&](Vec2 p) {
-                                 for (const Vec2& b : blacklist_) {
-                                   if (distance(p, b) < options_.blacklist_radius_m) return true;
-                                 }
-                                 if (is_swept(p)) return !borders_unknown(map, map.cell_of(p));
+                                 if (blacklist_.near(p, options_.blacklist_radius_m)) return true;
+                                 if (swept(p)) return !borders_unknown(map, map.cell_of(p));
                                  if (!keep_point(map, cm, p)) return true;
-                                 for (const Vec2& b : blacklist_) {
-                                   if (distance(p, b) < options_.blacklist_radius_m) return true;
-                                 }
+                                 if (blacklist_.near(p, options_.blacklist_radius_m)) return true;
                                  return false;
                                }),
                 points_.end());
+}
+
+void TdlePlanner::sweep_if_idle(const PlannerInput& in) {
   if (points_.empty() && in.time_s - last_found_s_ >= options_.idle_done_s &&
       sweep_strikes_ < options_.max_sweep_strikes) {
     // Before the exploration is declared done, a sweep of the map's
@@ -273,40 +264,26 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
       swept_.push_back(p);
     }
   }
-  debug_.frontiers = points_;
-  if (points_.empty()) {
-    // Done once the trees have found nothing that survives the filter for
-    // idle_done_s.
-    debug_.has_target = false;
-    has_goal_ = false;
-    if (in.time_s - last_found_s_ >= options_.idle_done_s) return PlannerDecision::done();
-    return PlannerDecision::keep();
-  }
-  last_found_s_ = in.time_s;
-  // The pursued goal is re-sent, not re-chosen, while it is still a
-  // frontier point; a new target is chosen when it is reached, found
-  // unreachable or dropped by the filter (checked every resend period).
-  if (has_goal_ && in.navigating) {
-    bool alive = std::any_of(points_.begin(), points_.end(), [&](Vec2 p) { return distance(p, goal_) < 1e-9; });
-    if (alive || in.time_s - last_goal_s_ < options_.resend_period_s) return PlannerDecision::keep();
-  }
+}
 
-  // Regions: 3 x 3 over the known box.
+TdlePlanner::RegionGrid TdlePlanner::region_grid(const Box2& box) const {
   const int g = options_.region_cells;
-  const double cw = (box.max_x - box.min_x) / g, ch = (box.max_y - box.min_y) / g;
+  return {box, g, (box.max_x - box.min_x) / g, (box.max_y - box.min_y) / g};
+}
+
+void TdlePlanner::order_regions(const OccupancyGrid& map, const RegionGrid& grid, Vec2 robot, int* region,
+                                Vec2* toward) {
+  const Box2& box = grid.box;
+  const int g = grid.g;
+  const double cw = grid.cw, ch = grid.ch;
   std::vector<int> count(g * g, 0);
-  auto region_of = [&](Vec2 p) {
-    int cx = std::clamp(static_cast<int>((p.x - box.min_x) / cw), 0, g - 1);
-    int cy = std::clamp(static_cast<int>((p.y - box.min_y) / ch), 0, g - 1);
-    return cy * g + cx;
-  };
-  for (const Vec2& p : points_) ++count[region_of(p)];
+  for (const Vec2& p : points_) ++count[grid.region_of(p)];
   TdleRegionOrderInput ord;
   ord.robot = robot;
   ord.previous = previous_order_;
   std::vector<int> ids;
   debug_.regions.clear();
-  debug_.region_states.assign(g * g, 0);
+  debug_.region_states.assign(g * g, RegionState::kFiltered);
   for (int r = 0; r < g * g; ++r) {
     int cx = r % g, cy = r / g;
     Box2 rb{box.min_x + cx * cw, box.min_y + cy * ch, box.min_x + (cx + 1) * cw, box.min_y + (cy + 1) * ch};
@@ -334,18 +311,23 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
   for (int k : order) {
     previous_order_.push_back(ord.indices[k]);
     debug_.order.push_back(ids[k]);
-    debug_.region_states[ids[k]] = 1;
+    debug_.region_states[ids[k]] = RegionState::kRemaining;
   }
   // The first region in the order that holds points, and the next one's centre.
   size_t first = 0;
   while (first < order.size() && count[ids[order[first]]] == 0) ++first;
-  int region = first < order.size() ? ids[order[first]] : region_of(points_.front());
-  Vec2 toward = first + 1 < order.size() ? ord.centres[order[first + 1]] : robot;
-  if (first < order.size()) debug_.region_states[region] = 2;
+  *region = first < order.size() ? ids[order[first]] : grid.region_of(points_.front());
+  *toward = first + 1 < order.size() ? ord.centres[order[first + 1]] : robot;
+  if (first < order.size()) debug_.region_states[*region] = RegionState::kVisiting;
 
+}
+
+PlannerDecision TdlePlanner::select_target(const PlannerInput& in, const RegionGrid& grid, int region, Vec2 toward) {
+  const OccupancyGrid& map = *in.map;
+  const Vec2 robot = in.pose.position();
   std::vector<Vec2> cand;
   for (const Vec2& p : points_) {
-    if (region_of(p) == region) cand.push_back(p);
+    if (grid.region_of(p) == region) cand.push_back(p);
   }
   if (cand.empty()) cand = points_;
   std::vector<double> G, IG, M;
@@ -381,14 +363,58 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
   debug_.target = cand[best];
   // Re-choosing the goal it already pursues changes nothing: navigation
   // keeps its path, its replanning and its unreachable verdict.
-  if (has_goal_ && in.navigating && distance(cand[best], goal_) < 1e-9) return PlannerDecision::keep();
-  has_goal_ = true;
-  goal_ = cand[best];
+  if (goal_.holds(cand[best]) && in.navigating) return PlannerDecision::keep();
   // A point only the sweep found may lie behind an opening narrower than
   // the robot: navigation may look at it from a view point.
-  if (!is_swept(goal_)) return PlannerDecision::go(goal_);
+  if (!swept(cand[best])) return goal_.go(cand[best], in.time_s);
   sweep_known_before_ = known_cell_count(map);
-  return PlannerDecision::look_at(goal_);
+  return goal_.look_at(cand[best], in.time_s);
+}
+
+PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
+  check_input(in, "tdle", /*needs_costmap=*/true, /*needs_scan=*/false);
+  const OccupancyGrid& map = *in.map;
+  const Vec2 robot = in.pose.position();
+  if (!started_) {
+    started_ = true;
+    global_tree_.reset(robot);
+    local_tree_.reset(robot);
+    last_time_ = last_found_s_ = in.time_s;
+  }
+  phantom_.update(map, robot);
+  if (!known_.update(in)) return PlannerDecision::keep();
+  const double res = map.resolution();
+  const CellIndex lo = known_.lo(), hi = known_.hi();
+  const Box2 box{lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res};
+  // Sampling: both trees grow; their frontier points are filtered.
+  grow_trees(map, box, robot, in.time_s);
+  take_events(in);
+  filter_points(in);
+  sweep_if_idle(in);
+  debug_.frontiers = points_;
+  if (points_.empty()) {
+    // Done once the trees have found nothing that survives the filter for
+    // idle_done_s.
+    debug_.has_target = false;
+    goal_.drop();
+    if (in.time_s - last_found_s_ >= options_.idle_done_s) return PlannerDecision::done();
+    return PlannerDecision::keep();
+  }
+  last_found_s_ = in.time_s;
+  // The pursued goal is re-sent, not re-chosen, while it is still a
+  // frontier point; a new target is chosen when it is reached, found
+  // unreachable or dropped by the filter (checked every resend period).
+  if (goal_.active() && in.navigating) {
+    bool alive = std::any_of(points_.begin(), points_.end(), [&](Vec2 p) { return goal_.holds(p); });
+    if (alive || in.time_s - last_goal_s_ < options_.resend_period_s) return PlannerDecision::keep();
+  }
+
+  // Segmentation: regions over the known box, ordered; then the target.
+  const RegionGrid grid = region_grid(box);
+  int region = 0;
+  Vec2 toward;
+  order_regions(map, grid, robot, &region, &toward);
+  return select_target(in, grid, region, toward);
 }
 
 }  // namespace hphs

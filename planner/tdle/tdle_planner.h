@@ -30,12 +30,14 @@
 // Done when no point has been left for idle_done_s.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <unordered_map>
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
+#include "planner/common/goal_tracker.h"
 #include "planner/common/known_bounds.h"
 #include "planner/common/planner.h"
 
@@ -100,18 +102,44 @@ class TdlePlanner : public Planner {
   Tree global_tree_, local_tree_;
   std::vector<Vec2> points_;  // frontier points, oldest first
   PhantomFrontiers phantom_{options_.phantom};  // the shared rule: no frontier where repeated looks saw nothing
-  std::vector<Vec2> blacklist_;
+  Blacklist blacklist_;
   std::vector<Vec2> reached_;  // goals reached while still frontier points
   std::vector<Vec2> previous_order_;
   bool started_ = false;
   double last_time_ = 0.0, last_found_s_ = 0.0, last_goal_s_ = -1e9;
   double iteration_credit_ = 0.0;
-  bool has_goal_ = false;
-  Vec2 goal_;
+  GoalTracker goal_;
   PlannerDebug debug_;
   KnownBounds known_;
 
   void grow(Tree* tree, const OccupancyGrid& map, const Box2& box, bool local, Vec2 robot);
+  // The stages of plan(), in order.
+  // Sampling: both trees grow by the iterations the time since the last cycle allows.
+  void grow_trees(const OccupancyGrid& map, const Box2& box, Vec2 robot, double t);
+  // Events: navigation's reports about the goal (blacklist, reached points, sweep strikes).
+  void take_events(const PlannerInput& in);
+  // Filter: drops blacklisted points and those keep_point rejects now.
+  void filter_points(const PlannerInput& in);
+  // Before "done": a sweep of the map's frontier cells adds the nearest one.
+  void sweep_if_idle(const PlannerInput& in);
+  bool swept(Vec2 p) const;  // p is a point the sweep added
+  // Segmentation: region_cells x region_cells regions over the known box.
+  struct RegionGrid {
+    Box2 box;
+    int g = 3;
+    double cw = 0.0, ch = 0.0;  // a region's width and height (m)
+    int region_of(Vec2 p) const {
+      int cx = std::clamp(static_cast<int>((p.x - box.min_x) / cw), 0, g - 1);
+      int cy = std::clamp(static_cast<int>((p.y - box.min_y) / ch), 0, g - 1);
+      return cy * g + cx;
+    }
+  };
+  RegionGrid region_grid(const Box2& box) const;
+  // The regions taken, ordered by DTW against the previous order; the
+  // first that holds points, and the next one's centre (or the robot).
+  void order_regions(const OccupancyGrid& map, const RegionGrid& grid, Vec2 robot, int* region, Vec2* toward);
+  // Selection: the target in that region by 0.5 z(G) + 0.5 z(IG) - M.
+  PlannerDecision select_target(const PlannerInput& in, const RegionGrid& grid, int region, Vec2 toward);
   void add_point(Vec2 p);
   // The nearest frontier cell of the whole map, in a group of the frontier
   // baseline's minimum size, not a phantom, that no blacklisted goal

@@ -69,7 +69,7 @@ TEST(Render, SubregionsAndFrontiersAreDrawn) {
   PlannerDebug d;
   d.frontiers = {{1.3, 1.0}};
   d.regions = {{0.0, 0.0, 0.75, 2.0}, {0.75, 0.0, 1.5, 2.0}};
-  d.region_states = {1, 2};
+  d.region_states = {RegionState::kRemaining, RegionState::kVisiting};
   FrameContent f;
   f.world = &s.world;
   f.map = &s.map;

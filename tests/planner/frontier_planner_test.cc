@@ -116,8 +116,11 @@ TEST(FrontierRules, ASolidBlocksOutlineYieldsNoFrontier) {
     in.time_s = t += 0.1;
     p.plan(in);
   }
-  EXPECT_EQ(count_in(p.frontier_flags(), 30, 50), 0) << "the block's inside is a phantom";
-  EXPECT_EQ(count_in(p.frontier_flags(), 100, 120), count_in(dense, 100, 120)) << "the far frontier stays";
+  // The frontier cells the planner kept, phantoms removed: what it draws.
+  std::vector<uint8_t> live(dense.size(), 0);
+  for (const Vec2& f : p.debug().frontiers) live[g.index(g.cell_of(f))] = 1;
+  EXPECT_EQ(count_in(live, 30, 50), 0) << "the block's inside is a phantom";
+  EXPECT_EQ(count_in(live, 100, 120), count_in(dense, 100, 120)) << "the far frontier stays";
 }
 
 TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
@@ -149,7 +152,7 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
   ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
   // Navigation reports it unreachable: the group around it is dropped and,
   // with the whole 1 m frontier within the blacklist radius, nothing is left.
-  in.events = {{NavEvent::Kind::kUnreachable, d.goal}};
+  in.events = {{NavEvent::Kind::kUnreachable, d.goal, d.goal_id}};
   PlannerDecision e = q.plan(in);
   in.events.clear();
   for (int k = 1; k < o.done_confirm_cycles && e.kind == PlannerDecision::Kind::kKeep; ++k) e = q.plan(in);

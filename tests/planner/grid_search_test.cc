@@ -120,7 +120,7 @@ TEST(Navigation, DrivesAStraightPathAndReportsArrival) {
   NavigationOptions o;
   Navigation nav(o);
   nav.map_updated(g, {0, 0}, {59, 19});
-  nav.set_goal({5.0, 1.0});
+  nav.set_goal({5.0, 1.0}, false, /*goal_id=*/7);
   Pose2 pose{0.5, 1.0, 0.0};
   std::vector<NavEvent> events;
   double dt = 0.02;
@@ -135,6 +135,7 @@ TEST(Navigation, DrivesAStraightPathAndReportsArrival) {
   }
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+  EXPECT_EQ(events[0].goal_id, 7u) << "the report carries the goal's id back";
   EXPECT_NEAR(pose.y, 1.0, 0.1);
   EXPECT_FALSE(nav.active());
 }

@@ -185,7 +185,8 @@ TEST(Incremental, PathFieldEqualsAFullRecompute) {
       incremental.update(cm, 3, in.changes);
       incremental.expand(s.position());
       PathField full;
-      full.compute(cm, s.position(), 3, nullptr);
+      full.update(cm, 3, nullptr);
+      full.expand(s.position());
       for (int i = 0; i < s.map().width() * s.map().height(); ++i) {
         const Vec2 p = s.map().center_of(s.map().cell_at(i));
         const double a = incremental.distance_to(p), b = full.distance_to(p);
