@@ -90,7 +90,7 @@ void DebugRecorder::finish(const RunResult& r) {
   v.trajectory = &r.trajectory;
   v.completion = r.summary.completion;
   v.distance_m = r.summary.distance_m;
-  v.decision = r.summary.status;
+  v.decision = status_name(r.summary.status);
   frame(v);
   write_file_atomic((fs::path(out_->partial()) / "cycles.jsonl").string(), cycles_);
   out_->commit();

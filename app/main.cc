@@ -74,11 +74,13 @@ constexpr const char* kModelPathHelp =
 
 int interrupted_code() { return g_signal == SIGINT ? exit_code(ExitCode::kSigint) : exit_code(ExitCode::kSigterm); }
 
-int exit_code_for(const std::string& status) {
-  if (status == "complete") return exit_code(ExitCode::kComplete);
-  if (status == "timeout") return exit_code(ExitCode::kTimeout);
-  if (status == "stuck") return exit_code(ExitCode::kStuck);
-  return exit_code(ExitCode::kError);
+int exit_code_for(hphs::RunStatus status) {
+  switch (status) {
+    case hphs::RunStatus::kComplete: return exit_code(ExitCode::kComplete);
+    case hphs::RunStatus::kTimeout: return exit_code(ExitCode::kTimeout);
+    case hphs::RunStatus::kStuck: return exit_code(ExitCode::kStuck);
+    default: return exit_code(ExitCode::kError);
+  }
 }
 
 // A CLI11 validator from one of the strict parsers of sim/core/yaml_reader.h:
@@ -194,7 +196,7 @@ int cmd_run(const RunArgs& a) {
     std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
     return interrupted_code();
   }
-  if (r.summary.status == "failed") {
+  if (r.summary.status == hphs::RunStatus::kFailed) {
     // The planner said why (a Python planner's traceback); the recorders'
     // and the output folder's destructors remove what they started.
     std::fprintf(stderr, "hphs-sim: error: planner '%s' failed at t=%.1f s; nothing written\n", planner.c_str(),
@@ -214,7 +216,7 @@ int cmd_run(const RunArgs& a) {
   if (!a.quiet) {
     std::printf("%s %s seed %llu: %s, completion %.2f %%, distance %.1f m, time %.1f s, RTF %.0f\n",
                 s.scene.c_str(), s.planner.c_str(), static_cast<unsigned long long>(s.seed),
-                s.status.c_str(), 100.0 * s.completion, s.distance_m, s.sim_time_s,
+                hphs::status_name(s.status), 100.0 * s.completion, s.distance_m, s.sim_time_s,
                 r.timing.real_time_factor);
   }
   return exit_code_for(s.status);

@@ -41,7 +41,7 @@ nlohmann::ordered_json summary_fields(const RunSummary& s, bool rounded) {
   j["planner"] = s.planner;
   j["robot"] = s.robot;
   j["seed"] = s.seed;
-  j["status"] = s.status;
+  j["status"] = status_name(s.status);
   j["sim_time_s"] = r(s.sim_time_s, 2);
   j["distance_m"] = r(s.distance_m, 3);
   j["explored_area_m2"] = r(s.explored_area_m2, 2);

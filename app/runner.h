@@ -17,6 +17,12 @@
 
 namespace hphs {
 
+// The run's status: how it ended, or kRunning.
+enum class RunStatus { kRunning, kComplete, kTimeout, kStuck, kInterrupted, kFailed };
+// The text summary.json uses: "running", "complete", "timeout", "stuck",
+// "interrupted", "failed".
+const char* status_name(RunStatus status);
+
 // Names accepted by --planner: the registry's (planner/common/registry.h).
 std::vector<std::string> planner_names();
 // Throws InputError for an unknown name.
@@ -39,7 +45,8 @@ struct CoverageRow {
 // Deterministic results: same world, config, planner and seed give the
 // same values bit for bit.
 struct RunSummary {
-  std::string scene, planner, status;  // status: complete, timeout or stuck
+  std::string scene, planner;
+  RunStatus status = RunStatus::kRunning;  // how the run ended (summary.json writes status_name)
   std::string robot = "paper";         // the robot preset's name (app/robot_profile.h)
   uint64_t seed = 0;
   // gt_area_m2 and completion: against the observable region (what a robot

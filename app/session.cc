@@ -306,7 +306,7 @@ RunResult Session::result() const {
   // Final figures at this moment, on a copy: the session goes on.
   RunResult r = result_;
   RunSummary& s = r.summary;
-  s.status = status_name(status_);
+  s.status = status_;
   s.sim_time_s = tick_ * dt_;
   const int known = append_coverage(tick_, &r);
   s.distance_m = distance_m_;

@@ -38,12 +38,6 @@
 
 namespace hphs {
 
-// The run's status: how it ended, or kRunning.
-enum class RunStatus { kRunning, kComplete, kTimeout, kStuck, kInterrupted, kFailed };
-// The text summary.json uses: "running", "complete", "timeout", "stuck",
-// "interrupted", "failed".
-const char* status_name(RunStatus status);
-
 // What a session calls while it runs; every member is optional.
 struct SessionHooks {
   std::function<void(const Progress&)> progress;  // about once per simulated second

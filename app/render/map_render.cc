@@ -119,7 +119,7 @@ std::string run_title(const RunSummary& s) {
   char t[256];
   std::snprintf(t, sizeof t, "%s | %s | seed %llu | %.1f m | %.1f s | completion %.1f%% | %s", s.scene.c_str(),
                 s.planner.c_str(), static_cast<unsigned long long>(s.seed), s.distance_m, s.sim_time_s,
-                100.0 * s.completion, s.status.c_str());
+                100.0 * s.completion, status_name(s.status));
   return t;
 }
 

@@ -43,7 +43,7 @@ TEST(Run, FrontierExploresTheMazeDeterministically) {
   RunResult r2 = run_exploration(world, config, "frontier", 1);
   write_run(r2, world, b.string());
 
-  EXPECT_EQ(r1.summary.status, "complete");
+  EXPECT_EQ(r1.summary.status, RunStatus::kComplete);
   EXPECT_GE(r1.summary.completion, 0.98);
   EXPECT_GT(r1.summary.distance_m, 50.0);
   EXPECT_GT(r1.summary.t90_s, 0.0);
@@ -70,7 +70,7 @@ TEST(Run, HphsExploresImportedScenes) {
   for (const std::string path : {"tests/data/two_rooms.yaml", "tests/data/hall.world"}) {
     World world = load_scene(path);
     RunResult r = run_exploration(world, config, "hphs", 1);
-    EXPECT_EQ(r.summary.status, "complete") << path;
+    EXPECT_EQ(r.summary.status, RunStatus::kComplete) << path;
     EXPECT_GE(r.summary.completion, 0.97) << path;
   }
 }
@@ -88,7 +88,7 @@ TEST(Run, HphsDoesNotStopOnItsFirstScans) {
   World world = generate_world(g);
   RunConfig config;
   RunResult r = run_exploration(world, config, "hphs", 38);
-  EXPECT_EQ(r.summary.status, "complete");
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete);
   EXPECT_GE(r.summary.completion, 0.99);
   // With done_confirm_cycles = 1 this world used to end below 0.5; the
   // height-aware mapper no longer leaves the first scans without a
@@ -105,7 +105,7 @@ TEST(Run, SavedMapLoadsAsAWorldAndIsExplored) {
   World again = load_scene((out / "map.yaml").string());
   EXPECT_EQ(again.name, "map");
   RunResult second = run_exploration(again, config, "hphs", 1);
-  EXPECT_EQ(second.summary.status, "complete");
+  EXPECT_EQ(second.summary.status, RunStatus::kComplete);
   EXPECT_GE(second.summary.completion, 0.97);
   // The saved map's free space is the hall's: 10 x 8 m less its furniture.
   EXPECT_GT(second.summary.gt_area_m2, 0.85 * first.summary.gt_area_m2);
@@ -117,7 +117,7 @@ TEST(Run, TimeLimitEndsWithTimeoutAndPartialFigures) {
   RunConfig config;
   config.sim.max_time_s = 20.0;
   RunResult r = run_exploration(world, config, "frontier", 1);
-  EXPECT_EQ(r.summary.status, "timeout");
+  EXPECT_EQ(r.summary.status, RunStatus::kTimeout);
   EXPECT_NEAR(r.summary.sim_time_s, 20.0, 1e-9);
   EXPECT_GT(r.summary.completion, 0.05);
   EXPECT_LT(r.summary.completion, 0.9);

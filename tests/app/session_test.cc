@@ -29,7 +29,7 @@ TEST(Session, SteppedByPeriodsIsTheSameRunAsTheLoop) {
     s.run_scan_cycle();
     ++cycles;
     // Looking at the result mid-run changes nothing.
-    if (cycles % 37 == 0) EXPECT_EQ(s.result().summary.status, "running");
+    if (cycles % 37 == 0) EXPECT_EQ(s.result().summary.status, RunStatus::kRunning);
   }
   RunResult stepped = s.finish();
   EXPECT_EQ(summary_json(loop.summary), summary_json(stepped.summary));
@@ -55,7 +55,7 @@ TEST(Session, ACallerDrivesWithoutAPlanner) {
   while (!s.finished()) s.run_scan_cycle(DriveCommand{0.0, 0.5});
   EXPECT_EQ(s.status(), RunStatus::kTimeout);
   RunResult r = s.finish();
-  EXPECT_EQ(r.summary.status, "timeout");
+  EXPECT_EQ(r.summary.status, RunStatus::kTimeout);
   EXPECT_EQ(r.summary.planner_cycles, 0);
   EXPECT_DOUBLE_EQ(r.summary.sim_time_s, 3.0);
   EXPECT_GT(r.summary.completion, 0.3);
@@ -98,7 +98,7 @@ TEST(Session, AFailingPlannerEndsTheRunFailed) {
     planner_registry().add(planner_entry(std::move(def)));
   }
   RunResult r = run_exploration(test::square_room(3.0), short_run(30), "test_failing", 1);
-  EXPECT_EQ(r.summary.status, "failed");
+  EXPECT_EQ(r.summary.status, RunStatus::kFailed);
   EXPECT_NEAR(r.summary.sim_time_s, 1.0, 1e-9);
 }
 

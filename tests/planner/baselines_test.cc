@@ -119,7 +119,7 @@ void expect_explores(const std::string& planner) {
   RunConfig config;
   config.sim.max_time_s = 600;
   RunResult r = run_exploration(w, config, planner, 1);
-  EXPECT_EQ(r.summary.status, "complete") << planner;
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << planner;
   EXPECT_GE(r.summary.completion, 0.97) << planner;
 }
 
@@ -131,7 +131,7 @@ TEST(Oracle, ExploresASmallSceneAndTravelsLessThanFrontierOnTheMaze) {
   RunConfig config;
   RunResult o = run_exploration(maze, config, "oracle", 1);
   RunResult f = run_exploration(maze, config, "frontier", 1);
-  EXPECT_EQ(o.summary.status, "complete");
+  EXPECT_EQ(o.summary.status, RunStatus::kComplete);
   EXPECT_GE(o.summary.completion, 0.99);
   EXPECT_LT(o.summary.distance_m, f.summary.distance_m);
 }
@@ -155,7 +155,7 @@ TEST(Oracle, ReachesViewpointsOutsideTheMapWindowAndThroughANarrowCorridor) {
   RunConfig config;
   config.sim.max_time_s = 600;
   RunResult r = run_exploration(w, config, "oracle", 1);
-  EXPECT_EQ(r.summary.status, "complete");
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete);
   EXPECT_GE(r.summary.completion, 0.99);
   // The room behind the corridor was mapped.
   EXPECT_EQ(r.map.state(r.map.cell_of({45.0, 10.0})), CellState::kFree);
@@ -175,7 +175,7 @@ TEST(Oracle, NeverClaimsDoneBelowItsFinishCompletion) {
   config.sim.max_time_s = 300;
   config.sim.stuck_timeout_s = 20;
   RunResult r = run_exploration(w, config, "oracle", 1);
-  EXPECT_EQ(r.summary.status == "complete", r.summary.completion >= 0.99) << r.summary.status;
+  EXPECT_EQ(r.summary.status == RunStatus::kComplete, r.summary.completion >= 0.99) << status_name(r.summary.status);
   EXPECT_GE(r.summary.completion, 0.95);
   EXPECT_LT(r.summary.gt_area_m2, r.summary.free_area_m2 - 5.0);
   EXPECT_LT(r.summary.completion_free, r.summary.completion - 0.1);

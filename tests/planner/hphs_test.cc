@@ -207,7 +207,7 @@ TEST_P(Ablation, StillExploresToCompletion) {
     default: break;
   }
   RunResult r = run_exploration(two_rooms(), c, "hphs", 1);
-  EXPECT_EQ(r.summary.status, "complete");
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete);
   // Without LiDAR sampling a few corners stay unseen (0.949 measured).
   EXPECT_GE(r.summary.completion, 0.93);
 }

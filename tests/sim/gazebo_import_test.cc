@@ -465,7 +465,7 @@ TEST(GazeboImport, WorldIsExploredToCompletionByHphsAndFrontier) {
   apply_config_file("configs/hphs.yaml", &config);
   for (const char* planner : {"hphs", "frontier"}) {
     RunResult r = run_exploration(world, config, planner, 1);
-    EXPECT_EQ(r.summary.status, "complete") << planner;
+    EXPECT_EQ(r.summary.status, RunStatus::kComplete) << planner;
     EXPECT_GE(r.summary.completion, 0.97) << planner;
   }
 }

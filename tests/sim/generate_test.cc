@@ -67,7 +67,7 @@ TEST(Generate, HphsExploresAGeneratedRoomsWorld) {
   RunConfig c;
   c.sim.max_time_s = 600;
   RunResult r = run_exploration(generate_world(o), c, "hphs", 1);
-  EXPECT_EQ(r.summary.status, "complete");
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete);
   EXPECT_GE(r.summary.completion, 0.95);
 }
 
