@@ -20,10 +20,10 @@
 #include "app/python_planners.h"
 #include "app/robot_profile.h"
 #include "app/runner.h"
-#include "planner/registry.h"
-#include "sim/import/scene.h"
-#include "sim/world.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/registry.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/world.h"
+#include "sim/core/yaml_reader.h"
 
 extern char** environ;
 
@@ -397,7 +397,7 @@ BatchOutcome run_batch(const std::vector<BatchJob>& jobs, const BatchOptions& o)
       // A run removes its own partial folder when stopped; one it could
       // not (killed) is removed here, if it is one of ours.
       std::error_code ec;
-      const std::string partial = jobs[r.job].out_dir + ".partial";
+      const std::string partial = partial_path(jobs[r.job].out_dir);
       if (has_marker(partial, OutputKind::kRun)) fs::remove_all(partial, ec);
       fs::remove(jobs[r.job].out_dir + ".log", ec);
     }

@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "app/render/map_render.h"
-#include "sim/file_io.h"
-#include "sim/yaml_reader.h"
+#include "sim/core/file_io.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 
@@ -42,7 +42,7 @@ std::string cycle_json(const CycleView& v) {
     json regions = json::array();
     for (size_t r = 0; r < d.regions.size(); ++r) {
       const Box2& b = d.regions[r];
-      int st = r < d.region_states.size() ? d.region_states[r] : 0;
+      const int st = static_cast<int>(r < d.region_states.size() ? d.region_states[r] : RegionState::kFiltered);
       regions.push_back({mm(b.min_x), mm(b.min_y), mm(b.max_x), mm(b.max_y), st});
     }
     j["regions"] = regions;
@@ -90,7 +90,7 @@ void DebugRecorder::finish(const RunResult& r) {
   v.trajectory = &r.trajectory;
   v.completion = r.summary.completion;
   v.distance_m = r.summary.distance_m;
-  v.decision = r.summary.status;
+  v.decision = status_name(r.summary.status);
   frame(v);
   write_file_atomic((fs::path(out_->partial()) / "cycles.jsonl").string(), cycles_);
   out_->commit();

@@ -11,7 +11,7 @@
 //   hphs-sim convert IN OUT [--start x,y[,yaw]] [--overwrite]
 //
 // --world and convert's IN take a world YAML, a ROS map_server map.yaml or
-// a Gazebo SDF .world (sim/import/scene.h). Outputs follow
+// a Gazebo SDF .world (sim/truth/import/scene.h). Outputs follow
 // app/output_dir.h: nothing a user had is replaced unless --overwrite
 // says so, and then only what hphs-sim wrote itself. Exit codes:
 // app/exit_codes.h.
@@ -44,12 +44,12 @@
 #include "app/render/map_render.h"
 #include "app/runner.h"
 #include "app/video.h"
-#include "planner/registry.h"
-#include "sim/file_io.h"
-#include "sim/generate.h"
-#include "sim/import/scene.h"
-#include "sim/world.h"
-#include "sim/yaml_reader.h"
+#include "planner/common/registry.h"
+#include "sim/core/file_io.h"
+#include "sim/truth/generate.h"
+#include "sim/truth/import/scene.h"
+#include "sim/truth/world.h"
+#include "sim/core/yaml_reader.h"
 
 namespace {
 
@@ -76,14 +76,16 @@ constexpr const char* kModelPathHelp =
 
 int interrupted_code() { return g_signal == SIGINT ? exit_code(ExitCode::kSigint) : exit_code(ExitCode::kSigterm); }
 
-int exit_code_for(const std::string& status) {
-  if (status == "complete") return exit_code(ExitCode::kComplete);
-  if (status == "timeout") return exit_code(ExitCode::kTimeout);
-  if (status == "stuck") return exit_code(ExitCode::kStuck);
-  return exit_code(ExitCode::kError);
+int exit_code_for(hphs::RunStatus status) {
+  switch (status) {
+    case hphs::RunStatus::kComplete: return exit_code(ExitCode::kComplete);
+    case hphs::RunStatus::kTimeout: return exit_code(ExitCode::kTimeout);
+    case hphs::RunStatus::kStuck: return exit_code(ExitCode::kStuck);
+    default: return exit_code(ExitCode::kError);
+  }
 }
 
-// A CLI11 validator from one of the strict parsers of sim/yaml_reader.h:
+// A CLI11 validator from one of the strict parsers of sim/core/yaml_reader.h:
 // the parser's own message, without its "what: " prefix.
 CLI::Validator parsed_by(const std::function<void(const std::string&)>& parse, const std::string& description) {
   return CLI::Validator(
@@ -196,7 +198,7 @@ int cmd_run(const RunArgs& a) {
     std::fprintf(stderr, "hphs-sim: interrupted; nothing written\n");
     return interrupted_code();
   }
-  if (r.summary.status == "failed") {
+  if (r.summary.status == hphs::RunStatus::kFailed) {
     // The planner said why (a Python planner's traceback); the recorders'
     // and the output folder's destructors remove what they started.
     std::fprintf(stderr, "hphs-sim: error: planner '%s' failed at t=%.1f s; nothing written\n", planner.c_str(),
@@ -216,7 +218,7 @@ int cmd_run(const RunArgs& a) {
   if (!a.quiet) {
     std::printf("%s %s seed %llu: %s, completion %.2f %%, distance %.1f m, time %.1f s, RTF %.0f\n",
                 s.scene.c_str(), s.planner.c_str(), static_cast<unsigned long long>(s.seed),
-                s.status.c_str(), 100.0 * s.completion, s.distance_m, s.sim_time_s,
+                hphs::status_name(s.status), 100.0 * s.completion, s.distance_m, s.sim_time_s,
                 r.timing.real_time_factor);
   }
   return exit_code_for(s.status);
@@ -302,7 +304,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--start", run.start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
   run_cmd->add_option("--model-path", run.model_paths, kModelPathHelp)->allow_extra_args(false);
   run_cmd->add_option("--plugin", run.plugins,
-                      "planner plugin (a shared library, planner/plugin.h) whose planners --planner may name (repeatable)")
+                      "planner plugin (a shared library, planner/common/plugin.h) whose planners --planner may name (repeatable)")
       ->allow_extra_args(false);
   run_cmd->add_option("--planner", run.planner,
                       "planner: " + hphs::planner_registry().names_text() +

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "sim/yaml_reader.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 
@@ -228,7 +228,7 @@ void Session::plan_cycle(double t) {
     status_ = RunStatus::kFailed;
     return;
   }
-  if (decision.kind == PlannerDecision::Kind::kGoal) nav_.set_goal(decision.goal, decision.look);
+  if (decision.kind == PlannerDecision::Kind::kGoal) nav_.set_goal(decision.goal, decision.look, decision.goal_id);
   if (hooks_.on_cycle) {
     PlannerDebug dbg = planner_->debug();
     CycleView view;
@@ -308,7 +308,7 @@ RunResult Session::result() const {
   // Final figures at this moment, on a copy: the session goes on.
   RunResult r = result_;
   RunSummary& s = r.summary;
-  s.status = status_name(status_);
+  s.status = status_;
   s.sim_time_s = tick_ * dt_;
   const int known = append_coverage(tick_, &r);
   s.distance_m = distance_m_;

@@ -26,23 +26,17 @@
 
 #include "app/config.h"
 #include "app/runner.h"
-#include "planner/navigation.h"
-#include "planner/planner.h"
-#include "sim/ground_truth.h"
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/odometry.h"
-#include "sim/sensor_faults.h"
-#include "sim/physics.h"
-#include "sim/world.h"
+#include "planner/navigation/navigation.h"
+#include "planner/common/planner.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/odometry.h"
+#include "sim/truth/sensor_faults.h"
+#include "sim/truth/physics.h"
+#include "sim/truth/world.h"
 
 namespace hphs {
-
-// The run's status: how it ended, or kRunning.
-enum class RunStatus { kRunning, kComplete, kTimeout, kStuck, kInterrupted, kFailed };
-// The text summary.json uses: "running", "complete", "timeout", "stuck",
-// "interrupted", "failed".
-const char* status_name(RunStatus status);
 
 // What a session calls while it runs; every member is optional.
 struct SessionHooks {
@@ -74,8 +68,12 @@ class Session {
   // Acts until the next LiDAR tick has been sensed (one LiDAR period) or
   // the run ends: the unit of Python's step(v, w).
   void run_scan_cycle(const std::optional<DriveCommand>& command = std::nullopt);
-  // Hands a goal to navigation, as a planner's decision would.
-  void set_goal(Vec2 goal, bool look = false) { nav_.set_goal(goal, look); }
+  // Hands a goal to navigation, as a planner's decision would; returns the
+  // id navigation's reports about it (last_events()) carry.
+  uint64_t set_goal(Vec2 goal, bool look = false) {
+    nav_.set_goal(goal, look, ++caller_goal_id_);
+    return caller_goal_id_;
+  }
 
   bool finished() const { return status_ != RunStatus::kRunning; }
   RunStatus status() const { return status_; }
@@ -159,6 +157,7 @@ class Session {
   Scan scan_;
   std::vector<NavEvent> events_;       // navigation's reports since the last scan
   std::vector<NavEvent> last_events_;  // those handed over at the last scan
+  uint64_t caller_goal_id_ = 0;        // the last id set_goal() gave
   std::vector<double> planner_ms_;
   Pose2 pose_;
   double distance_m_ = 0.0;

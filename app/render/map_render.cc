@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "sim/file_io.h"
+#include "sim/core/file_io.h"
 
 // The PNG writer compiled here, private to this file (static): the shared
 // libstb's symbols resolve to whichever loaded library exports them first
@@ -119,7 +119,7 @@ std::string run_title(const RunSummary& s) {
   char t[256];
   std::snprintf(t, sizeof t, "%s | %s | seed %llu | %.1f m | %.1f s | completion %.1f%% | %s", s.scene.c_str(),
                 s.planner.c_str(), static_cast<unsigned long long>(s.seed), s.distance_m, s.sim_time_s,
-                100.0 * s.completion, s.status.c_str());
+                100.0 * s.completion, status_name(s.status));
   return t;
 }
 
@@ -146,11 +146,12 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
   const PlannerDebug* d = f.debug;
   if (d != nullptr) {
     for (size_t r = 0; r < d->regions.size(); ++r) {
-      int st = r < d->region_states.size() ? d->region_states[r] : 0;
+      const RegionState st = r < d->region_states.size() ? d->region_states[r] : RegionState::kFiltered;
       std::vector<Vec2> q = box_corners(d->regions[r]);
-      if (st == 1) c.fill(q, kRemaining, 0.18);
-      if (st == 2) c.fill(q, kCurrent, 0.25);
-      c.polyline(q, st == 2 ? kCurrent : (st == 1 ? kRemaining : kOutline), st ? 1.5 : 0.6, true);
+      if (st == RegionState::kRemaining) c.fill(q, kRemaining, 0.18);
+      if (st == RegionState::kVisiting) c.fill(q, kCurrent, 0.25);
+      c.polyline(q, st == RegionState::kVisiting ? kCurrent : (st == RegionState::kRemaining ? kRemaining : kOutline),
+                 st != RegionState::kFiltered ? 1.5 : 0.6, true);
     }
   }
   if (f.has_robot) {
@@ -220,7 +221,7 @@ Image render_frame(const FrameContent& f, const RenderOptions& o) {
     }
   }
   if (d != nullptr && d->has_target) legend.push_back({"target", kTarget});
-  if (d != nullptr && std::any_of(d->region_states.begin(), d->region_states.end(), [](int st) { return st > 0; })) {
+  if (d != nullptr && std::any_of(d->region_states.begin(), d->region_states.end(), [](RegionState st) { return st != RegionState::kFiltered; })) {
     legend.push_back({"subregion left", kRemaining});
     legend.push_back({"subregion now", kCurrent});
   }
@@ -323,7 +324,7 @@ RenderWarmUp::RenderWarmUp()
           d.has_target = true;
           d.target = {0.5, 0.5};
           d.regions = {{-2, -2, 0, 0}, {0, 0, 2, 2}};
-          d.region_states = {1, 2};
+          d.region_states = {RegionState::kRemaining, RegionState::kVisiting};
           FrameContent f;
           f.world = &w;
           f.map = &map;

@@ -18,8 +18,9 @@
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
-#include "planner/frontier_planner.h"
-#include "planner/planner.h"
+#include "planner/common/frontier_cells.h"
+#include "planner/common/goal_tracker.h"
+#include "planner/common/planner.h"
 
 namespace nearest {
 
@@ -43,19 +44,16 @@ class NearestPlanner : public hphs::Planner {
 
  private:
   NearestOptions options_;
-  hphs::FrontierOptions cells_;        // what update_frontier_cells reads
+  hphs::FrontierCellOptions cells_;      // what update_frontier_cells reads
   hphs::PhantomFrontiers phantom_;
   int generation_ = -1;
   std::vector<uint8_t> flags_, live_;  // frontier cells; without phantoms
   std::vector<int> group_of_, sizes_;
-  std::vector<hphs::Vec2> blacklist_;
-  bool has_goal_ = false;
-  hphs::Vec2 goal_;
-  double goal_since_s_ = 0.0;
+  hphs::Blacklist blacklist_;    // places given up on
+  hphs::GoalTracker goal_;       // the goal handed to navigation, and its id
   int idle_cycles_ = 0;
   hphs::PlannerDebug debug_;
 
-  bool blacklisted(hphs::Vec2 p) const;
   bool near_frontier(const hphs::OccupancyGrid& map, hphs::Vec2 p) const;
 };
 

@@ -9,14 +9,14 @@
 #include <random>
 #include <string>
 
-#include "planner/costmap.h"
-#include "planner/frontier_planner.h"
+#include "planner/navigation/costmap.h"
+#include "planner/frontier/frontier_planner.h"
 #include "planner/hphs/path_field.h"
-#include "planner/known_bounds.h"
-#include "sim/generate.h"
-#include "sim/lidar.h"
-#include "sim/mapper.h"
-#include "sim/physics.h"
+#include "planner/common/known_bounds.h"
+#include "sim/truth/generate.h"
+#include "sim/truth/lidar.h"
+#include "sim/mapping/mapper.h"
+#include "sim/truth/physics.h"
 
 namespace hphs {
 namespace {
@@ -185,7 +185,8 @@ TEST(Incremental, PathFieldEqualsAFullRecompute) {
       incremental.update(cm, 3, in.changes);
       incremental.expand(s.position());
       PathField full;
-      full.compute(cm, s.position(), 3, nullptr);
+      full.update(cm, 3, nullptr);
+      full.expand(s.position());
       for (int i = 0; i < s.map().width() * s.map().height(); ++i) {
         const Vec2 p = s.map().center_of(s.map().cell_at(i));
         const double a = incremental.distance_to(p), b = full.distance_to(p);

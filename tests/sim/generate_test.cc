@@ -1,4 +1,4 @@
-#include "sim/generate.h"
+#include "sim/truth/generate.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "app/runner.h"
-#include "sim/ground_truth.h"
-#include "sim/yaml_reader.h"
+#include "sim/truth/ground_truth.h"
+#include "sim/core/yaml_reader.h"
 
 namespace hphs {
 namespace {
@@ -67,7 +67,7 @@ TEST(Generate, HphsExploresAGeneratedRoomsWorld) {
   RunConfig c;
   c.sim.max_time_s = 600;
   RunResult r = run_exploration(generate_world(o), c, "hphs", 1);
-  EXPECT_EQ(r.summary.status, "complete");
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete);
   EXPECT_GE(r.summary.completion, 0.95);
 }
 
