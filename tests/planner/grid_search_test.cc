@@ -181,7 +181,7 @@ TEST(Navigation, AWedgedRobotIsReportedEvenWhenTheGoalKeepsChanging) {
 }
 
 // Drives nav with the robot's limits (speed, yaw rate, accelerations, as
-// sim/physics.cc applies them) until it reports; returns the smallest
+// sim/truth/physics.cc applies them) until it reports; returns the smallest
 // distance from the robot's centre to an occupied cell's square.
 double drive(Navigation* nav, const OccupancyGrid& g, Pose2* pose, std::vector<NavEvent>* events, int steps) {
   const double dt = 0.02, a = 2.5, wa = deg_to_rad(360.0), w_max = deg_to_rad(90.0);
