@@ -29,7 +29,9 @@ TEST(Session, SteppedByPeriodsIsTheSameRunAsTheLoop) {
     s.run_scan_cycle();
     ++cycles;
     // Looking at the result mid-run changes nothing.
-    if (cycles % 37 == 0) EXPECT_EQ(s.result().summary.status, RunStatus::kRunning);
+    if (cycles % 37 == 0) {
+      EXPECT_EQ(s.result().summary.status, RunStatus::kRunning);
+    }
   }
   RunResult stepped = s.finish();
   EXPECT_EQ(summary_json(loop.summary), summary_json(stepped.summary));
