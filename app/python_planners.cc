@@ -82,4 +82,12 @@ std::string load_python_planner(const std::string& spec, const std::string& what
   return name;
 }
 
+bool python_planners_built() {
+#if defined(HPHS_PYTHON_BRIDGE_PATH) || defined(HPHS_INSTALLED_PYTHON_BRIDGE)
+  return true;
+#else
+  return false;
+#endif
+}
+
 }  // namespace hphs

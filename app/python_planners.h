@@ -20,4 +20,8 @@ inline bool is_python_planner(const std::string& planner) { return planner.rfind
 // be loaded.
 std::string load_python_planner(const std::string& spec, const std::string& what);
 
+// Whether this hphs-sim was built with the Python bridge (not under the
+// sanitizers or -DHPHS_PYTHON=OFF): without it every py: planner is refused.
+bool python_planners_built();
+
 }  // namespace hphs

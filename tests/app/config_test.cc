@@ -1,5 +1,6 @@
 #include "app/batch.h"
 #include "app/config.h"
+#include "app/python_planners.h"
 
 #include <gtest/gtest.h>
 
@@ -38,7 +39,17 @@ TEST(Config, EveryShippedConfigAndWorldLoads) {
   for (const auto& e : fs::directory_iterator("configs")) {
     if (e.path().extension() != ".yaml") continue;
     // Batch files list scenes; the rest are run configs.
-    if (load_yaml_file(e.path().string())["scenes"]) {
+    const YAML::Node doc = load_yaml_file(e.path().string());
+    if (doc["scenes"]) {
+      // A batch that runs a Python planner (configs/regression.yaml) needs
+      // the Python bridge, which sanitizer builds leave out.
+      bool names_python = false;
+      for (const auto& p : doc["planners"]) names_python |= is_python_planner(p["name"].as<std::string>(""));
+      if (names_python && !python_planners_built()) {
+        EXPECT_THROW(load_batch(e.path().string()), InputError) << e.path();
+        ++configs;
+        continue;
+      }
       EXPECT_NO_THROW(load_batch(e.path().string())) << e.path();
     } else {
       RunConfig c;
