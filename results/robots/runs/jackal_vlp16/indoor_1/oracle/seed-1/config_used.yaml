@@ -48,6 +48,7 @@ navigation:
   goal_tolerance_m: 0.533                   # derived = robot.radius_m + 0.2 m
   goal_snap_radius_m: 1.066                 # derived = 2 lethal_radius_m + 0.3 m
   replan_period_s: 1
+  periodic_replan: false
   rotate_in_place_deg: 60
   stuck_window_s: 4                         # derived = 4 stuck_distance_m / min_speed_mps (crawling, it would move 4 x that)
   stuck_distance_m: 0.25
@@ -64,6 +65,26 @@ navigation:
   min_speed_mps: 0.25                       # derived = min(0.25 m/s, 0.5 robot.max_speed_mps)
   regulated_radius_m: 1                     # derived = robot.max_speed_mps^2 / 4 m/s^2 (the arc on which full speed pulls 4 m/s^2)
   view_point_range_m: 8                     # derived = 0.8 E
+odometry:
+  enabled: false
+  alpha1: 0
+  alpha2: 0
+  alpha3: 0
+  alpha4: 0
+scan_matching:
+  enabled: false
+  linear_window_m: 0.3
+  angular_window_deg: 6
+  angular_step_deg: 0.5
+  refine_iterations: 8
+  min_returns: 40
+  min_score: 0.55
+  prior_weight: 0.1
+sensor_faults:
+  angular_noise_deg: 0
+  dropout_fraction: 0
+  spurious_fraction: 0
+  spurious_min_m: 0.1
 frontier_rules:
   phantom: true
   view_range_m: 4                           # derived = min(0.4 E, 0.7 mapper.resolution_m x lidar.columns / 2 pi)
@@ -133,6 +154,10 @@ hphs:
     min_commit_s: 1                         # derived = 0.2 E / robot.max_speed_mps
     dense_check_min_cells: 10
     done_confirm_cycles: 10
+    look_at_unreachable: true
+    look_min_gain_cells: 50
+    look_max_strikes: 3
+    look_max_distance_m: 5                  # derived = 0.5 E
 frontier:
   min_unknown_neighbours: 3
   min_free_neighbours: 3
@@ -173,6 +198,10 @@ tare:
   cover_rounds: 10
   replan_period_s: 1
   blacklist_radius_m: 0.5
+  look_at_unreachable: true
+  look_min_gain_cells: 50
+  look_max_strikes: 3
+  look_max_distance_m: 5                    # derived = 0.5 E
   seed: 1
 oracle:
   viewpoint_spacing_m: 1
