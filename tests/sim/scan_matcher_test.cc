@@ -26,19 +26,24 @@ struct MappedRoom {
     pillar.z_max = 2.0;
     world.primitives.push_back(pillar);
   }
+  // Maps ten scans taken at `truth` and returns an eleventh (new noise).
+  Scan map_from(const Pose2& truth) {
+    Physics physics(world, RobotOptions{}, 0.02);
+    Lidar lidar(LidarOptions{}, 1);
+    Scan scan;
+    for (int i = 0; i < 10; ++i) {
+      lidar.scan(physics, truth, &scan);
+      mapper.insert(scan);
+    }
+    lidar.scan(physics, truth, &scan);
+    return scan;
+  }
 };
 
 TEST(ScanMatcher, RecoversAKnownOffsetOnAMappedRoom) {
   MappedRoom room;
-  Physics physics(room.world, RobotOptions{}, 0.02);
-  Lidar lidar(LidarOptions{}, 1);
-  Scan scan;
   const Pose2 truth{0.2, -0.3, 0.4};
-  for (int i = 0; i < 10; ++i) {
-    lidar.scan(physics, truth, &scan);
-    room.mapper.insert(scan);
-  }
-  lidar.scan(physics, truth, &scan);  // a new scan, new noise
+  const Scan scan = room.map_from(truth);
   const Pose2 prediction{truth.x + 0.17, truth.y - 0.12, truth.yaw + deg_to_rad(3.0)};
   // The odometry says it may be that far off: its prior does not hold the
   // match back.
@@ -57,15 +62,8 @@ TEST(ScanMatcher, RecoversAKnownOffsetOnAMappedRoom) {
 // Without the prior the same scan moves the pose to the map's fit.
 TEST(ScanMatcher, TheOdometryPriorHoldsTheMatchNearThePrediction) {
   MappedRoom room;
-  Physics physics(room.world, RobotOptions{}, 0.02);
-  Lidar lidar(LidarOptions{}, 1);
-  Scan scan;
   const Pose2 truth{0.2, -0.3, 0.4};
-  for (int i = 0; i < 10; ++i) {
-    lidar.scan(physics, truth, &scan);
-    room.mapper.insert(scan);
-  }
-  lidar.scan(physics, truth, &scan);
+  const Scan scan = room.map_from(truth);
   const Pose2 prediction{truth.x + 0.15, truth.y, truth.yaw};
   ScanMatcherOptions o;
   o.position_sigma_m = 0.01;
