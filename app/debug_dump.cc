@@ -25,7 +25,7 @@ std::string cycle_json(const CycleView& v) {
   json j;
   j["t_s"] = mm(v.t);
   j["pose"] = {mm(v.pose.x), mm(v.pose.y), mm(v.pose.yaw)};
-  j["decision"] = v.decision;
+  j["decision"] = decision_name(v.decision);
   j["completion"] = std::round(v.completion * 1e5) / 1e5;
   j["distance_m"] = mm(v.distance_m);
   json frontiers = json::array();
@@ -74,7 +74,8 @@ void DebugRecorder::on_cycle(const CycleView& v) {
 void DebugRecorder::frame(const CycleView& v) {
   char title[256];
   std::snprintf(title, sizeof title, "%s | t %.1f s | %.1f m | completion %.1f%% | %s", label_.c_str(), v.t,
-                v.distance_m, 100.0 * v.completion, v.decision.c_str());
+                v.distance_m, 100.0 * v.completion,
+                v.status == RunStatus::kRunning ? decision_name(v.decision) : status_name(v.status));
   char name[64];
   std::snprintf(name, sizeof name, "frame-%06lld.png", static_cast<long long>(std::llround(v.t * 10.0)));
   write_png(render_frame(cycle_frame(world_, v, title)), (fs::path(out_->partial()) / name).string());
@@ -90,7 +91,7 @@ void DebugRecorder::finish(const RunResult& r) {
   v.trajectory = &r.trajectory;
   v.completion = r.summary.completion;
   v.distance_m = r.summary.distance_m;
-  v.decision = status_name(r.summary.status);
+  v.status = r.summary.status;
   frame(v);
   write_file_atomic((fs::path(out_->partial()) / "cycles.jsonl").string(), cycles_);
   out_->commit();

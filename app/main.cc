@@ -6,9 +6,12 @@
 //   hphs-sim batch CONFIG [--jobs N] [--out DIR] [--resume | --overwrite] [--emit-jobs FILE]
 //   hphs-sim aggregate DIR
 //   hphs-sim planners [--plugin FILE.so]... [--list | --options NAME]
-//   hphs-sim check REGRESSION.yaml DIR
-//   hphs-sim generate --kind maze|rooms [--seed N] [--size WxH] --out FILE [--overwrite]
-//   hphs-sim convert IN OUT [--start x,y[,yaw]] [--overwrite]
+//   hphs-sim check REGRESSION.yaml DIR...
+//   hphs-sim generate --kind maze|rooms|hazards [--seed N] [--size WxH] --out FILE [--overwrite]
+//   hphs-sim convert IN OUT [--start x,y[,yaw]] [--model-path DIR]... [--overwrite]
+//
+// Each subcommand is an Args struct, an add_<name>() that binds its options,
+// and a cmd_<name>() that runs it; main() only wires them.
 //
 // --world and convert's IN take a world YAML, a ROS map_server map.yaml or
 // a Gazebo SDF .world (sim/truth/import/scene.h). Outputs follow
@@ -290,183 +293,216 @@ std::string one_line(std::string s) {
   return s;
 }
 
-}  // namespace
+struct PlannersArgs {
+  std::vector<std::string> plugins;
+  bool list = false;
+  std::string options_of;
+};
 
-int main(int argc, char** argv) {
-  CLI::App app{"hphs-sim: headless 2.5-D exploration simulator for the HPHS paper's scenes"};
-  app.require_subcommand(1);
-  app.footer(hphs::kExitCodeHelp);
-  app.option_defaults()->always_capture_default();
-  RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand("run", "explore one world with one planner and seed");
-  run_cmd->footer(hphs::kExitCodeHelp);
-  run_cmd->add_option("--world", run.world, "scene: world YAML, map_server map.yaml or SDF .world")->required();
-  run_cmd->add_option("--start", run.start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
-  run_cmd->add_option("--model-path", run.model_paths, kModelPathHelp)->allow_extra_args(false);
-  run_cmd->add_option("--plugin", run.plugins,
-                      "planner plugin (a shared library, planner/common/plugin.h) whose planners --planner may name (repeatable)")
+int cmd_planners(const PlannersArgs& a) {
+  for (const std::string& p : a.plugins) hphs::load_plugin(p, "--plugin");
+  const hphs::PlannerRegistry& registry = hphs::planner_registry();
+  if (!a.options_of.empty()) {
+    const hphs::PlannerEntry& e = registry.require(a.options_of, "--options");
+    std::printf("%s", registry.options_yaml(e.name, e.defaults).c_str());
+  } else if (a.list) {
+    for (const std::string& n : registry.table_order()) std::printf("%s\n", n.c_str());
+  } else {
+    for (const hphs::PlannerEntry* e : registry.entries()) {
+      std::printf("%-12s %s%s\n", e->name.c_str(), e->summary.c_str(),
+                  e->origin == "built-in" ? "" : (" [" + e->origin + "]").c_str());
+      for (const hphs::PlannerVariant& v : e->variants) {
+        std::printf("  %-10s %s (a label in batch files)\n", v.label.c_str(), v.summary.c_str());
+      }
+    }
+    // Python planners are not registered until a run names one, so the
+    // form that names them is listed instead (README "Python").
+    std::printf("%-12s %s\n", "py:M:Class", "a planner written in Python: class Class of module M (or file M.py)");
+  }
+  return exit_code(ExitCode::kComplete);
+}
+
+int cmd_aggregate(const std::string& dir) {
+  std::printf("table: %s\n", hphs::aggregate(dir).c_str());
+  return plot(dir) ? exit_code(ExitCode::kComplete) : exit_code(ExitCode::kError);
+}
+
+struct CheckArgs {
+  std::string limits;
+  std::vector<std::string> dirs;
+};
+
+int cmd_check(const CheckArgs& a) {
+  // Several folders check as one: the committed reproduction is
+  // results/paper plus results/python (the Python example planner). A run
+  // that two folders hold (results/python's C++ frontier beside the
+  // example) counts once, from the first folder named.
+  std::vector<hphs::RunRecord> runs;
+  std::set<std::tuple<std::string, std::string, std::string, long>> seen;
+  for (const std::string& dir : a.dirs) {
+    for (hphs::RunRecord& run : hphs::collect_runs(dir)) {
+      if (seen.emplace(run.robot, run.scene, run.planner, run.seed).second) runs.push_back(std::move(run));
+    }
+  }
+  hphs::RegressionCheck result = hphs::check_regression(runs, a.limits);
+  for (const std::string& p : result.problems) std::fprintf(stderr, "REGRESSION %s\n", p.c_str());
+  std::printf("%zu runs checked against %s: %zu problem(s)\n", result.checked, a.limits.c_str(),
+              result.problems.size());
+  return result.problems.empty() ? exit_code(ExitCode::kComplete) : exit_code(ExitCode::kRegression);
+}
+
+struct GenerateArgs {
+  hphs::GenerateOptions world;
+  std::string size = "30x20";
+  std::string seed = "1";
+  std::string out;
+  bool overwrite = false;
+};
+
+int cmd_generate(GenerateArgs a) {
+  a.world.seed = hphs::parse_seed(a.seed, "--seed");
+  double w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(a.size.c_str(), "%lf%c%lf%c", &w, &x, &h, &extra) != 3 || x != 'x' || !(w > 0) || !(h > 0) ||
+      !std::isfinite(w) || !std::isfinite(h) || w > hphs::kMaxSceneExtentM || h > hphs::kMaxSceneExtentM) {
+    throw hphs::InputError("--size: expected WxH in metres, each in (0, 1000], e.g. 30x20, got '" + a.size + "'");
+  }
+  a.world.width_m = w;
+  a.world.height_m = h;
+  hphs::check_output_file("--out", a.out, a.overwrite);
+  hphs::World world = hphs::generate_world(a.world);
+  hphs::save_world(world, a.out,
+                   "generated by: hphs-sim generate --kind " + a.world.kind + " --seed " +
+                       std::to_string(a.world.seed) + " --size " + a.size);
+  std::printf("%s: %s, %zu primitives\n", a.out.c_str(), world.name.c_str(), world.primitives.size());
+  return exit_code(ExitCode::kComplete);
+}
+
+struct ConvertArgs {
+  std::string in, out, start;
+  std::vector<std::string> model_paths;
+  bool overwrite = false;
+};
+
+int cmd_convert(const ConvertArgs& a) {
+  hphs::SceneOptions scene;
+  if (!a.start.empty()) scene.start = hphs::parse_start(a.start, "--start");
+  scene.model_paths = a.model_paths;
+  hphs::check_output_file("out", a.out, a.overwrite);
+  std::vector<std::string> notes;
+  hphs::World world = hphs::load_scene(a.in, scene, &notes);
+  std::string header = "converted by: hphs-sim convert " + a.in;
+  for (const std::string& n : notes) {
+    std::fprintf(stderr, "hphs-sim: note: %s\n", n.c_str());
+    header += "\n# skipped: " + n;
+  }
+  hphs::save_world(world, a.out, header);  // atomic
+  std::printf("%s: %s, %zu primitives, start (%.3f, %.3f, %.3f)\n", a.out.c_str(), world.name.c_str(),
+              world.primitives.size(), world.start.x, world.start.y, world.start.yaw);
+  return exit_code(ExitCode::kComplete);
+}
+
+// The options of each subcommand, bound to its arguments.
+
+CLI::App* add_run(CLI::App& app, RunArgs* a) {
+  CLI::App* c = app.add_subcommand("run", "explore one world with one planner and seed");
+  c->footer(hphs::kExitCodeHelp);
+  c->add_option("--world", a->world, "scene: world YAML, map_server map.yaml or SDF .world")->required();
+  c->add_option("--start", a->start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
+  c->add_option("--model-path", a->model_paths, kModelPathHelp)->allow_extra_args(false);
+  c->add_option("--plugin", a->plugins,
+                "planner plugin (a shared library, planner/common/plugin.h) whose planners --planner may name (repeatable)")
       ->allow_extra_args(false);
-  run_cmd->add_option("--planner", run.planner,
-                      "planner: " + hphs::planner_registry().names_text() +
-                          ", a --plugin's (hphs-sim planners), or a Python class: py:module:Class");
+  c->add_option("--planner", a->planner,
+                "planner: " + hphs::planner_registry().names_text() +
+                    ", a --plugin's (hphs-sim planners), or a Python class: py:module:Class");
   std::string robots;
   for (const std::string& n : hphs::robot_names()) robots += (robots.empty() ? "" : ", ") + n;
-  run_cmd->add_option("--robot", run.robot,
-                      "robot preset (configs/robots/): " + robots +
-                          ", or a preset file; applied before --config; robot-dependent values follow it unless set");
-  run_cmd->add_option("--config", run.configs, "config file(s) applied in order over the defaults (and --robot)");
-  run_cmd->add_option("--seed", run.seed, "seed of the sensor noise")->check(seed_text());
-  run_cmd->add_option("--max-time", run.max_time_s, "simulated-time limit in seconds (default: sim.max_time_s, 1800)")
+  c->add_option("--robot", a->robot,
+                "robot preset (configs/robots/): " + robots +
+                    ", or a preset file; applied before --config; robot-dependent values follow it unless set");
+  c->add_option("--config", a->configs, "config file(s) applied in order over the defaults (and --robot)");
+  c->add_option("--seed", a->seed, "seed of the sensor noise")->check(seed_text());
+  c->add_option("--max-time", a->max_time_s, "simulated-time limit in seconds (default: sim.max_time_s, 1800)")
       ->check(number_in({0.0, 86400.0, true}))
       ->default_str("1800");
-  run_cmd->add_option("--out", run.out, "output folder (must not exist, see --overwrite)");
-  run_cmd->add_flag("--overwrite", run.overwrite,
-                    "replace earlier hphs-sim outputs at --out, --debug-dir and --video (only ones hphs-sim wrote)");
-  run_cmd->add_option("--video", run.video, "also write an MP4 of the exploration (a frame every 0.5 s)");
-  CLI::Option* debug_dir = run_cmd->add_option("--debug-dir", run.debug_dir,
-                      "write the planner's state per cycle (cycles.jsonl) and overlay frames (PNG) here");
-  run_cmd->add_option("--debug-every", run.debug_every_s, "simulated seconds between --debug-dir frames")
+  c->add_option("--out", a->out, "output folder (must not exist, see --overwrite)");
+  c->add_flag("--overwrite", a->overwrite,
+              "replace earlier hphs-sim outputs at --out, --debug-dir and --video (only ones hphs-sim wrote)");
+  c->add_option("--video", a->video, "also write an MP4 of the exploration (a frame every 0.5 s)");
+  CLI::Option* debug_dir = c->add_option("--debug-dir", a->debug_dir,
+                                         "write the planner's state per cycle (cycles.jsonl) and overlay frames (PNG) here");
+  c->add_option("--debug-every", a->debug_every_s, "simulated seconds between --debug-dir frames")
       ->check(number_in({0.0, 86400.0, true}))
       ->needs(debug_dir);
-  run_cmd->add_flag("--quiet", run.quiet, "no progress line and no result line");
-  run_cmd->add_flag("--allow-open", run.allow_open,
-                    "run a scene without enclosing walls (its completion is then against an open area)");
-  run_cmd->add_flag("--no-render", run.no_render, "leave map.png out of --out (sweeps where nobody looks at the maps)");
-  BatchArgs batch;
-  CLI::App* batch_cmd = app.add_subcommand("batch", "run every scene x planner x seed of a batch file");
-  batch_cmd->footer(hphs::kExitCodeHelp);
-  batch_cmd->add_option("config", batch.config, "batch file (configs/paper.yaml)")->required();
-  batch_cmd->add_option("--jobs", batch.jobs, "runs at a time (0: the machine's cores)")
-      ->check(CLI::Range(0, 1024));
-  batch_cmd->add_option("--out", batch.out, "output folder (default: results/<batch name>)");
-  CLI::Option* resume = batch_cmd->add_flag("--resume", batch.resume, "only the runs whose folder is missing");
-  batch_cmd->add_flag("--overwrite", batch.overwrite, "run every seed again, replacing earlier runs")->excludes(resume);
-  batch_cmd->add_option("--emit-jobs", batch.emit, "write one command line per run instead of running");
-  std::string agg_dir;
-  CLI::App* agg_cmd = app.add_subcommand("aggregate", "summary.csv, table.md and figures of a batch folder");
-  agg_cmd->add_option("dir", agg_dir, "a folder with runs/<scene>/<planner>/seed-<k>/")->required();
-  std::vector<std::string> list_plugins;
-  bool list_labels = false;
-  std::string options_of;
-  CLI::App* planners_cmd = app.add_subcommand("planners", "the planners this hphs-sim can run, with any plugins");
-  planners_cmd->add_option("--plugin", list_plugins, "planner plugin to load first (repeatable)")->allow_extra_args(false);
-  CLI::Option* list_opt =
-      planners_cmd->add_flag("--list", list_labels, "only the names and variant labels, one a line, in the tables' order");
-  planners_cmd->add_option("--options", options_of, "print a planner's options with their defaults (a config section)")
-      ->excludes(list_opt);
-  std::string check_file;
-  std::vector<std::string> check_dirs;
-  CLI::App* check_cmd = app.add_subcommand("check", "compare a batch folder with regression limits (exit 5 if broken)");
-  check_cmd->add_option("limits", check_file, "results/regression.yaml")->required();
-  check_cmd->add_option("dir", check_dirs, "folders with runs/ (results/paper results/python)")->required();
-  hphs::GenerateOptions gen;
-  std::string gen_size = "30x20", gen_out, gen_seed = "1";
-  bool gen_overwrite = false;
-  CLI::App* gen_cmd = app.add_subcommand("generate", "write a generated world (a maze, rooms joined by doors, or a hall of hazards)");
-  gen_cmd->add_option("--kind", gen.kind, "maze, rooms or hazards")->required();
-  gen_cmd->add_option("--seed", gen_seed, "the same seed gives the same world")->check(seed_text());
-  gen_cmd->add_option("--size", gen_size, "width x height in metres, e.g. 30x20");
-  gen_cmd->add_option("--out", gen_out, "world file to write")->required();
-  gen_cmd->add_flag("--overwrite", gen_overwrite, "replace an existing file");
-  std::string conv_in, conv_out, conv_start;
-  std::vector<std::string> conv_model_paths;
-  bool conv_overwrite = false;
-  CLI::App* conv_cmd = app.add_subcommand("convert", "turn an SDF world or a map_server map into a world YAML");
-  conv_cmd->add_option("in", conv_in, "SDF .world, map_server map.yaml or world YAML")->required();
-  conv_cmd->add_option("out", conv_out, "world YAML to write")->required();
-  conv_cmd->add_option("--start", conv_start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
-  conv_cmd->add_option("--model-path", conv_model_paths, kModelPathHelp)->allow_extra_args(false);
-  conv_cmd->add_flag("--overwrite", conv_overwrite, "replace an existing file");
+  c->add_flag("--quiet", a->quiet, "no progress line and no result line");
+  c->add_flag("--allow-open", a->allow_open,
+              "run a scene without enclosing walls (its completion is then against an open area)");
+  c->add_flag("--no-render", a->no_render, "leave map.png out of --out (sweeps where nobody looks at the maps)");
+  return c;
+}
+
+CLI::App* add_batch(CLI::App& app, BatchArgs* a) {
+  CLI::App* c = app.add_subcommand("batch", "run every scene x planner x seed of a batch file");
+  c->footer(hphs::kExitCodeHelp);
+  c->add_option("config", a->config, "batch file (configs/paper.yaml)")->required();
+  c->add_option("--jobs", a->jobs, "runs at a time (0: the machine's cores)")->check(CLI::Range(0, 1024));
+  c->add_option("--out", a->out, "output folder (default: results/<batch name>)");
+  CLI::Option* resume = c->add_flag("--resume", a->resume, "only the runs whose folder is missing");
+  c->add_flag("--overwrite", a->overwrite, "run every seed again, replacing earlier runs")->excludes(resume);
+  c->add_option("--emit-jobs", a->emit, "write one command line per run instead of running");
+  return c;
+}
+
+CLI::App* add_aggregate(CLI::App& app, std::string* dir) {
+  CLI::App* c = app.add_subcommand("aggregate", "summary.csv, table.md and figures of a batch folder");
+  c->add_option("dir", *dir, "a folder with runs/<scene>/<planner>/seed-<k>/")->required();
+  return c;
+}
+
+CLI::App* add_planners(CLI::App& app, PlannersArgs* a) {
+  CLI::App* c = app.add_subcommand("planners", "the planners this hphs-sim can run, with any plugins");
+  c->add_option("--plugin", a->plugins, "planner plugin to load first (repeatable)")->allow_extra_args(false);
+  CLI::Option* list =
+      c->add_flag("--list", a->list, "only the names and variant labels, one a line, in the tables' order");
+  c->add_option("--options", a->options_of, "print a planner's options with their defaults (a config section)")
+      ->excludes(list);
+  return c;
+}
+
+CLI::App* add_check(CLI::App& app, CheckArgs* a) {
+  CLI::App* c = app.add_subcommand("check", "compare a batch folder with regression limits (exit 5 if broken)");
+  c->add_option("limits", a->limits, "results/regression.yaml")->required();
+  c->add_option("dir", a->dirs, "folders with runs/ (results/paper results/python)")->required();
+  return c;
+}
+
+CLI::App* add_generate(CLI::App& app, GenerateArgs* a) {
+  CLI::App* c =
+      app.add_subcommand("generate", "write a generated world (a maze, rooms joined by doors, or a hall of hazards)");
+  c->add_option("--kind", a->world.kind, "maze, rooms or hazards")->required();
+  c->add_option("--seed", a->seed, "the same seed gives the same world")->check(seed_text());
+  c->add_option("--size", a->size, "width x height in metres, e.g. 30x20");
+  c->add_option("--out", a->out, "world file to write")->required();
+  c->add_flag("--overwrite", a->overwrite, "replace an existing file");
+  return c;
+}
+
+CLI::App* add_convert(CLI::App& app, ConvertArgs* a) {
+  CLI::App* c = app.add_subcommand("convert", "turn an SDF world or a map_server map into a world YAML");
+  c->add_option("in", a->in, "SDF .world, map_server map.yaml or world YAML")->required();
+  c->add_option("out", a->out, "world YAML to write")->required();
+  c->add_option("--start", a->start, "start pose x,y[,yaw] (m, m, rad) instead of the scene's");
+  c->add_option("--model-path", a->model_paths, kModelPathHelp)->allow_extra_args(false);
+  c->add_flag("--overwrite", a->overwrite, "replace an existing file");
+  return c;
+}
+
+// Runs a command; every error it throws becomes one line on stderr and the
+// exit code app/exit_codes.h gives it.
+int guarded(const std::function<int()>& command) {
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return exit_code(ExitCode::kInput);
-  }
-  try {
-    if (run_cmd->parsed()) return cmd_run(run);
-    if (batch_cmd->parsed()) return cmd_batch(batch);
-    if (planners_cmd->parsed()) {
-      for (const std::string& p : list_plugins) hphs::load_plugin(p, "--plugin");
-      const hphs::PlannerRegistry& registry = hphs::planner_registry();
-      if (!options_of.empty()) {
-        const hphs::PlannerEntry& e = registry.require(options_of, "--options");
-        std::printf("%s", registry.options_yaml(e.name, e.defaults).c_str());
-      } else if (list_labels) {
-        for (const std::string& n : registry.table_order()) std::printf("%s\n", n.c_str());
-      } else {
-        for (const hphs::PlannerEntry* e : registry.entries()) {
-          std::printf("%-12s %s%s\n", e->name.c_str(), e->summary.c_str(),
-                      e->origin == "built-in" ? "" : (" [" + e->origin + "]").c_str());
-          for (const hphs::PlannerVariant& v : e->variants) {
-            std::printf("  %-10s %s (a label in batch files)\n", v.label.c_str(), v.summary.c_str());
-          }
-        }
-        // Python planners are not registered until a run names one, so the
-        // form that names them is listed instead (README "Python").
-        std::printf("%-12s %s\n", "py:M:Class", "a planner written in Python: class Class of module M (or file M.py)");
-      }
-      return exit_code(ExitCode::kComplete);
-    }
-    if (agg_cmd->parsed()) {
-      std::printf("table: %s\n", hphs::aggregate(agg_dir).c_str());
-      return plot(agg_dir) ? exit_code(ExitCode::kComplete) : exit_code(ExitCode::kError);
-    }
-    if (gen_cmd->parsed()) {
-      gen.seed = hphs::parse_seed(gen_seed, "--seed");
-      double w = 0, h = 0;
-      char x = 0, extra = 0;
-      if (std::sscanf(gen_size.c_str(), "%lf%c%lf%c", &w, &x, &h, &extra) != 3 || x != 'x' || !(w > 0) || !(h > 0) ||
-          !std::isfinite(w) || !std::isfinite(h) || w > hphs::kMaxSceneExtentM || h > hphs::kMaxSceneExtentM) {
-        throw hphs::InputError("--size: expected WxH in metres, each in (0, 1000], e.g. 30x20, got '" + gen_size + "'");
-      }
-      gen.width_m = w;
-      gen.height_m = h;
-      hphs::check_output_file("--out", gen_out, gen_overwrite);
-      hphs::World world = hphs::generate_world(gen);
-      hphs::save_world(world, gen_out,
-                       "generated by: hphs-sim generate --kind " + gen.kind + " --seed " + std::to_string(gen.seed) +
-                           " --size " + gen_size);
-      std::printf("%s: %s, %zu primitives\n", gen_out.c_str(), world.name.c_str(), world.primitives.size());
-      return exit_code(ExitCode::kComplete);
-    }
-    if (conv_cmd->parsed()) {
-      hphs::SceneOptions scene;
-      if (!conv_start.empty()) scene.start = hphs::parse_start(conv_start, "--start");
-      scene.model_paths = conv_model_paths;
-      hphs::check_output_file("out", conv_out, conv_overwrite);
-      std::vector<std::string> notes;
-      hphs::World world = hphs::load_scene(conv_in, scene, &notes);
-      std::string header = "converted by: hphs-sim convert " + conv_in;
-      for (const std::string& n : notes) {
-        std::fprintf(stderr, "hphs-sim: note: %s\n", n.c_str());
-        header += "\n# skipped: " + n;
-      }
-      hphs::save_world(world, conv_out, header);  // atomic
-      std::printf("%s: %s, %zu primitives, start (%.3f, %.3f, %.3f)\n", conv_out.c_str(), world.name.c_str(),
-                  world.primitives.size(), world.start.x, world.start.y, world.start.yaw);
-      return exit_code(ExitCode::kComplete);
-    }
-    if (check_cmd->parsed()) {
-      // Several folders check as one: the committed reproduction is
-      // results/paper plus results/python (the Python example planner). A
-      // run that two folders hold (results/python's C++ frontier beside the
-      // example) counts once, from the first folder named.
-      std::vector<hphs::RunRecord> runs;
-      std::set<std::tuple<std::string, std::string, std::string, long>> seen;
-      for (const std::string& dir : check_dirs) {
-        for (hphs::RunRecord& run : hphs::collect_runs(dir)) {
-          if (seen.emplace(run.robot, run.scene, run.planner, run.seed).second) runs.push_back(std::move(run));
-        }
-      }
-      hphs::RegressionCheck result = hphs::check_regression(runs, check_file);
-      for (const std::string& p : result.problems) std::fprintf(stderr, "REGRESSION %s\n", p.c_str());
-      std::printf("%zu runs checked against %s: %zu problem(s)\n", result.checked, check_file.c_str(),
-                  result.problems.size());
-      return result.problems.empty() ? exit_code(ExitCode::kComplete) : exit_code(ExitCode::kRegression);
-    }
+    return command();
   } catch (const hphs::InputError& e) {
     std::fprintf(stderr, "hphs-sim: %s\n", one_line(e.what()).c_str());
     return g_signal ? interrupted_code() : exit_code(ExitCode::kInput);
@@ -482,6 +518,43 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hphs-sim: internal error: %s\n", one_line(e.what()).c_str());
     return exit_code(ExitCode::kError);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hphs-sim: headless 2.5-D exploration simulator for the HPHS paper's scenes"};
+  app.require_subcommand(1);
+  app.footer(hphs::kExitCodeHelp);
+  app.option_defaults()->always_capture_default();
+  RunArgs run;
+  BatchArgs batch;
+  std::string aggregate_dir;
+  PlannersArgs planners;
+  CheckArgs check;
+  GenerateArgs generate;
+  ConvertArgs convert;
+  // Each subcommand with the command it runs once parsed.
+  const std::vector<std::pair<CLI::App*, std::function<int()>>> commands = {
+      {add_run(app, &run), [&] { return cmd_run(run); }},
+      {add_batch(app, &batch), [&] { return cmd_batch(batch); }},
+      {add_aggregate(app, &aggregate_dir), [&] { return cmd_aggregate(aggregate_dir); }},
+      {add_planners(app, &planners), [&] { return cmd_planners(planners); }},
+      {add_check(app, &check), [&] { return cmd_check(check); }},
+      {add_generate(app, &generate), [&] { return cmd_generate(generate); }},
+      {add_convert(app, &convert), [&] { return cmd_convert(convert); }},
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return exit_code(ExitCode::kInput);
+  }
+  for (const auto& [subcommand, command] : commands) {
+    if (subcommand->parsed()) return guarded(command);
   }
   return exit_code(ExitCode::kError);
 }

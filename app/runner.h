@@ -94,6 +94,11 @@ struct Progress {
   double t, completion, distance_m;
 };
 
+// What a planner cycle decided, as the debug dump shows it: a new goal, the
+// current one kept, or exploration done.
+enum class CycleDecision { kGo, kKeep, kDone };
+const char* decision_name(CycleDecision decision);  // "go", "keep", "done"
+
 // What the loop shows an observer after each planner cycle (for videos).
 struct CycleView {
   double t = 0;
@@ -103,7 +108,8 @@ struct CycleView {
   const PlannerDebug* debug = nullptr;
   const std::vector<TrajectoryRow>* trajectory = nullptr;
   double completion = 0, distance_m = 0;
-  std::string decision;  // the cycle's PlannerDecision: go, keep or done
+  CycleDecision decision = CycleDecision::kKeep;
+  RunStatus status = RunStatus::kRunning;  // the run's end, on the view a recorder draws last
 };
 
 // Runs one exploration. `progress` (optional) is called about once per

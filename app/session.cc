@@ -21,6 +21,15 @@ const char* status_name(RunStatus status) {
   return "failed";
 }
 
+const char* decision_name(CycleDecision decision) {
+  switch (decision) {
+    case CycleDecision::kGo: return "go";
+    case CycleDecision::kKeep: return "keep";
+    case CycleDecision::kDone: return "done";
+  }
+  return "keep";
+}
+
 namespace {
 
 NavigationOptions navigation_options(const RunConfig& config) {
@@ -240,7 +249,8 @@ void Session::plan_cycle(double t) {
     view.trajectory = &result_.trajectory;
     view.completion = result_.coverage.empty() ? 0.0 : result_.coverage.back().completion;
     view.distance_m = distance_m_;
-    view.decision = done ? "done" : (decision.kind == PlannerDecision::Kind::kGoal ? "go" : "keep");
+    view.decision = done ? CycleDecision::kDone
+                         : (decision.kind == PlannerDecision::Kind::kGoal ? CycleDecision::kGo : CycleDecision::kKeep);
     hooks_.on_cycle(view);
   }
   if (done) status_ = RunStatus::kComplete;

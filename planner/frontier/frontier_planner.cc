@@ -16,42 +16,86 @@ bool FrontierPlanner::goal_still_frontier(const OccupancyGrid& map) const {
   return false;
 }
 
-PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
-  check_input(in, "frontier", /*needs_costmap=*/true, /*needs_scan=*/false);
-  const OccupancyGrid& map = *in.map;
-  // Incremental detection: only around what changed.
+// Detection: the dense frontier cells, kept incrementally around what
+// changed, less the phantoms.
+void FrontierPlanner::detect(const PlannerInput& in) {
   update_frontier_cells(in, options_, &generation_, &flags_);
-  phantom_.update(map, in.pose.position());
+  phantom_.update(*in.map, in.pose.position());
   live_ = flags_;
   for (size_t i = 0; i < live_.size(); ++i) {
     if (live_[i] && phantom_.phantom_at(static_cast<int>(i))) live_[i] = 0;
   }
+}
 
+// Events: a goal reached while still a frontier (seen from there, nothing
+// more to gain), found unreachable, or held too long is never chosen again.
+void FrontierPlanner::review_goal(const PlannerInput& in) {
   for (const NavEvent& e : in.events) {
     if (!goal_.about(e)) continue;
-    // Reached but still a frontier (seen from there, nothing more to gain),
-    // or unreachable: never again.
-    if (e.kind == NavEvent::Kind::kUnreachable || goal_still_frontier(map)) {
-      blacklist_.add(goal_.goal());
-    }
+    if (e.kind == NavEvent::Kind::kUnreachable || goal_still_frontier(*in.map)) blacklist_.add(goal_.goal());
     goal_.drop();
   }
   if (goal_.active() && in.time_s - goal_.since_s() > options_.progress_timeout_s) {
     blacklist_.add(goal_.goal());
     goal_.drop();
   }
-  if (goal_.active() && in.navigating && goal_still_frontier(map)) return PlannerDecision::keep();
+}
 
-  // Group the frontier cells.
+// Grouping: the live cells into groups, their sizes into sizes_.
+void FrontierPlanner::group(const OccupancyGrid& map) {
   const int w = map.width(), h = map.height();
-  std::vector<int> sizes;
-  group_frontier_cells(live_, w, h, options_.group_radius_cells, &group_of_, &sizes);
+  group_frontier_cells(live_, w, h, options_.group_radius_cells, &group_of_, &sizes_);
   debug_.frontiers.clear();
   for (int i = 0; i < w * h; ++i) {
     if (live_[i]) debug_.frontiers.push_back(map.center_of(map.cell_at(i)));
   }
+}
 
-  // The nearest admissible frontier cell by path distance.
+bool FrontierPlanner::admissible(const OccupancyGrid& map, int i) const {
+  return live_[i] && sizes_[group_of_[i]] >= options_.min_group_cells && !blacklisted(map.center_of(map.cell_at(i)));
+}
+
+// Selection: the admissible frontier cell nearest by path distance (Yamauchi).
+std::optional<Vec2> FrontierPlanner::nearest_by_path(const Costmap& cm, CellIndex start) {
+  const OccupancyGrid& map = cm.map();
+  std::optional<Vec2> goal;
+  search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
+    if (!admissible(map, map.index(c))) return true;
+    goal = map.center_of(c);
+    return false;
+  });
+  return goal;
+}
+
+// The admissible frontier cell nearest in a straight line, for when no path
+// reaches one. Either the robot is wedged in a pocket of the inflation (it
+// grazed into a narrow spot), or what is left lies behind openings narrower
+// than the robot: neither is the end of the exploration. Navigation's
+// recovery frees a wedged robot, and a goal no path reaches is looked at
+// from a view point. Blacklisting ends this when neither helps.
+std::optional<Vec2> FrontierPlanner::nearest_in_line(const OccupancyGrid& map, Vec2 robot) const {
+  std::optional<Vec2> goal;
+  double best = 1e18;
+  for (size_t i = 0; i < live_.size(); ++i) {
+    if (!admissible(map, static_cast<int>(i))) continue;
+    const Vec2 p = map.center_of(map.cell_at(static_cast<int>(i)));
+    const double d = distance(p, robot);
+    if (d < best) {
+      best = d;
+      goal = p;
+    }
+  }
+  return goal;
+}
+
+PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
+  check_input(in, "frontier", /*needs_costmap=*/true, /*needs_scan=*/false);
+  const OccupancyGrid& map = *in.map;
+  detect(in);
+  review_goal(in);
+  if (goal_.active() && in.navigating && goal_still_frontier(map)) return PlannerDecision::keep();
+  group(map);
+
   CellIndex start = map.cell_of(in.pose.position());
   const Costmap& cm = *in.costmap;
   // Until the robot's own surroundings are mapped there is nothing to judge.
@@ -59,40 +103,10 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   if (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
     return PlannerDecision::keep();  // boxed in by inflation: let recovery act
   }
-  bool found = false, look = false;
-  Vec2 goal;
-  search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
-    int i = map.index(c);
-    if (!live_[i] || sizes[group_of_[i]] < options_.min_group_cells) return true;
-    Vec2 p = map.center_of(c);
-    if (blacklisted(p)) return true;
-    goal = p;
-    found = true;
-    return false;
-  });
-  if (!found) {
-    // No path reaches a frontier. Either the robot is wedged in a pocket of
-    // the inflation (it grazed into a narrow spot), or what is left lies
-    // behind openings narrower than the robot: neither is the end of the
-    // exploration. Aim at the nearest frontier cell in a straight line;
-    // navigation's recovery frees a wedged robot, and a goal no path
-    // reaches is looked at from a view point. Blacklisting ends this when
-    // neither helps.
-    double best = 1e18;
-    for (size_t i = 0; i < live_.size(); ++i) {
-      if (!live_[i] || sizes[group_of_[i]] < options_.min_group_cells) continue;
-      Vec2 p = map.center_of(map.cell_at(static_cast<int>(i)));
-      if (blacklisted(p)) continue;
-      double d = distance(p, in.pose.position());
-      if (d < best) {
-        best = d;
-        goal = p;
-        found = true;
-        look = true;
-      }
-    }
-  }
-  if (!found) {
+  std::optional<Vec2> goal = nearest_by_path(cm, start);
+  const bool look = !goal;
+  if (!goal) goal = nearest_in_line(map, in.pose.position());
+  if (!goal) {
     // Confirmed over a few cycles: the edge of the mapped area is speckled
     // while its cells collect their second miss, and one scan can leave it
     // without a group big enough.
@@ -103,8 +117,8 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   }
   idle_cycles_ = 0;
   debug_.has_target = true;
-  debug_.target = goal;
-  return look ? goal_.look_at(goal, in.time_s) : goal_.go(goal, in.time_s);
+  debug_.target = *goal;
+  return look ? goal_.look_at(*goal, in.time_s) : goal_.go(*goal, in.time_s);
 }
 
 }  // namespace hphs

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "planner/common/frontier_cells.h"
@@ -48,9 +49,18 @@ class FrontierPlanner : public Planner {
   GoalTracker goal_;
   GridSearch search_;
   PlannerDebug debug_;
-  std::vector<int> group_of_;
+  std::vector<int> group_of_;  // each live cell's group
+  std::vector<int> sizes_;     // each group's cell count
   int idle_cycles_ = 0;
 
+  // plan()'s stages, in order.
+  void detect(const PlannerInput& in);
+  void review_goal(const PlannerInput& in);
+  void group(const OccupancyGrid& map);
+  std::optional<Vec2> nearest_by_path(const Costmap& cm, CellIndex start);
+  std::optional<Vec2> nearest_in_line(const OccupancyGrid& map, Vec2 robot) const;
+
+  bool admissible(const OccupancyGrid& map, int cell) const;  // live, in a big-enough group, not blacklisted
   bool blacklisted(Vec2 p) const { return blacklist_.near(p, options_.blacklist_radius_m); }
   bool goal_still_frontier(const OccupancyGrid& map) const;
 };

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 namespace hphs {
 
@@ -59,40 +58,18 @@ void PathField::update(const Costmap& cm, int factor, const std::vector<CellChan
 void PathField::expand(Vec2 from) {
   dist_.assign(passable_.size(), -1.0f);
   int sx, sy;
-  int s = coarse_index(from, &sx, &sy);
+  const int s = coarse_index(from, &sx, &sy);
   if (s < 0) return;
-  const uint8_t own = passable_[s];
-  passable_[s] = 1;  // the robot's own cell, even when inside the inflation
-  const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  const float step[8] = {1.f, 1.f, 1.f, 1.f, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
+  // The robot's own cell is the source even inside the inflation; the
+  // grid itself stays the costmap's.
   const float cell = static_cast<float>(cell_m_);
-  auto greater = std::greater<Node>();
-  heap_.clear();
-  dist_[s] = 0.0f;
-  heap_.push_back({0.0f, s});
-  done_.assign(passable_.size(), 0);
-  std::vector<uint8_t>& done = done_;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), greater);
-    Node n = heap_.back();
-    heap_.pop_back();
-    if (done[n.i]) continue;
-    done[n.i] = 1;
-    int x = n.i % w_, y = n.i / w_;
-    for (int k = 0; k < 8; ++k) {
-      int nx = x + dx[k], ny = y + dy[k];
-      if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
-      int j = ny * w_ + nx;
-      if (!passable_[j] || done[j]) continue;
-      float nd = n.d + step[k] * cell;
-      if (dist_[j] >= 0.0f && nd >= dist_[j]) continue;
-      dist_[j] = nd;
-      heap_.push_back({nd, j});
-      std::push_heap(heap_.begin(), heap_.end(), greater);
-    }
-  }
-  passable_[s] = own;  // the grid itself stays the costmap's
+  search_.run(
+      w_, h_, s, 0.0f, [&](int, int j, int k) { return passable_[j] ? kNeighbourStep[k] * cell : -1.0f; },
+      [](int, int) { return 0.0f; },
+      [&](int i, float g) {
+        dist_[i] = g;
+        return true;
+      });
 }
 
 int PathField::coarse_index(Vec2 p, int* cx, int* cy) const {

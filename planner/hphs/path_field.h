@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "planner/navigation/best_first.h"
 #include "planner/navigation/costmap.h"
 #include "sim/core/geometry.h"
 
@@ -38,13 +39,7 @@ class PathField {
   int ox_ = 0, oy_ = 0, w_ = 0, h_ = 0;  // coarse origin (global coarse index) and size
   std::vector<uint8_t> passable_;
   std::vector<float> dist_;  // metres; < 0 unreached
-  struct Node {
-    float d;
-    int i;
-    bool operator>(const Node& o) const { return d > o.d || (d == o.d && i > o.i); }
-  };
-  std::vector<Node> heap_;
-  std::vector<uint8_t> done_;
+  BestFirst search_;
   int generation_ = -1;
   const OccupancyGrid* map_ = nullptr;
   int coarse_index(Vec2 p, int* cx, int* cy) const;

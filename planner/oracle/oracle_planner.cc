@@ -22,36 +22,23 @@ int OraclePlanner::coarse_of(Vec2 p) const {
   return (y / factor_) * cw_ + x / factor_;
 }
 
-// Path distances (m) on the coarse grid from one cell (8-connected Dijkstra).
-std::vector<float> OraclePlanner::dijkstra(int s) const {
+// Path distances (m) on the coarse grid from one cell (8-connected; no
+// diagonal step between two blocked cells); INFINITY where unreached.
+std::vector<float> OraclePlanner::dijkstra(int s) {
   std::vector<float> d(pass_.size(), INFINITY);
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
-  d[s] = 0.0f;
-  q.push({0.0f, s});
   const float step = static_cast<float>(factor_ * truth_.resolution());
-  while (!q.empty()) {
-    auto [g, i] = q.top();
-    q.pop();
-    if (g > d[i]) continue;
-    const int x = i % cw_, y = i / cw_;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (!dx && !dy) continue;
-        const int xx = x + dx, yy = y + dy;
-        if (xx < 0 || yy < 0 || xx >= cw_ || yy >= ch_) continue;
-        const int j = yy * cw_ + xx;
-        if (!pass_[j]) continue;
-        // No corner cutting between two blocked cells.
-        if (dx && dy && !pass_[y * cw_ + xx] && !pass_[yy * cw_ + x]) continue;
-        const float ng = g + step * (dx && dy ? static_cast<float>(M_SQRT2) : 1.0f);
-        if (ng < d[j]) {
-          d[j] = ng;
-          q.push({ng, j});
-        }
-      }
-    }
-  }
+  search_.run(
+      cw_, ch_, s, 0.0f,
+      [&](int i, int j, int k) {
+        if (!pass_[j]) return -1.0f;
+        if (k >= 4 && !pass_[i + kNeighbourDx[k]] && !pass_[i + kNeighbourDy[k] * cw_]) return -1.0f;
+        return step * kNeighbourStep[k];
+      },
+      [](int, int) { return 0.0f; },
+      [&](int i, float g) {
+        d[i] = g;
+        return true;
+      });
   return d;
 }
 

@@ -36,6 +36,7 @@
 
 #include "planner/common/goal_tracker.h"
 #include "planner/common/planner.h"
+#include "planner/navigation/best_first.h"
 #include "sim/truth/ground_truth.h"
 
 namespace hphs {
@@ -95,6 +96,7 @@ class OraclePlanner : public Planner {
   bool need_plan_ = true;
   GoalTracker goal_;
   PlannerDebug debug_;
+  BestFirst search_;
 
   void prepare();
   void pop_front();
@@ -102,7 +104,7 @@ class OraclePlanner : public Planner {
   bool nothing_left(const OccupancyGrid& map, int cand) const;
   bool unknown(const OccupancyGrid& map, int raster_index) const;
   const std::vector<float>& field(int cand);
-  std::vector<float> dijkstra(int coarse_source) const;
+  std::vector<float> dijkstra(int coarse_source);
   int coarse_of(Vec2 p) const;
   Vec2 raster_center(int i) const;
   Vec2 goal_toward(int cand, const PlannerInput& in);

@@ -82,7 +82,7 @@ TEST(OutputPaths, TheCurrentFolderItsParentsAndTheRootAreRefused) {
   fs::path d = scratch("dot");
   put(d / "keep.txt", "mine");
   fs::create_directories(d / "sub");
-  for (const std::string& out : {".", "./", "..", "sub/..", "/"}) {
+  for (const char* out : {".", "./", "..", "sub/..", "/"}) {
     SCOPED_TRACE(out);
     test::CliResult r = run_cli(run_args(d, {"--out", out, "--overwrite"}), d.string());
     EXPECT_EQ(r.code, 2) << r.err;
@@ -156,10 +156,10 @@ TEST(OutputPaths, APartialFolderLeftByAKilledRunIsReplacedOnlyIfItIsOurs) {
 
 TEST(OutputPaths, BatchSceneNamesAndLabelsAreSingleFolderNames) {
   fs::path d = scratch("names");
-  for (const std::string& name : {"'../../../x'", "''", "'a/b'", "'.hidden'"}) {
+  for (const char* name : {"'../../../x'", "''", "'a/b'", "'.hidden'"}) {
     SCOPED_TRACE(name);
     std::string room = slurp(d / "room.yaml");
-    put(d / "w.yaml", "name: " + name + room.substr(room.find('\n')));
+    put(d / "w.yaml", std::string("name: ") + name + room.substr(room.find('\n')));
     put(d / "b.yaml", "name: b\nscenes: [w.yaml]\nplanners: [{name: frontier}]\nseeds: [1]\n");
     std::string msg;
     try {

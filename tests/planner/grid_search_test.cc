@@ -328,11 +328,6 @@ TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
   EXPECT_EQ(events[0].kind, NavEvent::Kind::kUnreachable);
 }
 
-}  // namespace
-}  // namespace hphs
-
-namespace hphs {
-namespace {
 
 // The re-plan policy: a held path is searched again only when the map
 // changes in its corridor (at most every replan_period_s), not every period.
@@ -361,6 +356,78 @@ TEST(Navigation, ReplansWhenTheCorridorChangesNotEveryPeriod) {
   EXPECT_EQ(replans_after(false, {{ahead, CellState::kUnknown, CellState::kFree}}), 2);
   // The old policy: A* at 0, 1, 2 and 3 s whatever changed.
   EXPECT_EQ(replans_after(true, {}), 4);
+}
+
+// The one search under every planner: on an open grid, Dijkstra's costs are
+// octile distances; a blocked step (here the oracle's "no diagonal between
+// two blocked cells") is never taken; settle() stopping the search leaves
+// the cells beyond it unsettled; and cells settle in order of cost.
+TEST(BestFirst, DijkstraSettlesInCostOrderAndHonoursTheStepRule) {
+  const int w = 7, h = 5;
+  BestFirst search;
+  auto zero = [](int, int) { return 0.0f; };
+  std::vector<float> order;
+  search.run(
+      w, h, 0, 0.0f, [](int, int, int k) { return kNeighbourStep[k]; }, zero,
+      [&](int, float g) {
+        order.push_back(g);
+        return true;
+      });
+  EXPECT_TRUE(std::is_sorted(order.begin(), order.end()));
+  EXPECT_EQ(order.size(), static_cast<size_t>(w * h));
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      ASSERT_TRUE(search.settled(y * w + x));
+      EXPECT_NEAR(search.cost(y * w + x), std::max(x, y) + (std::sqrt(2.0) - 1.0) * std::min(x, y), 1e-5);
+    }
+  }
+  // Cells (1, 0) and (0, 1) blocked: the only way from (0, 0) to (1, 1)
+  // would be the diagonal between them, which the rule forbids.
+  std::vector<uint8_t> pass(w * h, 1);
+  pass[1] = pass[w] = 0;
+  search.run(
+      w, h, 0, 0.0f,
+      [&](int i, int j, int k) {
+        if (!pass[j]) return -1.0f;
+        if (k >= 4 && !pass[i + kNeighbourDx[k]] && !pass[i + kNeighbourDy[k] * w]) return -1.0f;
+        return kNeighbourStep[k];
+      },
+      zero, [](int, float) { return true; });
+  EXPECT_TRUE(search.settled(0));
+  EXPECT_FALSE(search.settled(w + 1));
+  // Stopping at the first cell settled at cost >= 2 leaves the far corner.
+  search.run(
+      w, h, 0, 0.0f, [](int, int, int k) { return kNeighbourStep[k]; }, zero,
+      [](int, float g) { return g < 2.0f; });
+  EXPECT_TRUE(search.settled(1));
+  EXPECT_FALSE(search.settled(w * h - 1));
+}
+
+// A* and Dijkstra agree: the length A* finds to every cell of a walled
+// grid is the cost Dijkstra settles it at.
+TEST(BestFirst, AStarFindsTheCostDijkstraSettles) {
+  OccupancyGrid g = test::grid_from_ascii({
+      "............",
+      ".####.......",
+      "....#..###..",
+      "....#....#..",
+      "..###....#..",
+      "............",
+  });
+  Costmap cm = bare_costmap(g);
+  GridSearch s;
+  const CellIndex start{0, 0};
+  std::vector<std::pair<CellIndex, double>> settled;
+  s.dijkstra(cm, start, 1e9, [&](CellIndex c, double d) {
+    settled.push_back({c, d});
+    return true;
+  });
+  ASSERT_GT(settled.size(), 40u);
+  for (const auto& [c, d] : settled) {
+    std::vector<CellIndex> path;
+    ASSERT_TRUE(s.astar(cm, start, c, &path));
+    EXPECT_NEAR(path_length(path) * g.resolution(), d, 1e-4) << c.x << "," << c.y;
+  }
 }
 
 }  // namespace
