@@ -146,7 +146,7 @@ bool Navigation::plan(const Pose2& pose) {
     if (!look_ || options_.view_point_range_m <= 0.0 || !map.contains(target)) return false;
     const bool keep = viewing_ && map.contains(view_cell_) && costmap_.traversable_at(map.index(view_cell_)) &&
                       view_reveals(view_cell_, target);
-    if (!keep && !find_view_cell(start, target, &view_cell_)) {
+    if (!keep && !find_view_cell(start, pose.position(), target, &view_cell_)) {
       viewing_ = false;
       return false;
     }
@@ -196,12 +196,14 @@ bool Navigation::view_reveals(CellIndex from, CellIndex goal) const {
   return !blocked && unknown;
 }
 
-bool Navigation::find_view_cell(CellIndex start, CellIndex goal, CellIndex* out) {
+bool Navigation::find_view_cell(CellIndex start, Vec2 robot, CellIndex goal, CellIndex* out) {
   const OccupancyGrid& map = *map_;
   const double range_cells = options_.view_point_range_m / map.resolution();
   bool found = false;
   search_.dijkstra(costmap_, start, 1e9, [&](CellIndex c, double) {
     if (std::hypot(c.x - goal.x, c.y - goal.y) > range_cells) return true;
+    // Where the robot stands it has looked already (at_goal's tolerance).
+    if (distance(map.center_of(c), robot) < options_.goal_tolerance_m) return true;
     if (map.state_at(map.index(c)) != CellState::kFree || !view_reveals(c, goal)) return true;
     *out = c;
     found = true;

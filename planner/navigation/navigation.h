@@ -158,8 +158,12 @@ class Navigation {
   bool progress_ok(double remaining, double t);
   double off_path_m_ = 0.0;  // the robot's distance to the nearest path point (last follow())
   // The view point for a goal cell no path reaches (see view_range_m):
-  // the first cell a Dijkstra from `start` settles that sees `goal`.
-  bool find_view_cell(CellIndex start, CellIndex goal, CellIndex* out);
+  // the first cell a Dijkstra from `start` settles that sees `goal`, not
+  // within goal_tolerance_m of `robot`: the scan just taken there already
+  // shows what that place sees, so a look from it maps nothing new (behind
+  // a slit, such looks were "reached" at once, one goal after another,
+  // until the planner gave up on the room; hazards worlds).
+  bool find_view_cell(CellIndex start, Vec2 robot, CellIndex goal, CellIndex* out);
   // From `from`, the line to `goal` crosses no occupied cell and meets an
   // unknown one on the way or within two cells beyond the goal.
   bool view_reveals(CellIndex from, CellIndex goal) const;

@@ -328,6 +328,36 @@ TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
   EXPECT_EQ(events[0].kind, NavEvent::Kind::kUnreachable);
 }
 
+TEST(Navigation, ALookIsNotTakenFromWhereTheRobotAlreadyStands) {
+  // The slit map above, the robot standing where the line to the goal
+  // passes through the slit. Its scan from there is in the map already, so
+  // a look from its own cell maps nothing: navigation must drive to
+  // another view point (before, the look was "reached" at once, goal after
+  // goal, and the room behind the slit stayed one fan; hazards worlds).
+  std::vector<std::string> rows(60, std::string(90, '.'));
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 40; x < 42; ++x) {
+      if (y < 28 || y >= 32) rows[59 - y][x] = '#';
+    }
+    for (int x = 42; x < 90; ++x) rows[59 - y][x] = '?';
+  }
+  OccupancyGrid g = test::grid_from_ascii(rows);
+  Navigation nav(NavigationOptions{});
+  nav.map_updated(g, {0, 0}, {89, 59});
+  const Vec2 goal{7.0, 4.5};
+  const Pose2 start{2.05, 2.05, 0.0};  // the line to the goal crosses x = 4.1 at y = 3.05
+  nav.set_goal(goal, /*look=*/true);
+  Pose2 pose = start;
+  std::vector<NavEvent> events;
+  drive(&nav, g, &pose, &events, 3000);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+  EXPECT_GT(distance(pose.position(), start.position()), 0.5 * NavigationOptions{}.goal_tolerance_m);
+  const double y_at_wall = pose.y + (goal.y - pose.y) * (4.1 - pose.x) / (goal.x - pose.x);
+  EXPECT_GT(y_at_wall, 2.8);
+  EXPECT_LT(y_at_wall, 3.2);
+}
+
 
 // The re-plan policy: a held path is searched again only when the map
 // changes in its corridor (at most every replan_period_s), not every period.
