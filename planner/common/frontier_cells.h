@@ -19,7 +19,14 @@ struct FrontierCellOptions {
   // 8-connectivity; the dense predicate leaves one-cell gaps along shallow
   // diagonal boundaries, which 2 bridges.
   int group_radius_cells = 2;
-  int min_group_cells = 5;  // smaller groups are not frontiers: 0.5 m of frontier at 0.1 m cells
+  // Smaller groups are not frontiers. 2, not explore_lite's 0.5 m (5 cells):
+  // across an opening narrower than 0.5 m (a slit, the mouth of a shadow
+  // pocket behind a thin wall) the dense predicate leaves 1 to 4 cells, so
+  // 5 dropped what lies behind every such opening (hazards worlds: 1 to 5 %
+  // of the observable area). Single cells stay out (speckle along an edge
+  // still collecting misses); slivers no view resolves are the phantom
+  // rule's (frontier_rules.h).
+  int min_group_cells = 2;
 };
 
 // Marks frontier cells of `map` inside [lo, hi] (global, inclusive) into
