@@ -19,14 +19,15 @@ struct FrontierCellOptions {
   // 8-connectivity; the dense predicate leaves one-cell gaps along shallow
   // diagonal boundaries, which 2 bridges.
   int group_radius_cells = 2;
-  // Smaller groups are not frontiers. 2, not explore_lite's 0.5 m (5 cells):
-  // across an opening narrower than 0.5 m (a slit, the mouth of a shadow
-  // pocket behind a thin wall) the dense predicate leaves 1 to 4 cells, so
-  // 5 dropped what lies behind every such opening (hazards worlds: 1 to 5 %
-  // of the observable area). Single cells stay out (speckle along an edge
-  // still collecting misses); slivers no view resolves are the phantom
-  // rule's (frontier_rules.h).
-  int min_group_cells = 2;
+  // Smaller groups are not frontiers: 0.5 m of frontier at 0.1 m cells
+  // (explore_lite's). Measured and not kept (frontier, 10 seeds of the
+  // paper's scenes; 30 hazards worlds): 2, which lets the mouth of a slit
+  // or a shadow pocket count (hazards 16 -> 21 of 30 runs at >= 99 %), but
+  // the robot then chases the speckle that range noise keeps flipping on
+  // the walls (+7 to +116 % distance); 2 only once no group of 5 is left
+  // (the same); and that, only where the unknown side opens into 1 m^2 or
+  // more (+7 to +84 %: holes in outer walls open into the unknown outside).
+  int min_group_cells = 5;
 };
 
 // Marks frontier cells of `map` inside [lo, hi] (global, inclusive) into

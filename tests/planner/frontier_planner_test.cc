@@ -41,30 +41,6 @@ TEST(FrontierDetection, UnknownNextToOnlyObstaclesIsNotFrontier) {
   for (int x = 0; x < 6; ++x) EXPECT_FALSE(f[g.index({x, 3})]);
 }
 
-TEST(FrontierDetection, TheMouthOfAPocketNarrowerThanHalfAMetreIsAFrontier) {
-  // A shadow pocket 0.4 m deep between an outer wall (top) and a thin wall
-  // (row 5), its inner part unknown: the dense predicate leaves 3 cells
-  // across its mouth, which must still make a group (hazards worlds; the
-  // old minimum of 5 cells dropped every opening under 0.5 m).
-  OccupancyGrid g = test::grid_from_ascii({
-      "############",
-      "??????......",
-      "??????......",
-      "??????......",
-      "??????......",
-      "######......",
-      "............",
-      "............",
-  });
-  std::vector<uint8_t> f = detect(g);
-  std::vector<int> group_of, sizes;
-  const FrontierCellOptions o;
-  group_frontier_cells(f, g.width(), g.height(), o.group_radius_cells, &group_of, &sizes);
-  ASSERT_TRUE(f[g.index({5, 4})]);
-  EXPECT_EQ(sizes[group_of[g.index({5, 4})]], 3);
-  EXPECT_GE(sizes[group_of[g.index({5, 4})]], o.min_group_cells);
-}
-
 PlannerInput input_for(const OccupancyGrid& g, const Costmap& cm, Pose2 pose) {
   PlannerInput in;
   in.map = &g;
