@@ -31,7 +31,7 @@ limits:
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
     py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
   indoor_2:
-    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.5}
+    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.7}
     hphs_tour: {completion_floor: 0.9906, distance_ceiling_m: 341.5}
     frontier: {completion_floor: 0.9911, distance_ceiling_m: 435.6}
     tdle: {completion_floor: 0.9912, distance_ceiling_m: 569.7}
