@@ -25,11 +25,15 @@ tdle:
                                 #   frontier point and re-chosen once reached, unreachable or dropped [ours]
   blacklist_radius_m: 0.5       # points this close to a goal found unreachable, or reached twice while
                                 #   still a frontier, are dropped (m) [ours]
-  idle_done_s: 20.0             # done once no point has been left for this long (s) and a sweep of the
-                                #   map's frontier cells (groups of the frontier baseline's size, no
-                                #   phantom, none near a dropped goal) finds none; a point the sweep adds
-                                #   is tried once and looked at through an opening if no path reaches it
+  idle_done_s: 20.0             # done once no point of the trees has been left for this long (s) and a
+                                #   sweep of the map's frontier cells (groups of the frontier baseline's
+                                #   size, no phantom, none near a cell swept before) finds none; from then
+                                #   on the sweeps follow one another, the cell nearest by path first, else
+                                #   the nearest in a line; each is tried once and looked at through an
+                                #   opening if no path reaches it. A tree point no path reaches (behind
+                                #   a slit) is dropped before it is a target
                                 #   [ours: random trees can miss a corridor for 20 s]
-  sweep_min_gain_cells: 50      # a swept goal that maps fewer new cells than this is a strike ... [ours]
-  max_sweep_strikes: 3          # ... and after this many strikes the sweeps stop [ours]
+  sweep_min_gain_cells: 50      # a swept goal reached that maps fewer new cells than this and leaves
+                                #   its cell open is a strike (one no view point reached is none) ... [ours]
+  max_sweep_strikes: 3          # ... and after this many strikes in a row the sweeps stop [ours]
   seed: 1                       # the trees' random sampling [ours]

@@ -167,22 +167,47 @@ bool TdlePlanner::keep_point(const OccupancyGrid& map, const Costmap& costmap, V
   return unknown >= options_.min_unknown_samples;
 }
 
+bool TdlePlanner::sweepable(const OccupancyGrid& map, int i) const {
+  if (!frontier_cells_[i] || sweep_sizes_[sweep_group_of_[i]] < FrontierCellOptions{}.min_group_cells) return false;
+  const Vec2 p = map.center_of(map.cell_at(i));
+  // Not keep_point's inflation and information filters: what the trees
+  // missed lies in pockets and behind slits, where navigation snaps the
+  // goal to a free cell or looks at it from a view point. Not the
+  // blacklist of the trees' points either: a point no path reached was
+  // never looked at, and behind a slit that is the whole room.
+  if (phantom_.phantom_point(map, p, 0.3)) return false;
+  return !std::any_of(swept_.begin(), swept_.end(),
+                      [&](Vec2 q) { return distance(p, q) < options_.blacklist_radius_m; });
+}
+
 bool TdlePlanner::sweep_frontier_cells(const PlannerInput& in, Vec2* out) {
   const OccupancyGrid& map = *in.map;
   const FrontierCellOptions fo;
   update_frontier_cells(in, fo, &frontier_generation_, &frontier_cells_);
-  std::vector<int> group_of, sizes;
-  group_frontier_cells(frontier_cells_, map.width(), map.height(), fo.group_radius_cells, &group_of, &sizes);
+  group_frontier_cells(frontier_cells_, map.width(), map.height(), fo.group_radius_cells, &sweep_group_of_,
+                       &sweep_sizes_);
+  // The nearest by path (Yamauchi, as the frontier baseline): the nearest
+  // in a straight line is as often behind the wall beside the robot.
+  const Costmap& cm = *in.costmap;
+  CellIndex start = map.cell_of(in.pose.position());
+  bool found = false;
+  if (map.contains(start) &&
+      (cm.clear_at(map.index(start)) || GridSearch::nearest_traversable(cm, start, 1.0, &start))) {
+    search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
+      if (!sweepable(map, map.index(c))) return true;
+      *out = map.center_of(c);
+      found = true;
+      return false;
+    });
+  }
+  if (found) return true;
+  // No path reaches one: the nearest in a straight line, to be looked at.
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < frontier_cells_.size(); ++i) {
-    if (!frontier_cells_[i] || sizes[group_of[i]] < fo.min_group_cells) continue;
+    if (!frontier_cells_[i]) continue;
     const Vec2 p = map.center_of(map.cell_at(static_cast<int>(i)));
     const double d = distance(p, in.pose.position());
-    // Not keep_point's inflation and information filters: what the trees
-    // missed lies in pockets and behind slits, where navigation snaps the
-    // goal to a free cell or looks at it from a view point.
-    if (d >= best || phantom_.phantom_point(map, p, 0.3)) continue;
-    if (blacklist_.near(p, options_.blacklist_radius_m)) continue;
+    if (d >= best || !sweepable(map, static_cast<int>(i))) continue;
     best = d;
     *out = p;
   }
@@ -204,18 +229,42 @@ void TdlePlanner::grow_trees(const OccupancyGrid& map, const Box2& box, Vec2 rob
 
 }
 
+namespace {
+// The cell at p, or one of its 8 neighbours, is free beside unknown.
+bool still_open(const OccupancyGrid& map, Vec2 p) {
+  const CellIndex c = map.cell_of(p);
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (borders_unknown(map, {c.x + dx, c.y + dy})) return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
 void TdlePlanner::take_events(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   for (const NavEvent& e : in.events) {
     if (!goal_.about(e)) continue;
     const Vec2 goal = goal_.goal();
     if (swept(goal)) {
-      // A sweep's point is tried once: reached (or looked at) or not,
-      // the sweep will name what is still left. A try that mapped next
-      // to nothing is a strike; after max_sweep_strikes the sweeps stop
-      // (what is left is slivers no view resolves).
-      blacklist_.add(goal);
-      if (known_cell_count(map) - sweep_known_before_ < options_.sweep_min_gain_cells) ++sweep_strikes_;
+      // A sweep's point is tried once (swept_ keeps it from the next
+      // sweeps): reached (or looked at) or not, the sweep will name what
+      // is still left. A try reached that mapped next to nothing and left
+      // its cell open is a strike (a sliver no view resolves), one that
+      // mapped more ends the run of strikes; after max_sweep_strikes in a
+      // row the sweeps stop. A try that resolved its cell is no strike,
+      // however small (a pocket behind a low obstacle is part of the
+      // map), and neither is one no path nor view point reached: it cost
+      // nothing (as the look backlog's).
+      const int gain = known_cell_count(map) - sweep_known_before_;
+      if (gain >= options_.sweep_min_gain_cells) {
+        sweep_strikes_ = 0;
+      } else if (e.kind == NavEvent::Kind::kReached && still_open(map, goal)) {
+        ++sweep_strikes_;
+      }
+      points_.erase(std::remove_if(points_.begin(), points_.end(), [&](Vec2 p) { return same_point(p, goal); }),
+                    points_.end());
       goal_.drop();
       continue;
     }
@@ -237,18 +286,70 @@ void TdlePlanner::take_events(const PlannerInput& in) {
   }
 }
 
+
 void TdlePlanner::filter_points(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   const Costmap& cm = *in.costmap;
   points_.erase(std::remove_if(points_.begin(), points_.end(),
                                [&](Vec2 p) {
+                                 // A swept point is a frontier cell (unknown, beside free
+                                 // cells): kept until it or its neighbourhood is mapped, so
+                                 // that navigation's report on it is taken.
+                                 if (swept(p)) return !still_open(map, p);
                                  if (blacklist_.near(p, options_.blacklist_radius_m)) return true;
-                                 if (swept(p)) return !borders_unknown(map, map.cell_of(p));
-                                 if (!keep_point(map, cm, p)) return true;
-                                 if (blacklist_.near(p, options_.blacklist_radius_m)) return true;
-                                 return false;
+                                 return !keep_point(map, cm, p);
                                }),
                 points_.end());
+}
+
+void TdlePlanner::drop_unreachable(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
+  const Costmap& cm = *in.costmap;
+  auto known_reachable = [&](Vec2 p) {
+    return std::any_of(reachable_.begin(), reachable_.end(), [&](Vec2 q) { return same_point(p, q); });
+  };
+  // The cells of the points not checked yet (swept points are looked at,
+  // not reached: they are exempt).
+  std::unordered_map<int, int> pending;  // cell -> points on it
+  for (const Vec2& p : points_) {
+    if (swept(p) || known_reachable(p)) continue;
+    const CellIndex c = map.cell_of(p);
+    if (map.contains(c)) ++pending[map.index(c)];
+  }
+  if (pending.empty()) return;
+  CellIndex start = map.cell_of(in.pose.position());
+  if (!map.contains(start) ||
+      (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start))) {
+    return;  // boxed in by inflation: judge once recovery has freed the robot
+  }
+  size_t left = pending.size();
+  search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
+    auto it = pending.find(map.index(c));
+    if (it == pending.end()) return true;
+    pending.erase(it);
+    return --left > 0;
+  });
+  points_.erase(std::remove_if(points_.begin(), points_.end(),
+                               [&](Vec2 p) {
+                                 if (swept(p) || known_reachable(p)) return false;
+                                 const CellIndex c = map.cell_of(p);
+                                 if (map.contains(c) && pending.count(map.index(c)) == 0) {
+                                   reachable_.push_back(p);
+                                   return false;
+                                 }
+                                 blacklist_.add(p);
+                                 return true;
+                               }),
+                points_.end());
+  if (reachable_.size() > 4 * static_cast<size_t>(options_.max_points)) {
+    // Forget the points no longer held.
+    reachable_.erase(std::remove_if(reachable_.begin(), reachable_.end(),
+                                    [&](Vec2 q) {
+                                      return std::none_of(points_.begin(), points_.end(),
+                                                          [&](Vec2 p) { return same_point(p, q); });
+                                    }),
+                     reachable_.end());
+  }
 }
 
 void TdlePlanner::sweep_if_idle(const PlannerInput& in) {
@@ -256,8 +357,8 @@ void TdlePlanner::sweep_if_idle(const PlannerInput& in) {
       sweep_strikes_ < options_.max_sweep_strikes) {
     // Before the exploration is declared done, a sweep of the map's
     // frontier cells: random trees can miss a corridor for idle_done_s,
-    // and "done" must not depend on the sampling's luck. The nearest cell
-    // the filter keeps becomes a frontier point.
+    // and "done" must not depend on the sampling's luck. The cell
+    // sweep_frontier_cells names becomes a frontier point.
     Vec2 p;
     if (sweep_frontier_cells(in, &p)) {
       points_.push_back(p);
@@ -390,6 +491,10 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
   grow_trees(map, box, robot, in.time_s);
   take_events(in);
   filter_points(in);
+  drop_unreachable(in);
+  // The trees' idle clock: the last cycle a point of theirs was left (a
+  // swept point does not restart it, so the sweeps follow one another).
+  if (std::any_of(points_.begin(), points_.end(), [&](Vec2 p) { return !swept(p); })) last_found_s_ = in.time_s;
   sweep_if_idle(in);
   debug_.frontiers = points_;
   if (points_.empty()) {
@@ -400,7 +505,6 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
     if (in.time_s - last_found_s_ >= options_.idle_done_s) return PlannerDecision::done();
     return PlannerDecision::keep();
   }
-  last_found_s_ = in.time_s;
   // The pursued goal is re-sent, not re-chosen, while it is still a
   // frontier point; a new target is chosen when it is reached, found
   // unreachable or dropped by the filter (checked every resend period).

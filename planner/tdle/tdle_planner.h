@@ -27,7 +27,19 @@
 // it is reached, found unreachable or dropped by the filter (our reading;
 // re-choosing it every 0.7 s makes the robot cycle between regions as the
 // L1 term of the order score follows it).
-// Done when no point has been left for idle_done_s.
+// A point no path over the costmap reaches (the trees pass openings
+// narrower than the robot: their edge test is the map's, not the
+// inflation's) is dropped as navigation's "unreachable" would drop it,
+// before it becomes a target (ours: behind a slit the trees found a new
+// such point every few seconds, each sent, failed at once and restarted
+// the idle clock, so nothing looked through the slit for minutes).
+// Done when no point of the trees has been left for idle_done_s and a
+// sweep of the map's frontier cells finds none (ours: random trees can
+// miss a corridor). Once the trees have been idle that long, the sweeps
+// follow one another without a new wait; each swept cell is tried once,
+// as a look (navigation may see it through an opening narrower than the
+// robot), the one nearest by path first, else the one nearest in a line,
+// as the frontier baseline chooses.
 #pragma once
 
 #include <algorithm>
@@ -40,6 +52,7 @@
 #include "planner/common/goal_tracker.h"
 #include "planner/common/known_bounds.h"
 #include "planner/common/planner.h"
+#include "planner/navigation/grid_search.h"
 
 namespace hphs {
 
@@ -62,8 +75,8 @@ struct TdleOptions {
   double idle_done_s = 20.0;
   uint64_t seed = 1;              // the trees' sampling
   PhantomOptions phantom;         // the shared rule (set from frontier_rules)
-  int sweep_min_gain_cells = 50;  // a swept goal that maps fewer new cells than this is a strike ...
-  int max_sweep_strikes = 3;      // ... and after this many the sweeps stop
+  int sweep_min_gain_cells = 50;  // a swept goal reached that maps fewer new cells than this (its cell left open) is a strike ...
+  int max_sweep_strikes = 3;      // ... and after this many in a row the sweeps stop
 };
 
 struct TdleRegionOrderInput {
@@ -120,6 +133,11 @@ class TdlePlanner : public Planner {
   void take_events(const PlannerInput& in);
   // Filter: drops blacklisted points and those keep_point rejects now.
   void filter_points(const PlannerInput& in);
+  // Reachability: a new point no path over the costmap reaches is dropped
+  // (and blacklisted) before it is a target, as navigation's verdict on
+  // it would drop it.
+  void drop_unreachable(const PlannerInput& in);
+  std::vector<Vec2> reachable_;  // points a path was found to
   // Before "done": a sweep of the map's frontier cells adds the nearest one.
   void sweep_if_idle(const PlannerInput& in);
   bool swept(Vec2 p) const;  // p is a point the sweep added
@@ -141,14 +159,18 @@ class TdlePlanner : public Planner {
   // Selection: the target in that region by 0.5 z(G) + 0.5 z(IG) - M.
   PlannerDecision select_target(const PlannerInput& in, const RegionGrid& grid, int region, Vec2 toward);
   void add_point(Vec2 p);
-  // The nearest frontier cell of the whole map, in a group of the frontier
-  // baseline's minimum size, not a phantom, that no blacklisted goal
-  // covers; false if none.
+  // A frontier cell of the whole map, in a group of the frontier
+  // baseline's minimum size, not a phantom, not within blacklist_radius_m
+  // of a cell swept before: the nearest by path, else the nearest in a
+  // straight line (behind an opening no path passes); false if none.
   bool sweep_frontier_cells(const PlannerInput& in, Vec2* out);
+  bool sweepable(const OccupancyGrid& map, int cell) const;
   std::vector<uint8_t> frontier_cells_;
-  std::vector<Vec2> swept_;  // the points the sweep added
+  std::vector<int> sweep_group_of_, sweep_sizes_;
+  GridSearch search_;
+  std::vector<Vec2> swept_;  // the points the sweep added (each tried once)
   int sweep_known_before_ = 0;  // known cells when the last swept goal was sent
-  int sweep_strikes_ = 0;       // swept goals that mapped next to nothing
+  int sweep_strikes_ = 0;       // swept goals reached that mapped next to nothing
   int frontier_generation_ = -1;
   bool keep_point(const OccupancyGrid& map, const Costmap& costmap, Vec2 p) const;
 };

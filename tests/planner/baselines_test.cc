@@ -10,6 +10,7 @@
 #include "app/runner.h"
 #include "planner/common/coverage.h"
 #include "planner/common/tour.h"
+#include "planner/navigation/costmap.h"
 #include "planner/tdle/tdle_planner.h"
 #include "test_util.h"
 
@@ -223,6 +224,111 @@ TEST(Tdle, RegionOrderStartsNearTheRobotAndKeepsThePreviousOrder) {
 }
 
 TEST(Tdle, ExploresASmallScene) { expect_explores("tdle"); }
+
+PlannerInput tdle_input(const OccupancyGrid& g, const Costmap& cm, Pose2 pose, double t) {
+  PlannerInput in;
+  in.map = &g;
+  in.costmap = &cm;
+  in.pose = pose;
+  in.time_s = t;
+  in.dirty_lo = {0, 0};
+  in.dirty_hi = {g.width() - 1, g.height() - 1};
+  return in;
+}
+
+// A closed 4.8 m x 2 m room, free, with four 3 x 3 unknown pockets 1 m
+// apart: frontier cells for the sweep, too small for the trees' filter.
+OccupancyGrid room_with_pockets() {
+  std::vector<std::string> rows(20, std::string(48, '.'));
+  for (int x = 0; x < 48; ++x) rows[0][x] = rows[19][x] = '#';
+  for (int y = 0; y < 20; ++y) rows[y][0] = rows[y][47] = '#';
+  for (int k = 0; k < 4; ++k) {
+    for (int y = 9; y < 12; ++y) {
+      for (int x = 6 + 10 * k; x < 9 + 10 * k; ++x) rows[y][x] = '?';
+    }
+  }
+  return test::grid_from_ascii(rows);
+}
+
+TEST(Tdle, ASweptCellIsTriedOnceAndAFailedTryIsNoStrike) {
+  // The trees find nothing to keep; after idle_done_s the sweep looks at
+  // the pockets, nearest by path first. A look navigation could not take
+  // (no view point) is no strike: all four are tried, one right after
+  // the other, though max_sweep_strikes is 3. A look reached is taken
+  // (the point is kept until the report comes) and never named again.
+  OccupancyGrid g = room_with_pockets();
+  Costmap cm = test::bare_costmap(g);
+  TdleOptions o;
+  TdlePlanner p(o);
+  const Pose2 robot{0.5, 1.0, 0.0};
+  double t = 0.0;
+  PlannerDecision d;
+  for (; t < o.idle_done_s + 1.0; t += 0.1) {
+    d = p.plan(tdle_input(g, cm, robot, t));
+    if (d.kind != PlannerDecision::Kind::kKeep) break;
+  }
+  ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GE(t, o.idle_done_s - 1e-9);
+  EXPECT_TRUE(d.look);
+  std::vector<Vec2> tried{d.goal};
+  EXPECT_LT(d.goal.x, 1.0);  // the pocket nearest the robot
+  // Five seconds without a report: the look stands.
+  for (int k = 0; k < 50; ++k) {
+    PlannerInput pursuing = tdle_input(g, cm, robot, t += 0.1);
+    pursuing.navigating = true;
+    EXPECT_EQ(p.plan(pursuing).kind, PlannerDecision::Kind::kKeep);
+  }
+  // Reached, nothing mapped (a strike); then three looks without a view point.
+  PlannerInput in = tdle_input(g, cm, robot, t += 0.1);
+  in.events = {{NavEvent::Kind::kReached, d.goal, d.goal_id}};
+  for (int look = 1; look < 4; ++look) {
+    d = p.plan(in);
+    ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal) << "look " << look << " at t " << t;
+    EXPECT_TRUE(d.look);
+    for (const Vec2& q : tried) EXPECT_GT(distance(d.goal, q), o.blacklist_radius_m) << look;
+    tried.push_back(d.goal);
+    in = tdle_input(g, cm, robot, t += 0.1);
+    in.events = {{NavEvent::Kind::kUnreachable, d.goal, d.goal_id}};
+  }
+  // All four tried: done.
+  EXPECT_EQ(p.plan(in).kind, PlannerDecision::Kind::kDone);
+}
+
+TEST(Tdle, APointBehindASlitIsNoGoalButIsLookedAt) {
+  // The robot's room (left) is closed but for a slit 0.4 m wide in the
+  // wall at x = 2 m; behind it a free strip, then the unknown. The trees
+  // pass the slit (their edge test is the map's) and find frontier points
+  // behind it; no path reaches them (the robot is 0.7 m wide), so none is
+  // sent as a goal: after idle_done_s the sweep looks at the unknown
+  // through the slit.
+  std::vector<std::string> rows(20, std::string(40, '.'));
+  for (int x = 0; x < 40; ++x) rows[0][x] = rows[19][x] = '#';
+  for (int y = 0; y < 20; ++y) {
+    rows[y][0] = '#';
+    if (y < 8 || y > 11) rows[y][20] = '#';
+    for (int x = 29; x < 39; ++x) rows[y][x] = '?';
+    rows[y][39] = '#';  // the far wall, seen through the slit: the unknown lies inside the known box
+  }
+  OccupancyGrid g = test::grid_from_ascii(rows);
+  CostmapOptions co;
+  co.lethal_radius_m = 0.35;
+  co.soft_radius_m = 0.36;
+  co.unknown_cost = 0.0;
+  Costmap cm(co);
+  cm.update(g, {0, 0}, {0, 0});
+  TdleOptions o;
+  TdlePlanner p(o);
+  const Pose2 robot{1.0, 1.0, 0.0};
+  PlannerDecision d;
+  double t = 0.0;
+  for (; t < o.idle_done_s + 1.0; t += 0.1) {
+    d = p.plan(tdle_input(g, cm, robot, t));
+    if (d.kind == PlannerDecision::Kind::kGoal) break;
+  }
+  ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_TRUE(d.look) << "a go goal at (" << d.goal.x << ", " << d.goal.y << ") t " << t;
+  EXPECT_GT(d.goal.x, 2.0);
+}
 
 TEST(Coverage, RandomisedCoverPicksAmongTheTopKAndIsSeeded) {
   // Five sets of equal gain: top_k = 3 picks among the first three only.
