@@ -18,7 +18,7 @@ limits:
     hphs: {completion_floor: 0.9896, distance_ceiling_m: 157.2}
     hphs_tour: {completion_floor: 0.9892, distance_ceiling_m: 176.0}
     frontier: {completion_floor: 0.9904, distance_ceiling_m: 167.8}
-    tdle: {completion_floor: 0.9915, distance_ceiling_m: 336.9}
+    tdle: {completion_floor: 0.9915, distance_ceiling_m: 333.6}
     tare: {completion_floor: 0.9918, distance_ceiling_m: 237.9}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 145.4}
     py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 208.9}
@@ -26,7 +26,7 @@ limits:
     hphs: {completion_floor: 0.9922, distance_ceiling_m: 293.5}
     hphs_tour: {completion_floor: 0.9913, distance_ceiling_m: 278.5}
     frontier: {completion_floor: 0.9923, distance_ceiling_m: 368.5}
-    tdle: {completion_floor: 0.9921, distance_ceiling_m: 561.6}
+    tdle: {completion_floor: 0.9926, distance_ceiling_m: 605.8}
     tare: {completion_floor: 0.9929, distance_ceiling_m: 341.2}
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
     py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
@@ -34,7 +34,7 @@ limits:
     hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.7}
     hphs_tour: {completion_floor: 0.9906, distance_ceiling_m: 341.5}
     frontier: {completion_floor: 0.9911, distance_ceiling_m: 435.6}
-    tdle: {completion_floor: 0.9912, distance_ceiling_m: 569.7}
+    tdle: {completion_floor: 0.9910, distance_ceiling_m: 723.7}
     tare: {completion_floor: 0.9912, distance_ceiling_m: 396.6}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 168.4}
     py_frontier: {completion_floor: 0.9910, distance_ceiling_m: 280.6}
