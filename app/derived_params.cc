@@ -131,8 +131,9 @@ const std::vector<Rule>& rules() {
        [](RunConfig& c) { c.options<HphsOptions>("hphs").kernel_m = std::min(4.0, effective_range_m(c)); }},
       {{"hphs.selection.min_commit_s", "= 0.2 E / robot.max_speed_mps"},
        [](RunConfig& c) { c.options<HphsOptions>("hphs").min_commit_s = 0.2 * effective_range_m(c) / c.robot.max_speed_mps; }},
-      {{"hphs.selection.look_max_distance_m", "= 0.5 E"},
-       [](RunConfig& c) { c.options<HphsOptions>("hphs").look.max_distance_m = 0.5 * effective_range_m(c); }},
+      // Not derived: hphs.selection.look_max_distance_m (no limit). Bounded
+      // at 0.5 E, the looks skipped a room behind a slit whenever the robot
+      // happened to end farther away (generated hazards worlds, 86 %).
       // The phantom rule: looks count only where a column per cell reaches.
       {{"frontier_rules.view_range_m", "= min(0.4 E, 0.7 mapper.resolution_m x lidar.columns / 2 pi)"},
        [](RunConfig& c) {

@@ -144,9 +144,12 @@ hphs:
                                 #   ended at 4 to 51 %, the robot still in its start room); 1 = at once,
                                 #   as Algorithm 1 [ours, as the frontier baseline]
     look_at_unreachable: true   # before declaring completion, each goal navigation could not reach is
-                                #   looked at once from a view point within 0.8 E (what lies behind a
+                                #   looked at once from a view point within 0.8 E of it (what lies behind a
                                 #   slit narrower than the robot is observable); nearest first [ours]
     look_min_gain_cells: 50     # a look that maps fewer new cells than this is a strike ...
     look_max_strikes: 3         # ... and this many in a row end the looks [ours]
-    # look_max_distance_m: 5.0  # derived = 0.5 E; paper robot: 5.0
-                                #   goals farther than this from the robot are not worth the drive (m) [ours]
+    look_max_distance_m: 1.0e9  # goals farther than this from the robot are not looked at (m): no limit.
+                                #   At 0.5 E (5 m, the last round) the looks skipped the room behind a
+                                #   slit whenever the robot ended farther from it: 30 generated hazards
+                                #   worlds 22 -> 26 runs at >= 99 %, lowest 86.0 -> 98.1 %; the paper's
+                                #   scenes +0 to +4 % distance (10 seeds) [ours]

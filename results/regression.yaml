@@ -16,7 +16,7 @@ limits:
     py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 156.8}
   office:
     hphs: {completion_floor: 0.9896, distance_ceiling_m: 157.2}
-    hphs_tour: {completion_floor: 0.9892, distance_ceiling_m: 176.0}
+    hphs_tour: {completion_floor: 0.9892, distance_ceiling_m: 186.0}
     frontier: {completion_floor: 0.9904, distance_ceiling_m: 167.8}
     tdle: {completion_floor: 0.9915, distance_ceiling_m: 333.6}
     tare: {completion_floor: 0.9918, distance_ceiling_m: 237.9}
@@ -32,7 +32,7 @@ limits:
     py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
   indoor_2:
     hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.7}
-    hphs_tour: {completion_floor: 0.9906, distance_ceiling_m: 341.5}
+    hphs_tour: {completion_floor: 0.9907, distance_ceiling_m: 358.7}
     frontier: {completion_floor: 0.9911, distance_ceiling_m: 435.6}
     tdle: {completion_floor: 0.9910, distance_ceiling_m: 723.7}
     tare: {completion_floor: 0.9912, distance_ceiling_m: 396.6}

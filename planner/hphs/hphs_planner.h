@@ -100,7 +100,7 @@ struct HphsOptions {
   // point before the exploration is declared done (what lies behind a slit
   // narrower than the robot is observable; planner/common/look_backlog.h).
   bool look_at_unreachable = true;
-  LookBacklogOptions look = {.max_distance_m = 5.0};  // derived = 0.5 E
+  LookBacklogOptions look;  // no distance limit (configs/hphs.yaml, look_max_distance_m)
 };
 
 struct Frontier {

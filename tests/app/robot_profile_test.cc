@@ -103,7 +103,6 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"hphs.filter.dedup_any_m", {0.525, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dedup_any_m; }}},
       {"hphs.selection.kernel_m", {3.5, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").kernel_m; }}},
       {"hphs.selection.min_commit_s", {0.7 / 0.22, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").min_commit_s; }}},
-      {"hphs.selection.look_max_distance_m", {1.75, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").look.max_distance_m; }}},
       // 0.7 x 0.1 x 180 / 2 pi = 2.005 m, above 0.4 E = 1.4 m.
       {"frontier_rules.view_range_m", {1.4, [](const RunConfig& c) { return c.phantom.view_range_m; }}},
       {"oracle.sensor_range_m", {3.5, [](const RunConfig& c) { return c.options<OracleOptions>("oracle").sensor_range_m; }}},
