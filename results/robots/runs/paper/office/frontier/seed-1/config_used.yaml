@@ -156,7 +156,7 @@ hphs:
     look_at_unreachable: true
     look_min_gain_cells: 50
     look_max_strikes: 3
-    look_max_distance_m: 5                  # derived = 0.5 E
+    look_max_distance_m: 1e+09
 frontier:
   min_unknown_neighbours: 3
   min_free_neighbours: 3
