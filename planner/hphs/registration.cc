@@ -104,25 +104,14 @@ void read_hphs(MapReader& r, HphsOptions* o) {
   r.get("path_distances", &o->path_distances);
   r.get("path_cell_factor", &o->path_cell_factor, Range::closed(1, 10));
   r.get("path_period_s", &o->path_period_s, Range::closed(0.0, 3600.0));
-  if (r.has("lidar")) {
-    MapReader l = r.child_map("lidar");
-    read_lidar(l, o);
-  }
-  if (r.has("image")) {
-    MapReader m = r.child_map("image");
-    read_image(m, o);
-  }
-  if (r.has("filter")) {
-    MapReader f = r.child_map("filter");
-    read_filter(f, o);
-  }
-  if (r.has("subregion")) {
-    MapReader a = r.child_map("subregion");
-    read_subregion(a, o);
-  }
-  if (r.has("selection")) {
-    MapReader g = r.child_map("selection");
-    read_selection(g, o);
+  using SectionReader = void (*)(MapReader&, HphsOptions*);
+  const std::pair<const char*, SectionReader> sections[] = {
+      {"lidar", read_lidar}, {"image", read_image}, {"filter", read_filter},
+      {"subregion", read_subregion}, {"selection", read_selection}};
+  for (const auto& [key, read] : sections) {
+    if (!r.has(key)) continue;
+    MapReader section = r.child_map(key);
+    read(section, o);
   }
   r.finish();
 }

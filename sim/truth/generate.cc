@@ -280,44 +280,34 @@ World generate_hazards(const GenerateOptions& o) {
       break;
     }
   }
+  // A solid of the hall: a box of size (sx, sy), or a cylinder of radius r.
+  auto add_solid = [&](const std::string& what, PrimitiveType type, Vec2 c, Vec2 size, double r, double z_max) {
+    Primitive p;
+    p.type = type;
+    p.name = what + "_" + std::to_string(n++);
+    p.center = c;
+    p.size = size;
+    p.radius = r;
+    p.z_max = z_max;
+    w.primitives.push_back(p);
+  };
   const int blocks = std::max(1, static_cast<int>(area / 80.0));
   for (int i = 0; i < blocks; ++i) {
     const double sx = rng.uniform(1.0, 2.0), sy = rng.uniform(1.0, 2.0);
     Vec2 c;
-    if (!place(sx, sy, 1.2, &c)) continue;
-    Primitive p;
-    p.type = PrimitiveType::kBox;
-    p.name = "block_" + std::to_string(n++);
-    p.center = c;
-    p.size = {sx, sy};
-    p.z_max = hgt;
-    w.primitives.push_back(p);
+    if (place(sx, sy, 1.2, &c)) add_solid("block", PrimitiveType::kBox, c, {sx, sy}, 0.0, hgt);
   }
   const int pillars = std::max(2, static_cast<int>(area / 40.0));
   for (int i = 0; i < pillars; ++i) {
     const double r = rng.uniform(0.15, 0.3);
     Vec2 c;
-    if (!place(2 * r, 2 * r, 1.2, &c)) continue;
-    Primitive p;
-    p.type = PrimitiveType::kCylinder;
-    p.name = "pillar_" + std::to_string(n++);
-    p.center = c;
-    p.radius = r;
-    p.z_max = hgt;
-    w.primitives.push_back(p);
+    if (place(2 * r, 2 * r, 1.2, &c)) add_solid("pillar", PrimitiveType::kCylinder, c, {}, r, hgt);
   }
   const int low = std::max(2, static_cast<int>(area / 40.0));
   for (int i = 0; i < low; ++i) {
     const double sx = rng.uniform(0.4, 0.8), sy = rng.uniform(0.4, 0.8);
     Vec2 c;
-    if (!place(sx, sy, 1.2, &c)) continue;
-    Primitive p;
-    p.type = PrimitiveType::kBox;
-    p.name = "low_" + std::to_string(n++);
-    p.center = c;
-    p.size = {sx, sy};
-    p.z_max = rng.uniform(0.1, 0.3);
-    w.primitives.push_back(p);
+    if (place(sx, sy, 1.2, &c)) add_solid("low", PrimitiveType::kBox, c, {sx, sy}, 0.0, rng.uniform(0.1, 0.3));
   }
   return w;
 }

@@ -277,11 +277,9 @@ TEST(Navigation, EntersADoorAndCorridorWhoseMappedWidthIsTheRobotPlusOneCell) {
   }
 }
 
-TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
-  // A wall at x = 4.0-4.2 m with a 0.4 m slit at y = 3 m; behind it an
-  // unknown room. A goal in that room has no path (the slit is narrower
-  // than the robot), but it can be looked at through the slit: navigation
-  // drives to a free cell in line of sight and reports the goal reached.
+// A wall at x = 4.0-4.2 m with a 0.4 m slit at y = 2.8-3.2 m; behind it
+// an unknown room (9 x 6 m map, 0.1 m cells).
+OccupancyGrid slit_room() {
   std::vector<std::string> rows(60, std::string(90, '.'));
   for (int y = 0; y < 60; ++y) {
     for (int x = 40; x < 42; ++x) {
@@ -289,7 +287,20 @@ TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
     }
     for (int x = 42; x < 90; ++x) rows[59 - y][x] = '?';
   }
-  OccupancyGrid g = test::grid_from_ascii(rows);
+  return test::grid_from_ascii(rows);
+}
+
+// The line from the robot to the goal crosses the wall inside the slit.
+bool sees_through_the_slit(const Pose2& pose, Vec2 goal) {
+  const double y_at_wall = pose.y + (goal.y - pose.y) * (4.1 - pose.x) / (goal.x - pose.x);
+  return y_at_wall > 2.8 && y_at_wall < 3.2;
+}
+
+TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
+  // slit_room(): a goal in the room has no path (the slit is narrower
+  // than the robot), but it can be looked at through the slit: navigation
+  // drives to a free cell in line of sight and reports the goal reached.
+  OccupancyGrid g = slit_room();
   Navigation nav(NavigationOptions{});
   nav.map_updated(g, {0, 0}, {89, 59});
   const Vec2 goal{7.0, 4.5};
@@ -303,9 +314,7 @@ TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
   // From where it stopped the goal lies within range, and the line to it
   // passes through the slit.
   EXPECT_LT(distance(pose.position(), goal), NavigationOptions{}.view_point_range_m);
-  const double y_at_wall = pose.y + (goal.y - pose.y) * (4.1 - pose.x) / (goal.x - pose.x);
-  EXPECT_GT(y_at_wall, 2.8);
-  EXPECT_LT(y_at_wall, 3.2);
+  EXPECT_TRUE(sees_through_the_slit(pose, goal)) << pose.x << ", " << pose.y;
 
   // A goal not marked for a look, or with view points off, is unreachable.
   NavigationOptions off;
@@ -329,19 +338,12 @@ TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
 }
 
 TEST(Navigation, ALookIsNotTakenFromWhereTheRobotAlreadyStands) {
-  // The slit map above, the robot standing where the line to the goal
+  // slit_room(), the robot standing where the line to the goal
   // passes through the slit. Its scan from there is in the map already, so
   // a look from its own cell maps nothing: navigation must drive to
   // another view point (before, the look was "reached" at once, goal after
   // goal, and the room behind the slit stayed one fan; hazards worlds).
-  std::vector<std::string> rows(60, std::string(90, '.'));
-  for (int y = 0; y < 60; ++y) {
-    for (int x = 40; x < 42; ++x) {
-      if (y < 28 || y >= 32) rows[59 - y][x] = '#';
-    }
-    for (int x = 42; x < 90; ++x) rows[59 - y][x] = '?';
-  }
-  OccupancyGrid g = test::grid_from_ascii(rows);
+  OccupancyGrid g = slit_room();
   Navigation nav(NavigationOptions{});
   nav.map_updated(g, {0, 0}, {89, 59});
   const Vec2 goal{7.0, 4.5};
@@ -353,9 +355,7 @@ TEST(Navigation, ALookIsNotTakenFromWhereTheRobotAlreadyStands) {
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
   EXPECT_GT(distance(pose.position(), start.position()), 0.5 * NavigationOptions{}.goal_tolerance_m);
-  const double y_at_wall = pose.y + (goal.y - pose.y) * (4.1 - pose.x) / (goal.x - pose.x);
-  EXPECT_GT(y_at_wall, 2.8);
-  EXPECT_LT(y_at_wall, 3.2);
+  EXPECT_TRUE(sees_through_the_slit(pose, goal)) << pose.x << ", " << pose.y;
 }
 
 
