@@ -69,9 +69,12 @@ const std::vector<Rule>& rules() {
        [](RunConfig& c) { c.navigation.lookahead_m = std::max(0.5, 0.75 * c.robot.max_speed_mps); }},
       {{"navigation.regulated_radius_m", "= robot.max_speed_mps^2 / 4 m/s^2 (the arc on which full speed pulls 4 m/s^2)"},
        [](RunConfig& c) { c.navigation.regulated_radius_m = c.robot.max_speed_mps * c.robot.max_speed_mps / 4.0; }},
-      // A view point sees its goal well inside the range the mapper traces.
-      {{"navigation.view_point_range_m", "= 0.8 E"},
-       [](RunConfig& c) { c.navigation.view_point_range_m = 0.8 * effective_range_m(c); }},
+      // A view point sees its goal, and the unknown cells just past it,
+      // inside the range the mapper traces. The ground truth counts a cell
+      // observable out to E, so a look must reach nearly as far: at 0.8 E
+      // the far half of a room behind a slit had no view point.
+      {{"navigation.view_point_range_m", "= 0.95 E"},
+       [](RunConfig& c) { c.navigation.view_point_range_m = 0.95 * effective_range_m(c); }},
       // Patience windows: what the robot can drive (or turn) in them.
       {{"navigation.recovery_backoff_s", "= 0.8 robot.radius_m / recovery_speed_mps (back off 0.8 body radii)"},
        [](RunConfig& c) {

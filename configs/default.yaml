@@ -106,7 +106,7 @@ navigation:
                             #   ... linearly to this at contact (m/s)
   # regulated_radius_m: 1.0 # derived = robot.max_speed_mps^2 / 4 m/s^2 (the arc on which full speed pulls 4 m/s^2); paper robot: 1.0
                             #   on arcs tighter than this radius the speed scales with radius / this (m)
-  # view_point_range_m: 8.0 # derived = 0.8 E (E: the mapping range); paper robot: 8.0
+  # view_point_range_m: 9.5 # derived = 0.95 E (E: the mapping range); paper robot: 9.5
                             #   a goal no path reaches is looked at from the reachable free cell nearest by path
                             #   that sees it within this range through cells not mapped occupied, the sight
                             #   line crossing unknown cells (behind a slit, through a window); 0: off (m)

@@ -144,7 +144,7 @@ hphs:
                                 #   ended at 4 to 51 %, the robot still in its start room); 1 = at once,
                                 #   as Algorithm 1 [ours, as the frontier baseline]
     look_at_unreachable: true   # before declaring completion, each goal navigation could not reach is
-                                #   looked at once from a view point within 0.8 E of it (what lies behind a
+                                #   looked at once from a view point within 0.95 E of it (what lies behind a
                                 #   slit narrower than the robot is observable); nearest first [ours]
     look_min_gain_cells: 50     # a look that maps fewer new cells than this is a strike ...
     look_max_strikes: 3         # ... and this many in a row end the looks [ours]

@@ -31,7 +31,11 @@ tdle:
                                 #   on the sweeps follow one another, the cell nearest by path first, else
                                 #   the nearest in a line; each is tried once and looked at through an
                                 #   opening if no path reaches it. A tree point no path reaches (behind
-                                #   a slit) is dropped before it is a target
+                                #   a slit) is dropped before it is a target, and kept for a look: when
+                                #   the sweep finds no cell, the kept point whose view point is nearest
+                                #   by path (and whose place still borders unknown space) is swept
+                                #   instead (behind a slit the mouth's group is smaller than the sweep's
+                                #   minimum, and the room's frontier cells border walls no path reaches)
                                 #   [ours: random trees can miss a corridor for 20 s]
   sweep_min_gain_cells: 50      # a swept goal reached that maps fewer new cells than this and leaves
                                 #   its cell open is a strike (one no view point reached is none) ... [ours]

@@ -25,16 +25,16 @@ limits:
   indoor_1:
     hphs: {completion_floor: 0.9922, distance_ceiling_m: 293.5}
     hphs_tour: {completion_floor: 0.9913, distance_ceiling_m: 278.5}
-    frontier: {completion_floor: 0.9923, distance_ceiling_m: 368.5}
-    tdle: {completion_floor: 0.9926, distance_ceiling_m: 605.8}
-    tare: {completion_floor: 0.9929, distance_ceiling_m: 341.2}
+    frontier: {completion_floor: 0.9923, distance_ceiling_m: 363.6}
+    tdle: {completion_floor: 0.9925, distance_ceiling_m: 598.1}
+    tare: {completion_floor: 0.9930, distance_ceiling_m: 343.8}
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
     py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
   indoor_2:
-    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.7}
-    hphs_tour: {completion_floor: 0.9907, distance_ceiling_m: 358.7}
-    frontier: {completion_floor: 0.9911, distance_ceiling_m: 435.6}
-    tdle: {completion_floor: 0.9910, distance_ceiling_m: 723.7}
+    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.6}
+    hphs_tour: {completion_floor: 0.9904, distance_ceiling_m: 348.0}
+    frontier: {completion_floor: 0.9910, distance_ceiling_m: 419.8}
+    tdle: {completion_floor: 0.9914, distance_ceiling_m: 704.9}
     tare: {completion_floor: 0.9912, distance_ceiling_m: 396.6}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 168.4}
     py_frontier: {completion_floor: 0.9910, distance_ceiling_m: 280.6}

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/navigation/navigation.h"
+
 namespace hphs {
 
 namespace {
@@ -42,22 +44,41 @@ void LookBacklog::add(Vec2 goal) {
   goals_.push_back(goal);
 }
 
-bool LookBacklog::next(const OccupancyGrid& map, Vec2 robot, Vec2* out) {
+bool LookBacklog::next(const OccupancyGrid& map, Vec2 robot, Vec2* out, const Costmap* costmap) {
   if (exhausted()) return false;
-  size_t best = goals_.size();
-  double best_d = std::numeric_limits<double>::infinity();
+  // The goals still worth a look: the frontier cell each aims at.
+  std::vector<size_t> index;
+  std::vector<Vec2> aim;
+  size_t nearest = 0;
+  double nearest_d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < goals_.size(); ++i) {
     const double d = distance(goals_[i], robot);
     Vec2 cell;
-    if (d < best_d && d <= options_.max_distance_m && frontier_cell_near(map, goals_[i], options_.window_half_m, &cell)) {
-      best_d = d;
-      best = i;
-      *out = cell;
+    if (d > options_.max_distance_m || !frontier_cell_near(map, goals_[i], options_.window_half_m, &cell)) continue;
+    if (d < nearest_d) {
+      nearest_d = d;
+      nearest = index.size();
+    }
+    index.push_back(i);
+    aim.push_back(cell);
+  }
+  if (index.empty()) return false;
+  size_t pick = nearest;
+  if (costmap != nullptr && options_.view_range_m > 0.0 && index.size() > 1) {
+    CellIndex start = map.cell_of(robot);
+    if (map.contains(start) &&
+        (costmap->clear_at(map.index(start)) || GridSearch::nearest_traversable(*costmap, start, 1.0, &start))) {
+      std::vector<CellIndex> cells;
+      for (const Vec2& p : aim) cells.push_back(map.cell_of(p));
+      CellIndex view;
+      const int k = nearest_view_point(&search_, *costmap, start, robot, cells, options_.view_range_m,
+                                       options_.view_min_from_robot_m, &view);
+      if (k >= 0) pick = static_cast<size_t>(k);
     }
   }
-  if (best == goals_.size()) return false;
-  tried_.push_back(goals_[best]);
-  goals_.erase(goals_.begin() + static_cast<long>(best));
+  *out = aim[pick];
+  tried_.push_back(goals_[index[pick]]);
+  goals_.erase(goals_.begin() + static_cast<long>(index[pick]));
   return true;
 }
 

@@ -8,8 +8,11 @@
 // planners do, ends the run short of what the robot could map. Looking at
 // every unreachable goal the moment it fails costs travel for places that
 // later views cover anyway, so the looks wait for the end: when a planner
-// has nothing left, it asks the backlog for the nearest goal whose place
-// still borders unknown space, hands it to navigation as a look-at goal
+// has nothing left, it asks the backlog for the goal whose place still
+// borders unknown space and whose view point is nearest by path (given a
+// costmap; else the goal nearest in a straight line: the nearest goal is
+// often seen from the far side of a wall, and looks taken in that order
+// shuttled the robot between a corridor and a slit, hazards world 81), hands it to navigation as a look-at goal
 // (navigation drives to a view point from which a line of sight reaches
 // it, or reports it unreachable), and reports how much the look mapped.
 // Looks that map next to nothing are strikes; after max_strikes in a row
@@ -18,6 +21,8 @@
 
 #include <vector>
 
+#include "planner/navigation/costmap.h"
+#include "planner/navigation/grid_search.h"
 #include "sim/core/geometry.h"
 #include "sim/core/occupancy_grid.h"
 
@@ -29,6 +34,11 @@ struct LookBacklogOptions {
   int min_gain_cells = 50;     // a look that maps fewer new cells than this is a strike
   int max_strikes = 3;         // strikes in a row that end the looks
   double max_distance_m = 1e9; // goals farther than this (straight line) from the robot are not worth the drive
+  // Set by the planners' registrations from navigation's options
+  // (view_point_range_m, goal_tolerance_m): where navigation will look
+  // from. 0: the order is by straight-line distance alone.
+  double view_range_m = 0.0;
+  double view_min_from_robot_m = 0.0;
 };
 
 class LookBacklog {
@@ -41,7 +51,10 @@ class LookBacklog {
   // holds a frontier cell (free beside unknown): that cell, to be looked
   // at. False when none is left or the strikes ran out. The goal is taken
   // off the backlog.
-  bool next(const OccupancyGrid& map, Vec2 robot, Vec2* out);
+  // With a costmap (and view_range_m set), the goal taken is the one whose
+  // view point navigation would reach first (nearest_view_point); when
+  // none has one, the nearest in a straight line, as without.
+  bool next(const OccupancyGrid& map, Vec2 robot, Vec2* out, const Costmap* costmap = nullptr);
   // The look at the goal `next` returned ended. `reached`: navigation got
   // to its view point (a look that found no view point cost nothing and is
   // no strike); `known_gain` is how many cells it turned from unknown to known.
@@ -52,6 +65,7 @@ class LookBacklog {
 
  private:
   LookBacklogOptions options_;
+  GridSearch search_;
   std::vector<Vec2> goals_;  // not tried yet
   std::vector<Vec2> tried_;
   int strikes_ = 0;

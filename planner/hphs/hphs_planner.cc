@@ -287,7 +287,7 @@ std::optional<PlannerDecision> HphsPlanner::terminate(const PlannerInput& in) {
     // on the way, and a look mid-run is a detour.
     Vec2 p;
     looking_ = false;
-    if (looks_.next(map, pose.position(), &p)) {
+    if (looks_.next(map, pose.position(), &p, in.costmap)) {
       looking_ = true;
       known_before_look_ = known_cell_count(map);
       idle_cycles_ = 0;

@@ -145,7 +145,7 @@ bool Navigation::plan(const Pose2& pose) {
     // jump between equivalent ones.
     if (!look_ || options_.view_point_range_m <= 0.0 || !map.contains(target)) return false;
     const bool keep = viewing_ && map.contains(view_cell_) && costmap_.traversable_at(map.index(view_cell_)) &&
-                      view_reveals(view_cell_, target);
+                      view_reveals(map, view_cell_, target, options_.view_point_range_m);
     if (!keep && !find_view_cell(start, pose.position(), target, &view_cell_)) {
       viewing_ = false;
       return false;
@@ -163,11 +163,25 @@ bool Navigation::plan(const Pose2& pose) {
   return true;
 }
 
-bool Navigation::view_reveals(CellIndex from, CellIndex goal) const {
-  const OccupancyGrid& map = *map_;
+namespace {
+// An unknown cell with an occupied 4-neighbour: part of a mapped wall's
+// outline that no beam resolved. Measured against "between two occupied
+// cells" (one-cell holes only), which let more looks through (30 hazards
+// worlds: HPHS 171 against 153 m mean distance, TDLE 23 against 26 runs at
+// >= 99 %).
+bool beside_occupied(const OccupancyGrid& map, CellIndex c) {
+  for (const CellIndex n : {CellIndex{c.x + 1, c.y}, CellIndex{c.x - 1, c.y}, CellIndex{c.x, c.y + 1},
+                            CellIndex{c.x, c.y - 1}}) {
+    if (map.contains(n) && map.state_at(map.index(n)) == CellState::kOccupied) return true;
+  }
+  return false;
+}
+}  // namespace
+
+bool view_reveals(const OccupancyGrid& map, CellIndex from, CellIndex goal, double range_m) {
   const int dx = goal.x - from.x, dy = goal.y - from.y;
   const double len = std::hypot(dx, dy);
-  if (len * map.resolution() > options_.view_point_range_m) return false;
+  if (len * map.resolution() > range_m) return false;
   // The line continued two cells past the goal: a frontier's unknown side
   // lies just beyond the free cell the planner named.
   CellIndex end = goal;
@@ -190,26 +204,46 @@ bool Navigation::view_reveals(CellIndex from, CellIndex goal) const {
       blocked = !past_goal;
       return false;
     }
-    if (s == CellState::kUnknown) unknown = true;
+    if (s == CellState::kUnknown) {
+      // Before the goal, an unknown cell beside an occupied one is a hole
+      // in a wall mapped at a grazing angle, not an opening: the line is
+      // blocked there (looks "through" such holes drove the robot to view
+      // points that saw nothing, back and forth; hazards world 81).
+      if (!past_goal && beside_occupied(map, c)) {
+        blocked = true;
+        return false;
+      }
+      unknown = true;
+    }
     return true;
   });
   return !blocked && unknown;
 }
 
-bool Navigation::find_view_cell(CellIndex start, Vec2 robot, CellIndex goal, CellIndex* out) {
-  const OccupancyGrid& map = *map_;
-  const double range_cells = options_.view_point_range_m / map.resolution();
-  bool found = false;
-  search_.dijkstra(costmap_, start, 1e9, [&](CellIndex c, double) {
-    if (std::hypot(c.x - goal.x, c.y - goal.y) > range_cells) return true;
-    // Where the robot stands it has looked already (at_goal's tolerance).
-    if (distance(map.center_of(c), robot) < options_.goal_tolerance_m) return true;
-    if (map.state_at(map.index(c)) != CellState::kFree || !view_reveals(c, goal)) return true;
-    *out = c;
-    found = true;
-    return false;
+int nearest_view_point(GridSearch* search, const Costmap& costmap, CellIndex start, Vec2 robot,
+                       const std::vector<CellIndex>& goals, double range_m, double min_from_robot_m,
+                       CellIndex* cell) {
+  const OccupancyGrid& map = costmap.map();
+  const double range_cells = range_m / map.resolution();
+  int found = -1;
+  search->dijkstra(costmap, start, 1e9, [&](CellIndex c, double) {
+    if (distance(map.center_of(c), robot) < min_from_robot_m) return true;
+    if (map.state_at(map.index(c)) != CellState::kFree) return true;
+    for (size_t k = 0; k < goals.size(); ++k) {
+      const CellIndex g = goals[k];
+      if (std::hypot(c.x - g.x, c.y - g.y) > range_cells || !view_reveals(map, c, g, range_m)) continue;
+      *cell = c;
+      found = static_cast<int>(k);
+      return false;
+    }
+    return true;
   }, /*known_free_only=*/true);
   return found;
+}
+
+bool Navigation::find_view_cell(CellIndex start, Vec2 robot, CellIndex goal, CellIndex* out) {
+  return nearest_view_point(&search_, costmap_, start, robot, {goal}, options_.view_point_range_m,
+                            options_.goal_tolerance_m, out) == 0;
 }
 
 bool Navigation::path_blocked() const {

@@ -80,8 +80,24 @@ struct NavigationOptions {
   // occupied, and whose sight line crosses unknown cells at or just past
   // the goal (so looking from there maps something). 0 turns it off: such
   // goals are reported unreachable at once.
-  double view_point_range_m = 8.0;
+  double view_point_range_m = 9.5;
 };
+
+// View points, shared by navigation's looks and the planners that choose
+// which goal to look at next (planner/common/look_backlog.h).
+//
+// From `from`, the line to `goal` crosses no occupied cell and meets an
+// unknown one on the way or within two cells beyond the goal, within
+// range_m: a look from there maps something.
+bool view_reveals(const OccupancyGrid& map, CellIndex from, CellIndex goal, double range_m);
+// The first cell a Dijkstra from `start` over known-free traversable cells
+// settles that sees one of `goals` (view_reveals), never within
+// min_from_robot_m of `robot` (the scan just taken there already shows what
+// that place sees): the index of the goal it sees (the first of them in
+// `goals`), *cell the view point; -1 if none.
+int nearest_view_point(GridSearch* search, const Costmap& costmap, CellIndex start, Vec2 robot,
+                       const std::vector<CellIndex>& goals, double range_m, double min_from_robot_m,
+                       CellIndex* cell);
 
 struct DriveCommand {
   double v_mps = 0.0;
@@ -164,9 +180,6 @@ class Navigation {
   // a slit, such looks were "reached" at once, one goal after another,
   // until the planner gave up on the room; hazards worlds).
   bool find_view_cell(CellIndex start, Vec2 robot, CellIndex goal, CellIndex* out);
-  // From `from`, the line to `goal` crosses no occupied cell and meets an
-  // unknown one on the way or within two cells beyond the goal.
-  bool view_reveals(CellIndex from, CellIndex goal) const;
   bool look_ = false;      // the goal may be looked at from a view point
   bool viewing_ = false;   // the current path ends at a view point of the goal
   CellIndex view_cell_;

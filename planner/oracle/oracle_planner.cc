@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <queue>
 
 #include "planner/common/coverage.h"
@@ -269,6 +270,11 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   if (!prepared_) prepare();
   const OccupancyGrid& map = *in.map;
   for (const NavEvent& e : in.events) {
+    if (looking_ && goal_.about(e)) {
+      goal_.drop();
+      looking_ = false;
+      continue;
+    }
     if (!goal_.about(e) || order_.empty()) continue;
     goal_.drop();
     const int c = order_.front();
@@ -312,8 +318,9 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
       replan(in.pose.position(), map);
       options_.min_gain_cells = keep;
     }
-    if (order_.empty()) return PlannerDecision::keep();
+    if (order_.empty()) return low_gain_replans_ < kMaxLowGainReplans ? PlannerDecision::keep() : close_look(in);
   }
+  looking_ = false;
   Vec2 g = goal_toward(order_.front(), in);
   // An intermediate goal where the robot already stands gets it no closer:
   // the viewpoint counts as unreachable from here.
@@ -329,6 +336,60 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   debug_.target = g;
   if (goal_.active() && in.navigating && distance(g, goal_.goal()) < 1.0) return PlannerDecision::keep();
   return goal_.go(g, in.time_s);
+}
+
+PlannerDecision OraclePlanner::close_look(const PlannerInput& in) {
+  if (looking_ && goal_.active() && in.navigating) return PlannerDecision::keep();
+  looking_ = false;
+  if (static_cast<int>(looked_.size()) >= options_.max_close_looks) return PlannerDecision::keep();
+  const OccupancyGrid& map = *in.map;
+  const Vec2 robot = in.pose.position();
+  const CellIndex lo = truth_.lo();
+  const int w = truth_.width(), h = truth_.height();
+  // Where most of what is left lies: per free map cell beside an unknown
+  // observable one, the unknown observable cells within 1 m (an integral
+  // image over the raster); the largest count first, the nearest of equal
+  // counts. A sliver along a wall loses to the unseen half of a room.
+  std::vector<int> sum(static_cast<size_t>(w + 1) * (h + 1), 0);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const int i = y * w + x;
+      const int open = truth_.in_region({lo.x + x, lo.y + y}) && unknown(map, i);
+      sum[(y + 1) * (w + 1) + x + 1] = open + sum[y * (w + 1) + x + 1] + sum[(y + 1) * (w + 1) + x] - sum[y * (w + 1) + x];
+    }
+  }
+  auto open_near = [&](int x, int y) {
+    const int r = static_cast<int>(std::lround(1.0 / truth_.resolution()));
+    const int x0 = std::max(0, x - r), y0 = std::max(0, y - r), x1 = std::min(w, x + r + 1), y1 = std::min(h, y + r + 1);
+    return sum[y1 * (w + 1) + x1] - sum[y0 * (w + 1) + x1] - sum[y1 * (w + 1) + x0] + sum[y0 * (w + 1) + x0];
+  };
+  std::optional<Vec2> best;
+  int best_n = 0;
+  double best_d = INFINITY;
+  for (int i = 0; i < w * h; ++i) {
+    const CellIndex c{lo.x + i % w, lo.y + i / w};
+    if (!truth_.in_region(c) || !unknown(map, i)) continue;
+    for (const CellIndex n : {CellIndex{c.x + 1, c.y}, CellIndex{c.x - 1, c.y}, CellIndex{c.x, c.y + 1},
+                              CellIndex{c.x, c.y - 1}}) {
+      if (!map.contains(n) || map.state_at(map.index(n)) != CellState::kFree) continue;
+      const Vec2 p = map.center_of(n);
+      const int count = open_near(i % w, i / w);
+      const double d = distance(p, robot);
+      if (count < best_n || (count == best_n && d >= best_d) ||
+          std::any_of(looked_.begin(), looked_.end(), [&](Vec2 q) { return distance(p, q) < 0.6; })) {
+        continue;
+      }
+      best_n = count;
+      best_d = d;
+      best = p;
+    }
+  }
+  if (!best) return PlannerDecision::keep();  // nothing left to try: the run ends stuck, never complete
+  looked_.push_back(*best);
+  looking_ = true;
+  debug_.has_target = true;
+  debug_.target = *best;
+  return goal_.look_at(*best, in.time_s);
 }
 
 }  // namespace hphs

@@ -56,6 +56,10 @@ struct OracleOptions {
   int min_gain_cells = 20;           // a viewpoint must see this many unknown cells to be chosen
   double finish_completion = 0.99;   // done only at this completion of the observable region
   int max_unreachable = 2;           // unreachable reports before a viewpoint is dropped
+  // The last resort once no viewpoint's predicted view adds a cell: looks
+  // at the observable cells still unknown from view points navigation
+  // picks on the robot's map, each place once, at most this many.
+  int max_close_looks = 40;
   // Set by the runner: navigation's lethal inflation (m).
   double lethal_radius_m = 0.35;
 };
@@ -93,6 +97,8 @@ class OraclePlanner : public Planner {
   int low_gain_replans_ = 0;
   static constexpr int kMaxLowGainReplans = 3;
   int min_gain_now_ = 1;  // the last cover's min_gain_cells (the skip rule uses the same)
+  std::vector<Vec2> looked_;  // places of the close looks taken
+  bool looking_ = false;
   bool need_plan_ = true;
   GoalTracker goal_;
   PlannerDebug debug_;
@@ -108,6 +114,7 @@ class OraclePlanner : public Planner {
   int coarse_of(Vec2 p) const;
   Vec2 raster_center(int i) const;
   Vec2 goal_toward(int cand, const PlannerInput& in);
+  PlannerDecision close_look(const PlannerInput& in);
 };
 
 }  // namespace hphs

@@ -279,7 +279,7 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
   std::vector<CellIndex> T = targets(map);
   debug_.frontiers.clear();
   for (const CellIndex& c : T) debug_.frontiers.push_back(map.center_of(c));
-  if (T.empty()) return done_or_look(map, robot, in.time_s);
+  if (T.empty()) return done_or_look(map, in.costmap, robot, in.time_s);
   // Path distances from the robot over the known free space.
   if (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
     return PlannerDecision::keep();
@@ -309,7 +309,7 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
     goal = exit;
   } else {
     // Nothing to cover within reach: what is left cannot be reached.
-    return done_or_look(map, robot, in.time_s);
+    return done_or_look(map, in.costmap, robot, in.time_s);
   }
   debug_.order.clear();
   debug_.has_target = true;
@@ -319,7 +319,7 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
   return goal_.go(goal, in.time_s);
 }
 
-PlannerDecision TarePlanner::done_or_look(const OccupancyGrid& map, Vec2 robot, double t) {
+PlannerDecision TarePlanner::done_or_look(const OccupancyGrid& map, const Costmap* costmap, Vec2 robot, double t) {
   debug_.has_target = false;
   if (!options_.look_at_unreachable) return PlannerDecision::done();
   // Every frontier cell left (given up, blacklisted or out of every
@@ -330,7 +330,7 @@ PlannerDecision TarePlanner::done_or_look(const OccupancyGrid& map, Vec2 robot, 
     if (live_frontier(i)) looks_.add(map.center_of(map.cell_at(i)));
   }
   Vec2 p;
-  if (!looks_.next(map, robot, &p)) return PlannerDecision::done();
+  if (!looks_.next(map, robot, &p, costmap)) return PlannerDecision::done();
   looking_ = true;
   goal_targets_.clear();
   known_before_look_ = known_cell_count(map);

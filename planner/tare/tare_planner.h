@@ -107,7 +107,7 @@ class TarePlanner : public Planner {
   void local_tour(const LocalViews& lv, Vec2 robot, bool has_exit, Vec2 exit, std::vector<int>* best_tour,
                   std::vector<int>* best_chosen);
   // Done, unless a target still borders unknown space and gets a look.
-  PlannerDecision done_or_look(const OccupancyGrid& map, Vec2 robot, double t);
+  PlannerDecision done_or_look(const OccupancyGrid& map, const Costmap* costmap, Vec2 robot, double t);
 };
 
 }  // namespace hphs

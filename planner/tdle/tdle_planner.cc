@@ -273,6 +273,7 @@ void TdlePlanner::take_events(const PlannerInput& in) {
     // pocket no view reaches), so a doorway seen badly once stays open.
     if (e.kind == NavEvent::Kind::kUnreachable) {
       blacklist_.add(goal);
+      unreached_.add(goal);
     } else if (keep_point(map, *in.costmap, goal)) {
       bool again = std::any_of(reached_.begin(), reached_.end(),
                                [&](Vec2 q) { return distance(q, goal) < options_.blacklist_radius_m; });
@@ -338,6 +339,7 @@ void TdlePlanner::drop_unreachable(const PlannerInput& in) {
                                    return false;
                                  }
                                  blacklist_.add(p);
+                                 unreached_.add(p);
                                  return true;
                                }),
                 points_.end());
@@ -360,7 +362,7 @@ void TdlePlanner::sweep_if_idle(const PlannerInput& in) {
     // and "done" must not depend on the sampling's luck. The cell
     // sweep_frontier_cells names becomes a frontier point.
     Vec2 p;
-    if (sweep_frontier_cells(in, &p)) {
+    if (sweep_frontier_cells(in, &p) || unreached_.next(*in.map, in.pose.position(), &p, in.costmap)) {
       points_.push_back(p);
       swept_.push_back(p);
     }

@@ -51,6 +51,7 @@
 #include "planner/common/frontier_rules.h"
 #include "planner/common/goal_tracker.h"
 #include "planner/common/known_bounds.h"
+#include "planner/common/look_backlog.h"
 #include "planner/common/planner.h"
 #include "planner/navigation/grid_search.h"
 
@@ -77,6 +78,8 @@ struct TdleOptions {
   PhantomOptions phantom;         // the shared rule (set from frontier_rules)
   int sweep_min_gain_cells = 50;  // a swept goal reached that maps fewer new cells than this (its cell left open) is a strike ...
   int max_sweep_strikes = 3;      // ... and after this many in a row the sweeps stop
+  // The unreached points' looks (set by the registration: where navigation looks from).
+  LookBacklogOptions look;
 };
 
 struct TdleRegionOrderInput {
@@ -116,6 +119,12 @@ class TdlePlanner : public Planner {
   std::vector<Vec2> points_;  // frontier points, oldest first
   PhantomFrontiers phantom_{options_.phantom};  // the shared rule: no frontier where repeated looks saw nothing
   Blacklist blacklist_;
+  // The trees' points no path reached: once the sweep finds no frontier
+  // cell, each is looked at (the nearest whose window still holds a
+  // frontier cell), as a swept point. Behind a slit narrower than the
+  // robot the room's frontier cells border the wall and no path reaches
+  // them either, and its mouth's group is smaller than the sweep's minimum.
+  LookBacklog unreached_{options_.look};
   std::vector<Vec2> reached_;  // goals reached while still frontier points
   std::vector<Vec2> previous_order_;
   bool started_ = false;

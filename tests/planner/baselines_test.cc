@@ -11,7 +11,9 @@
 #include "planner/common/coverage.h"
 #include "planner/common/tour.h"
 #include "planner/navigation/costmap.h"
+#include "planner/oracle/oracle_planner.h"
 #include "planner/tdle/tdle_planner.h"
+#include "sim/truth/generate.h"
 #include "test_util.h"
 
 namespace hphs {
@@ -180,6 +182,33 @@ TEST(Oracle, NeverClaimsDoneBelowItsFinishCompletion) {
   EXPECT_GE(r.summary.completion, 0.95);
   EXPECT_LT(r.summary.gt_area_m2, r.summary.free_area_m2 - 5.0);
   EXPECT_LT(r.summary.completion_free, r.summary.completion - 0.1);
+}
+
+// The hazards world of seed 9 as scripts/soak.sh makes it (26 x 19 m): the
+// room behind its slit is seen only from afar, through the slit. The
+// viewpoints' predicted sight (360 rays from each raster cell's centre)
+// covers cells that the LiDAR's columns, cast from the poses the robot
+// really stops at, pass between; once no viewpoint adds a cell, the oracle
+// looks at what is left from view points of its own map. Without those
+// looks its tour ended at 98.1 % and the run stuck.
+TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
+  GenerateOptions g;
+  g.kind = "hazards";
+  g.seed = 9;
+  g.width_m = 26.0;
+  g.height_m = 19.0;
+  const World w = generate_world(g);
+  RunConfig config;
+  config.sim.max_time_s = 1200;
+  RunResult r = run_exploration(w, config, "oracle", 9);
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
+  EXPECT_GE(r.summary.completion, 0.99);
+
+  config.options<OracleOptions>("oracle").max_close_looks = 0;
+  config.sim.stuck_timeout_s = 60;  // it would wait there for good
+  RunResult without = run_exploration(w, config, "oracle", 9);
+  EXPECT_NE(without.summary.status, RunStatus::kComplete);
+  EXPECT_LT(without.summary.completion, 0.99);
 }
 
 TEST(Tdle, RrtEdgeIsRejectedByObstaclesAndEndsAtUnknown) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "planner/navigation/navigation.h"
 #include "test_util.h"
 
 namespace hphs {
@@ -69,6 +70,60 @@ TEST(LookBacklog, GoalsBeyondTheDriveWorthALookWait) {
 
 TEST(LookBacklog, CountsKnownCells) {
   EXPECT_EQ(known_cell_count(strip()), 200);
+}
+
+// A wall with an opening at its top end splits a 6 x 4 m map; an unknown
+// pocket lies just behind the wall, 1.4 m from the robot in a straight line,
+// and another on the robot's side, 2.8 m away. Every view point of the
+// first is a walk up to the opening away; the second is seen from close
+// by. With the costmap the backlog takes the second, whose view point
+// navigation reaches first; without, the nearest in a straight line.
+TEST(LookBacklog, TakesTheGoalWhoseViewPointIsNearestByPath) {
+  std::vector<std::string> rows(40, std::string(60, '.'));
+  auto at = [&](int col, int row_from_bottom) -> char& { return rows[39 - row_from_bottom][col]; };
+  for (int r = 0; r <= 24; ++r) at(20, r) = '#';
+  for (int r = 5; r <= 8; ++r) {
+    for (int c = 26; c <= 28; ++c) at(c, r) = '?';
+  }
+  for (int r = 30; r <= 32; ++r) {
+    for (int c = 0; c <= 2; ++c) at(c, r) = '?';
+  }
+  const OccupancyGrid map = test::grid_from_ascii(rows);
+  const Costmap cm = test::bare_costmap(map);
+  const Vec2 robot{1.55, 0.65};
+  const Vec2 behind_wall{2.95, 0.65}, same_side{0.35, 3.15};
+  LookBacklogOptions o;
+  o.view_range_m = 9.5;
+  o.view_min_from_robot_m = 0.5;
+  for (const bool with_costmap : {true, false}) {
+    LookBacklog looks(o);
+    looks.add(behind_wall);
+    looks.add(same_side);
+    Vec2 p;
+    ASSERT_TRUE(looks.next(map, robot, &p, with_costmap ? &cm : nullptr));
+    const Vec2 expected = with_costmap ? same_side : behind_wall;
+    EXPECT_LT(distance(p, expected), 0.2) << with_costmap << ": " << p.x << ", " << p.y;
+  }
+}
+
+// A look's line of sight: through the free cells of an opening, yes; through
+// an unknown cell of a wall (a hole where the wall was mapped at a grazing
+// angle), no.
+TEST(LookBacklog, AViewLineCrossesAnOpeningButNotAHoleInAWall) {
+  // Row 0 at the top; cells of 0.1 m. A wall at column 5 with a free gap
+  // (rows 1-2) and an unknown hole (row 5); unknown beyond column 9.
+  const OccupancyGrid map = test::grid_from_ascii({".....#....??",
+                                                   "..........??",
+                                                   "..........??",
+                                                   ".....#....??",
+                                                   ".....#....??",
+                                                   ".....?....??",
+                                                   ".....#....??"});
+  auto cell = [&](int col, int row) { return map.cell_of({col * 0.1 + 0.05, (6 - row) * 0.1 + 0.05}); };
+  EXPECT_TRUE(view_reveals(map, cell(1, 1), cell(9, 1), 9.5));   // through the gap
+  EXPECT_FALSE(view_reveals(map, cell(1, 5), cell(9, 5), 9.5));  // through the hole
+  EXPECT_FALSE(view_reveals(map, cell(1, 4), cell(9, 4), 9.5));  // through the wall
+  EXPECT_FALSE(view_reveals(map, cell(1, 1), cell(9, 1), 0.5));  // out of range
 }
 
 }  // namespace
