@@ -158,3 +158,6 @@ frontier:                   # --planner frontier (Orsulic et al. detection, Yama
                             #   a goal not reached in this long is dropped (s; explore_lite's default)
   goal_check_radius_m: 0.5  # the current goal stays while a frontier cell lies this close (m)
   done_confirm_cycles: 10   # done only after this many planner cycles in a row without a goal (1 s)
+  look_min_gain_cells: 50   # a look (a goal no path reaches, seen from a view point) that mapped this many
+                            #   cells is not blacklisted while its goal is still a frontier: behind a slit
+                            #   each view maps one wedge of the room, the next is taken from elsewhere [ours]

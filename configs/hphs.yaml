@@ -145,7 +145,8 @@ hphs:
                                 #   as Algorithm 1 [ours, as the frontier baseline]
     look_at_unreachable: true   # before declaring completion, each goal navigation could not reach is
                                 #   looked at once from a view point within 0.95 E of it (what lies behind a
-                                #   slit narrower than the robot is observable); nearest first [ours]
+                                #   slit narrower than the robot is observable); the goal whose view point
+                                #   navigation reaches first goes first [ours]
     look_min_gain_cells: 50     # a look that maps fewer new cells than this is a strike ...
     look_max_strikes: 3         # ... and this many in a row end the looks [ours]
     look_max_distance_m: 1.0e9  # goals farther than this from the robot are not looked at (m): no limit.

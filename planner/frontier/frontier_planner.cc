@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planner/common/look_backlog.h"
+
 namespace hphs {
 
 bool FrontierPlanner::goal_still_frontier(const OccupancyGrid& map) const {
@@ -32,8 +34,13 @@ void FrontierPlanner::detect(const PlannerInput& in) {
 void FrontierPlanner::review_goal(const PlannerInput& in) {
   for (const NavEvent& e : in.events) {
     if (!goal_.about(e)) continue;
-    if (e.kind == NavEvent::Kind::kUnreachable || goal_still_frontier(*in.map)) blacklist_.add(goal_.goal());
+    const bool mapped_a_wedge =
+        looking_ && known_cell_count(*in.map) - known_before_look_ >= options_.look_min_gain_cells;
+    if (e.kind == NavEvent::Kind::kUnreachable || (goal_still_frontier(*in.map) && !mapped_a_wedge)) {
+      blacklist_.add(goal_.goal());
+    }
     goal_.drop();
+    looking_ = false;
   }
   if (goal_.active() && in.time_s - goal_.since_s() > options_.progress_timeout_s) {
     blacklist_.add(goal_.goal());
@@ -118,7 +125,13 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   idle_cycles_ = 0;
   debug_.has_target = true;
   debug_.target = *goal;
-  return look ? goal_.look_at(*goal, in.time_s) : goal_.go(*goal, in.time_s);
+  if (!look) {
+    looking_ = false;
+    return goal_.go(*goal, in.time_s);
+  }
+  if (!looking_ || !goal_.holds(*goal)) known_before_look_ = known_cell_count(map);
+  looking_ = true;
+  return goal_.look_at(*goal, in.time_s);
 }
 
 }  // namespace hphs

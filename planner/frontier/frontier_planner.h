@@ -30,6 +30,11 @@ struct FrontierOptions : FrontierCellOptions {
   double progress_timeout_s = 30.0; // a goal held this long is blacklisted (explore_lite default)
   double goal_check_radius_m = 0.5; // the goal stays valid while a frontier cell lies this close
   int done_confirm_cycles = 10;     // done only after this many cycles in a row without a goal
+  // A look (a goal no path reaches, seen from a view point) that mapped at
+  // least this many cells is not blacklisted although its goal is still a
+  // frontier: behind a slit each view maps one wedge of the room, and the
+  // next look at the same place is taken from elsewhere [ours].
+  int look_min_gain_cells = 50;
   PhantomOptions phantom;           // the shared rule: no frontier where repeated looks saw nothing
 };
 
@@ -52,6 +57,8 @@ class FrontierPlanner : public Planner {
   std::vector<int> group_of_;  // each live cell's group
   std::vector<int> sizes_;     // each group's cell count
   int idle_cycles_ = 0;
+  bool looking_ = false;       // the goal is a look
+  int known_before_look_ = 0;  // known cells when it was handed over
 
   // plan()'s stages, in order.
   void detect(const PlannerInput& in);

@@ -163,5 +163,44 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
   }
 }
 
+// A room seen through a window the robot cannot pass: its frontier has no
+// path, so the planner looks at it from a view point. A look that mapped a
+// wedge (look_min_gain_cells or more) leaves the place open for the next
+// look, taken from elsewhere; one that mapped less blacklists it, as a goal
+// reached while still a frontier always was.
+TEST(FrontierPlanner, ALookThatMappedAWedgeKeepsItsPlaceOpen) {
+  auto room = [](int known_from_col) {
+    std::vector<std::string> rows(12, std::string(30, '?'));
+    for (int r = 0; r < 12; ++r) {
+      for (int c = 0; c <= 8; ++c) rows[r][c] = (r == 0 || r == 11 || c == 0 || c == 5) ? '#' : '.';
+      for (int c = known_from_col; c < 30; ++c) rows[r][c] = '.';
+    }
+    return test::grid_from_ascii(rows);
+  };
+  const OccupancyGrid before = room(30);
+  const Costmap cm = test::bare_costmap(before);
+  for (const int gain_cols : {6, 3}) {  // 72 cells mapped elsewhere by the look, then 36
+    FrontierPlanner p{FrontierOptions{}};
+    const Pose2 robot{0.25, 0.35, 0.0};
+    PlannerDecision d = p.plan(input_for(before, cm, robot));
+    ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
+    ASSERT_TRUE(d.look);
+    EXPECT_GT(d.goal.x, 0.8);  // beyond the wall
+    const OccupancyGrid after = room(30 - gain_cols);
+    const Costmap cm2 = test::bare_costmap(after);
+    PlannerInput in = input_for(after, cm2, robot);
+    in.events = {{NavEvent::Kind::kReached, d.goal, d.goal_id}};
+    PlannerDecision e = p.plan(in);
+    in.events.clear();
+    for (int k = 0; k < 20 && e.kind == PlannerDecision::Kind::kKeep; ++k) e = p.plan(in);
+    if (gain_cols == 6) {
+      ASSERT_EQ(e.kind, PlannerDecision::Kind::kGoal);
+      EXPECT_LT(distance(e.goal, d.goal), 1.0) << "the place stays open after a look that mapped 72 cells";
+    } else if (e.kind == PlannerDecision::Kind::kGoal) {
+      EXPECT_GE(distance(e.goal, d.goal), 1.0) << "a look that mapped 36 cells blacklists its place";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hphs
