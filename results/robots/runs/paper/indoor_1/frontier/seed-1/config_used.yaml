@@ -63,7 +63,7 @@ navigation:
   slow_clearance_m: 0.5                     # derived = robot.radius_m + 0.2 m (the body 0.2 m from a mapped obstacle)
   min_speed_mps: 0.25                       # derived = min(0.25 m/s, 0.5 robot.max_speed_mps)
   regulated_radius_m: 1                     # derived = robot.max_speed_mps^2 / 4 m/s^2 (the arc on which full speed pulls 4 m/s^2)
-  view_point_range_m: 8                     # derived = 0.8 E
+  view_point_range_m: 9.5                   # derived = 0.95 E
 odometry:
   enabled: false
   alpha1: 0
@@ -166,6 +166,7 @@ frontier:
   progress_timeout_s: 30                    # derived = 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)
   goal_check_radius_m: 0.5
   done_confirm_cycles: 10
+  look_min_gain_cells: 50
 tdle:
   stride_m: 0.5
   iterations_per_s: 150
@@ -215,3 +216,4 @@ oracle:
   min_gain_cells: 20
   finish_completion: 0.99
   max_unreachable: 2
+  max_close_looks: 40
