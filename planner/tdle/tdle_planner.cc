@@ -183,7 +183,6 @@ bool TdlePlanner::sweepable(const OccupancyGrid& map, int i) const {
 bool TdlePlanner::sweep_frontier_cells(const PlannerInput& in, Vec2* out) {
   const OccupancyGrid& map = *in.map;
   const FrontierCellOptions fo;
-  update_frontier_cells(in, fo, &frontier_generation_, &frontier_cells_);
   group_frontier_cells(frontier_cells_, map.width(), map.height(), fo.group_radius_cells, &sweep_group_of_,
                        &sweep_sizes_);
   // The nearest by path (Yamauchi, as the frontier baseline): the nearest
@@ -485,6 +484,12 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
     last_time_ = last_found_s_ = in.time_s;
   }
   phantom_.update(map, robot);
+  // The sweep's frontier cells, kept every cycle: the update is
+  // incremental (this cycle's changes), so a cycle without it would leave
+  // the cells that changed then out of the next sweep (maze w55: the sweep
+  // found nothing beyond a corridor mapped while it waited, and TDLE
+  // declared done at 63.8 %).
+  update_frontier_cells(in, FrontierCellOptions{}, &frontier_generation_, &frontier_cells_);
   if (!known_.update(in)) return PlannerDecision::keep();
   const double res = map.resolution();
   const CellIndex lo = known_.lo(), hi = known_.hi();

@@ -211,6 +211,24 @@ TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
   EXPECT_LT(without.summary.completion, 0.99);
 }
 
+// The maze of seed 55 as scripts/soak.sh makes it (36 x 21 m). TDLE's
+// sweep keeps its frontier cells incrementally; when it was updated only in
+// the cycles it swept, a corridor mapped while it waited never reached it,
+// the sweep found nothing and TDLE declared done at 63.8 %, the corridor to
+// a third of the maze in plain view.
+TEST(Tdle, TheSweepSeesWhatWasMappedWhileItWaited) {
+  GenerateOptions g;
+  g.kind = "maze";
+  g.seed = 55;
+  g.width_m = 36.0;
+  g.height_m = 21.0;
+  RunConfig config;
+  config.sim.max_time_s = 1200;
+  RunResult r = run_exploration(generate_world(g), config, "tdle", 55);
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
+  EXPECT_GE(r.summary.completion, 0.99);
+}
+
 TEST(Tdle, RrtEdgeIsRejectedByObstaclesAndEndsAtUnknown) {
   // Row 0 at the top; cells of 0.1 m, so x = col * 0.1 + 0.05.
   OccupancyGrid g = test::grid_from_ascii({"..........",
