@@ -27,8 +27,9 @@ oracle:
   max_close_looks: 40           # the last resort, when no viewpoint's predicted view adds a cell and the map
                                 #   still misses part of the observable region (cells the predicted sight
                                 #   lines cross but the LiDAR's columns, from the exact pose, missed): looks
-                                #   at the unknown observable cell nearest the robot from a view point
-                                #   navigation picks on the robot's map, each place (0.6 m) once, at most
-                                #   this many; 0: none (the run ends stuck)
+                                #   at the free map cell beside the most unknown observable cells within
+                                #   1 m (the nearest of equal counts) from a view point navigation picks on
+                                #   the robot's map, each place (0.6 m) once, at most this many; 0: none
+                                #   (the run ends stuck)
 # The tour: nearest neighbour from the robot, then 2-opt and Or-opt until
 # neither shortens it (planner/common/tour.h).

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include "sim/truth/generate.h"
+
 namespace hphs::test {
 
 namespace {
@@ -67,14 +69,25 @@ Primitive box(double x0, double y0, double x1, double y1, double z0, double z1) 
   return p;
 }
 
-Costmap bare_costmap(const OccupancyGrid& g) {
+Costmap costmap(const OccupancyGrid& g, double lethal_radius_m, double soft_radius_m) {
   CostmapOptions o;
-  o.lethal_radius_m = 0.01;
-  o.soft_radius_m = 0.01;
+  o.lethal_radius_m = lethal_radius_m;
+  o.soft_radius_m = soft_radius_m;
   o.unknown_cost = 0.0;
   Costmap cm(o);
   cm.update(g, {0, 0}, {0, 0});
   return cm;
+}
+
+Costmap bare_costmap(const OccupancyGrid& g) { return costmap(g, 0.01, 0.01); }
+
+World soak_world(int i) {
+  GenerateOptions o;
+  o.kind = i % 3 == 0 ? "hazards" : i % 3 == 1 ? "maze" : "rooms";
+  o.seed = static_cast<uint64_t>(i);
+  o.width_m = 15 + (i * 7) % 26;
+  o.height_m = 12 + (i * 5) % 19;
+  return generate_world(o);
 }
 
 std::vector<std::vector<std::string>> read_csv_rows(const std::string& path, size_t columns) {

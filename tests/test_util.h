@@ -19,9 +19,16 @@ OccupancyGrid grid_from_ascii(const std::vector<std::string>& rows, double resol
 // An axis-aligned box primitive spanning [x0, x1] x [y0, y1] over [z0, z1].
 Primitive box(double x0, double y0, double x1, double y1, double z0 = 0.0, double z1 = 2.5);
 
+// A costmap of g with these lethal and soft radii and no cost for unknown
+// cells.
+Costmap costmap(const OccupancyGrid& g, double lethal_radius_m, double soft_radius_m);
 // A costmap of g whose lethal and soft radii are negligible, so searches
 // see exactly the ASCII picture's obstacles.
 Costmap bare_costmap(const OccupancyGrid& g);
+
+// World i of scripts/soak.sh: its kind (i % 3: hazards, maze, rooms) and
+// size follow the seed as the script's do.
+World soak_world(int i);
 
 // The rows of a CSV file after its header, each split at commas and
 // padded to `columns` fields (the paper scenes' worlds/source/*.csv).

@@ -39,6 +39,12 @@ bool frontier_cell_near(const OccupancyGrid& map, Vec2 p, double half_m, Vec2* o
 
 }  // namespace
 
+void take_view_points(const NavigationOptions* navigation, LookBacklogOptions* o) {
+  if (navigation == nullptr) return;
+  o->view_range_m = navigation->view_point_range_m;
+  o->view_min_from_robot_m = navigation->goal_tolerance_m;
+}
+
 void LookBacklog::add(Vec2 goal) {
   if (near_any(goals_, goal, options_.merge_radius_m) || near_any(tried_, goal, options_.merge_radius_m)) return;
   goals_.push_back(goal);
@@ -65,9 +71,8 @@ bool LookBacklog::next(const OccupancyGrid& map, Vec2 robot, Vec2* out, const Co
   if (index.empty()) return false;
   size_t pick = nearest;
   if (costmap != nullptr && options_.view_range_m > 0.0 && index.size() > 1) {
-    CellIndex start = map.cell_of(robot);
-    if (map.contains(start) &&
-        (costmap->clear_at(map.index(start)) || GridSearch::nearest_traversable(*costmap, start, 1.0, &start))) {
+    CellIndex start;
+    if (GridSearch::start_near(*costmap, robot, &start)) {
       std::vector<CellIndex> cells;
       for (const Vec2& p : aim) cells.push_back(map.cell_of(p));
       CellIndex view;

@@ -41,6 +41,11 @@ struct LookBacklogOptions {
   double view_min_from_robot_m = 0.0;
 };
 
+struct NavigationOptions;
+// The view-point fields of *o from navigation's options (left as they are
+// when navigation is null: a planner made without one).
+void take_view_points(const NavigationOptions* navigation, LookBacklogOptions* o);
+
 class LookBacklog {
  public:
   explicit LookBacklog(const LookBacklogOptions& options = {}) : options_(options) {}

@@ -107,7 +107,7 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   const Costmap& cm = *in.costmap;
   // Until the robot's own surroundings are mapped there is nothing to judge.
   if (!map.contains(start) || map.state(start) != CellState::kFree) return PlannerDecision::keep();
-  if (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
+  if (!GridSearch::start_near(cm, in.pose.position(), &start)) {
     return PlannerDecision::keep();  // boxed in by inflation: let recovery act
   }
   std::optional<Vec2> goal = nearest_by_path(cm, start);

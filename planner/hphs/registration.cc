@@ -129,10 +129,7 @@ HPHS_REGISTER_PLANNER(planner_entry(PlannerDef<HphsOptions>{
     /*make=*/[](const HphsOptions& o, const PlannerContext& c) -> std::unique_ptr<Planner> {
       HphsOptions options = o;
       options.phantom = c.phantom;
-      if (c.navigation != nullptr) {
-        options.look.view_range_m = c.navigation->view_point_range_m;
-        options.look.view_min_from_robot_m = c.navigation->goal_tolerance_m;
-      }
+      take_view_points(c.navigation, &options.look);
       return std::make_unique<HphsPlanner>(options);
     }}))
 

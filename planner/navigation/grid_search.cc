@@ -103,4 +103,11 @@ bool GridSearch::nearest_traversable(const Costmap& cm, CellIndex c, double radi
   return best_d2 <= r * r;
 }
 
+bool GridSearch::start_near(const Costmap& costmap, Vec2 p, CellIndex* start) {
+  const OccupancyGrid& map = costmap.map();
+  *start = map.cell_of(p);
+  if (!map.contains(*start)) return false;
+  return costmap.clear_at(map.index(*start)) || nearest_traversable(costmap, *start, 1.0, start);
+}
+
 }  // namespace hphs

@@ -36,6 +36,12 @@ class GridSearch {
   static bool nearest_traversable(const Costmap& costmap, CellIndex c, double radius_m,
                                   CellIndex* out);
 
+  // Where a search from the robot at p starts: p's cell where the robot
+  // may stand (clear), else the nearest traversable cell within 1 m (it
+  // grazed into the inflation). False if p lies outside the map or the
+  // robot is boxed in (recovery's turn).
+  static bool start_near(const Costmap& costmap, Vec2 p, CellIndex* start);
+
  private:
   BestFirst search_;
 };

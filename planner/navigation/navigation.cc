@@ -129,9 +129,7 @@ bool Navigation::plan(const Pose2& pose) {
   start_boxed_ = false;
   if (!map.contains(start)) return false;
   start_boxed_ = !costmap_.traversable_at(map.index(start));
-  if (!costmap_.clear_at(map.index(start)) && !GridSearch::nearest_traversable(costmap_, start, 1.0, &start)) {
-    return false;
-  }
+  if (!GridSearch::start_near(costmap_, pose.position(), &start)) return false;
   std::vector<CellIndex> cells;
   const CellIndex target = goal;
   bool reachable = !viewing_;

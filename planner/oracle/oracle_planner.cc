@@ -350,16 +350,17 @@ PlannerDecision OraclePlanner::close_look(const PlannerInput& in) {
   // observable one, the unknown observable cells within 1 m (an integral
   // image over the raster); the largest count first, the nearest of equal
   // counts. A sliver along a wall loses to the unseen half of a room.
+  std::vector<uint8_t> open(static_cast<size_t>(w) * h);
   std::vector<int> sum(static_cast<size_t>(w + 1) * (h + 1), 0);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const int i = y * w + x;
-      const int open = truth_.in_region({lo.x + x, lo.y + y}) && unknown(map, i);
-      sum[(y + 1) * (w + 1) + x + 1] = open + sum[y * (w + 1) + x + 1] + sum[(y + 1) * (w + 1) + x] - sum[y * (w + 1) + x];
+      open[i] = truth_.in_region({lo.x + x, lo.y + y}) && unknown(map, i);
+      sum[(y + 1) * (w + 1) + x + 1] = open[i] + sum[y * (w + 1) + x + 1] + sum[(y + 1) * (w + 1) + x] - sum[y * (w + 1) + x];
     }
   }
+  const int r = static_cast<int>(std::lround(1.0 / truth_.resolution()));
   auto open_near = [&](int x, int y) {
-    const int r = static_cast<int>(std::lround(1.0 / truth_.resolution()));
     const int x0 = std::max(0, x - r), y0 = std::max(0, y - r), x1 = std::min(w, x + r + 1), y1 = std::min(h, y + r + 1);
     return sum[y1 * (w + 1) + x1] - sum[y0 * (w + 1) + x1] - sum[y1 * (w + 1) + x0] + sum[y0 * (w + 1) + x0];
   };
@@ -367,13 +368,13 @@ PlannerDecision OraclePlanner::close_look(const PlannerInput& in) {
   int best_n = 0;
   double best_d = INFINITY;
   for (int i = 0; i < w * h; ++i) {
+    if (!open[i]) continue;
     const CellIndex c{lo.x + i % w, lo.y + i / w};
-    if (!truth_.in_region(c) || !unknown(map, i)) continue;
+    const int count = open_near(i % w, i / w);
     for (const CellIndex n : {CellIndex{c.x + 1, c.y}, CellIndex{c.x - 1, c.y}, CellIndex{c.x, c.y + 1},
                               CellIndex{c.x, c.y - 1}}) {
       if (!map.contains(n) || map.state_at(map.index(n)) != CellState::kFree) continue;
       const Vec2 p = map.center_of(n);
-      const int count = open_near(i % w, i / w);
       const double d = distance(p, robot);
       if (count < best_n || (count == best_n && d >= best_d) ||
           std::any_of(looked_.begin(), looked_.end(), [&](Vec2 q) { return distance(p, q) < 0.6; })) {

@@ -42,10 +42,7 @@ HPHS_REGISTER_PLANNER(planner_entry(PlannerDef<TareOptions>{
     /*make=*/[](const TareOptions& o, const PlannerContext& c) -> std::unique_ptr<Planner> {
       TareOptions options = o;
       options.phantom = c.phantom;
-      if (c.navigation != nullptr) {
-        options.look.view_range_m = c.navigation->view_point_range_m;
-        options.look.view_min_from_robot_m = c.navigation->goal_tolerance_m;
-      }
+      take_view_points(c.navigation, &options.look);
       return std::make_unique<TarePlanner>(options);
     }}))
 

@@ -281,9 +281,7 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
   for (const CellIndex& c : T) debug_.frontiers.push_back(map.center_of(c));
   if (T.empty()) return done_or_look(map, in.costmap, robot, in.time_s);
   // Path distances from the robot over the known free space.
-  if (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start)) {
-    return PlannerDecision::keep();
-  }
+  if (!GridSearch::start_near(cm, robot, &start)) return PlannerDecision::keep();
   search_.dijkstra(cm, start, 1e9, [](CellIndex, double) { return true; }, true);
 
   // Global level: subspaces, their states and the tour's exit from the horizon.

@@ -188,10 +188,9 @@ bool TdlePlanner::sweep_frontier_cells(const PlannerInput& in, Vec2* out) {
   // The nearest by path (Yamauchi, as the frontier baseline): the nearest
   // in a straight line is as often behind the wall beside the robot.
   const Costmap& cm = *in.costmap;
-  CellIndex start = map.cell_of(in.pose.position());
+  CellIndex start;
   bool found = false;
-  if (map.contains(start) &&
-      (cm.clear_at(map.index(start)) || GridSearch::nearest_traversable(cm, start, 1.0, &start))) {
+  if (GridSearch::start_near(cm, in.pose.position(), &start)) {
     search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
       if (!sweepable(map, map.index(c))) return true;
       *out = map.center_of(c);
@@ -317,9 +316,8 @@ void TdlePlanner::drop_unreachable(const PlannerInput& in) {
     if (map.contains(c)) ++pending[map.index(c)];
   }
   if (pending.empty()) return;
-  CellIndex start = map.cell_of(in.pose.position());
-  if (!map.contains(start) ||
-      (!cm.clear_at(map.index(start)) && !GridSearch::nearest_traversable(cm, start, 1.0, &start))) {
+  CellIndex start;
+  if (!GridSearch::start_near(cm, in.pose.position(), &start)) {
     return;  // boxed in by inflation: judge once recovery has freed the robot
   }
   size_t left = pending.size();

@@ -10,7 +10,6 @@
 
 #include "app/config.h"
 #include "app/outputs.h"
-#include "sim/truth/generate.h"
 #include "sim/truth/import/scene.h"
 #include "sim/truth/world.h"
 #include "sim/core/yaml_reader.h"
@@ -80,12 +79,7 @@ TEST(Run, HphsExploresImportedScenes) {
 // used to declare completion at 18 % before the robot had moved. The
 // verdict must now hold for a second (done_confirm_cycles).
 TEST(Run, HphsDoesNotStopOnItsFirstScans) {
-  GenerateOptions g;
-  g.kind = "rooms";
-  g.seed = 38;
-  g.width_m = 21;
-  g.height_m = 12;
-  World world = generate_world(g);
+  World world = test::soak_world(38);
   RunConfig config;
   RunResult r = run_exploration(world, config, "hphs", 38);
   EXPECT_EQ(r.summary.status, RunStatus::kComplete);

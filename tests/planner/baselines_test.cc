@@ -13,7 +13,6 @@
 #include "planner/navigation/costmap.h"
 #include "planner/oracle/oracle_planner.h"
 #include "planner/tdle/tdle_planner.h"
-#include "sim/truth/generate.h"
 #include "test_util.h"
 
 namespace hphs {
@@ -192,12 +191,7 @@ TEST(Oracle, NeverClaimsDoneBelowItsFinishCompletion) {
 // looks at what is left from view points of its own map. Without those
 // looks its tour ended at 98.1 % and the run stuck.
 TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
-  GenerateOptions g;
-  g.kind = "hazards";
-  g.seed = 9;
-  g.width_m = 26.0;
-  g.height_m = 19.0;
-  const World w = generate_world(g);
+  const World w = test::soak_world(9);
   RunConfig config;
   config.sim.max_time_s = 1200;
   RunResult r = run_exploration(w, config, "oracle", 9);
@@ -217,14 +211,9 @@ TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
 // the sweep found nothing and TDLE declared done at 63.8 %, the corridor to
 // a third of the maze in plain view.
 TEST(Tdle, TheSweepSeesWhatWasMappedWhileItWaited) {
-  GenerateOptions g;
-  g.kind = "maze";
-  g.seed = 55;
-  g.width_m = 36.0;
-  g.height_m = 21.0;
   RunConfig config;
   config.sim.max_time_s = 1200;
-  RunResult r = run_exploration(generate_world(g), config, "tdle", 55);
+  RunResult r = run_exploration(test::soak_world(55), config, "tdle", 55);
   EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
   EXPECT_GE(r.summary.completion, 0.99);
 }
@@ -357,12 +346,7 @@ TEST(Tdle, APointBehindASlitIsNoGoalButIsLookedAt) {
     rows[y][39] = '#';  // the far wall, seen through the slit: the unknown lies inside the known box
   }
   OccupancyGrid g = test::grid_from_ascii(rows);
-  CostmapOptions co;
-  co.lethal_radius_m = 0.35;
-  co.soft_radius_m = 0.36;
-  co.unknown_cost = 0.0;
-  Costmap cm(co);
-  cm.update(g, {0, 0}, {0, 0});
+  const Costmap cm = test::costmap(g, 0.35, 0.36);
   TdleOptions o;
   TdlePlanner p(o);
   const Pose2 robot{1.0, 1.0, 0.0};
