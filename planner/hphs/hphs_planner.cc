@@ -188,6 +188,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   const int w = map.width(), h = map.height();
   std::vector<uint8_t> flags(static_cast<size_t>(w) * h, 0);
   FrontierCellOptions dense;
+  dense.group_radius_cells = options_.dense_group_radius_cells;
   detect_frontier_cells(map, {map.origin_x(), map.origin_y()}, {map.origin_x() + w - 1, map.origin_y() + h - 1},
                         dense, &flags);
   std::vector<int> group_of, sizes;

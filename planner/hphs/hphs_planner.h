@@ -93,6 +93,10 @@ struct HphsOptions {
   // windows hold walls), which ended 18 % of 200 generated worlds below 95 %.
   // 0 = off (Algorithm 1 as published).
   int dense_check_min_cells = 10;
+  // The dense check's grouping radius (cells, Chebyshev): 3 joins the
+  // sparse cells of an edge seen only at the range cap, which the
+  // baselines' 2 split into groups of 9 and 5 (a maze corridor left at 88 %).
+  int dense_group_radius_cells = 3;
   // Ours: completion is declared only after this many cycles in a row
   // without a frontier (1 = Algorithm 1 at once). As the frontier baseline.
   int done_confirm_cycles = 10;

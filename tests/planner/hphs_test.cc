@@ -184,6 +184,52 @@ TEST(Filter, ValidityWindowRejectsKnownAndObstructedPoints) {
   EXPECT_FALSE(p.valid_on_map(g, {1.05, 0.05}));   // on an obstacle
 }
 
+// The far end of a corridor seen only at the range cap: its edge cells are
+// sparse (the 1 deg columns lie 17 cm apart at 10 m), as the end of a maze
+// corridor mapped from 10 m away was (generated maze 151). The dense check
+// must group them into one frontier: grouped within 2 cells they fall into
+// groups of 9 and 5, both under the 10 cells a group needs, and the
+// exploration was declared done at 88 %.
+TEST(Termination, AnEdgeSeenAtTheRangeCapIsOneFrontierGroup) {
+  std::vector<std::string> rows;
+  const std::string interior_unknown(30, '?');
+  for (int y = 0; y < 5; ++y) rows.push_back("##" + interior_unknown + "##");
+  // The edge as the map held it (row by row from the unknown side).
+  rows.push_back("##" + std::string("???..?????????????????????????") + "##");
+  rows.push_back("##" + std::string("??...?.?....?.?.??????????????") + "##");
+  rows.push_back("##" + std::string("??.................?..?.??????") + "##");
+  rows.push_back("##" + std::string("??..........................??") + "##");
+  for (int y = 0; y < 20; ++y) rows.push_back("##" + std::string(30, '.') + "##");
+  rows.push_back(std::string(34, '#'));
+  const OccupancyGrid g = test::grid_from_ascii(rows);
+  const Costmap cm = test::costmap(g, 0.35, 0.8);
+  auto verdict = [&](int group_radius) {
+    HphsOptions o;
+    o.lidar_sampling = false;  // only the termination searches look
+    o.image_sampling = false;
+    o.dense_group_radius_cells = group_radius;
+    o.look_at_unreachable = false;
+    HphsPlanner p{o};
+    PlannerDecision d;
+    for (int k = 0; k < o.done_confirm_cycles + 1; ++k) {
+      PlannerInput in;
+      in.map = &g;
+      in.costmap = &cm;
+      in.pose = {1.7, 0.5, kPi / 2};
+      in.time_s = 0.1 * (k + 1);
+      in.dirty_lo = {0, 0};
+      in.dirty_hi = {g.width() - 1, g.height() - 1};
+      d = p.plan(in);
+      if (d.kind != PlannerDecision::Kind::kKeep) break;
+    }
+    return d;
+  };
+  const PlannerDecision joined = verdict(3);
+  ASSERT_EQ(joined.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GT(joined.goal.y, 2.0);  // on the edge, 2.1 to 2.5 m up (the free rows end at 2.0 m)
+  EXPECT_EQ(verdict(2).kind, PlannerDecision::Kind::kDone);
+}
+
 // A small scene: two rooms joined by a door, explored with every ablation.
 World two_rooms() {
   World w = test::square_room(4.0);
