@@ -96,6 +96,16 @@ bool GridSearch::nearest_traversable(const Costmap& cm, CellIndex c, double radi
       if (d2 >= best_d2) continue;
       CellIndex q{c.x + dx, c.y + dy};
       if (!map.contains(q) || !cm.traversable_at(map.index(q))) continue;
+      // Not across a wall: the cell must see c through no occupied cell
+      // (the nearest cell behind a wall is a long way round, and the goal
+      // is not in sight from it).
+      bool seen = true;
+      walk_line(q, c, [&](CellIndex k) {
+        if (k.x == c.x && k.y == c.y) return true;  // c itself may be a mapped obstacle
+        seen = !map.contains(k) || map.state_at(map.index(k)) != CellState::kOccupied;
+        return seen;
+      });
+      if (!seen) continue;
       best_d2 = d2;
       *out = q;
     }

@@ -95,6 +95,26 @@ TEST(GridSearch, InflationClosesAGapNarrowerThanTheRobot) {
   EXPECT_TRUE(s.astar(cm2, {15, 1}, {15, 9}, &path));
 }
 
+TEST(GridSearch, AGoalSnapsToTheNearestTraversableCellOnItsOwnSideOfAWall) {
+  // A goal in a gap too narrow for the robot, 0.3 m from a wall whose far
+  // side is open: the traversable cell behind the wall (0.7 m away) is
+  // nearer than any on the goal's side (1 m, out of the gap's mouth), but
+  // a path there is a long way round and the goal is not in sight from it
+  // (indoor 2's fountain: goals in the gap beside it sent HPHS into the
+  // next room).
+  std::vector<std::string> rows(21, std::string(30, '.'));
+  for (int y = 0; y < 21; ++y) rows[y][15] = '#';              // the wall at x = 1.55 m
+  for (int x = 4; x < 15; ++x) rows[7][x] = rows[13][x] = '#';  // the gap's sides, 0.5 m apart
+  const OccupancyGrid g = test::grid_from_ascii(rows);
+  const Costmap cm = test::costmap(g, 0.35, 0.8);
+  const CellIndex goal{12, 10};
+  CellIndex snapped;
+  ASSERT_TRUE(GridSearch::nearest_traversable(cm, goal, 1.2, &snapped));
+  EXPECT_LT(snapped.x, 4) << "snapped to " << snapped.x << ", " << snapped.y << ", not out of the gap's mouth";
+  // Within 0.9 m only the cell behind the wall is traversable: no snap.
+  EXPECT_FALSE(GridSearch::nearest_traversable(cm, goal, 0.9, &snapped));
+}
+
 TEST(GridSearch, DijkstraVisitsInOrderOfDistance) {
   OccupancyGrid g = test::grid_from_ascii({
       ".........",
