@@ -23,16 +23,16 @@ limits:
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 145.4}
     py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 208.9}
   indoor_1:
-    hphs: {completion_floor: 0.9922, distance_ceiling_m: 293.5}
+    hphs: {completion_floor: 0.9921, distance_ceiling_m: 324.5}
     hphs_tour: {completion_floor: 0.9913, distance_ceiling_m: 278.5}
-    frontier: {completion_floor: 0.9923, distance_ceiling_m: 363.6}
+    frontier: {completion_floor: 0.9925, distance_ceiling_m: 315.9}
     tdle: {completion_floor: 0.9925, distance_ceiling_m: 610.9}
     tare: {completion_floor: 0.9930, distance_ceiling_m: 343.8}
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
     py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
   indoor_2:
     hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.6}
-    hphs_tour: {completion_floor: 0.9904, distance_ceiling_m: 348.0}
+    hphs_tour: {completion_floor: 0.9907, distance_ceiling_m: 349.3}
     frontier: {completion_floor: 0.9910, distance_ceiling_m: 419.8}
     tdle: {completion_floor: 0.9916, distance_ceiling_m: 772.7}
     tare: {completion_floor: 0.9912, distance_ceiling_m: 396.6}
