@@ -133,17 +133,18 @@ const std::vector<Rule>& rules() {
       {{"hphs.selection.kernel_m", "= min(4 m, E) (k)"},
        [](RunConfig& c) { c.options<HphsOptions>("hphs").kernel_m = std::min(4.0, effective_range_m(c)); }},
       // The termination check's minimum group: one cell per metre of E
-      // (10 for the paper's robot), the frontier baseline's 5 below. A
-      // sensor that sees 10 m past a door maps its far side as a band; a
-      // 3.5 m one sees only the edge at its range cap, sparse. At 10, HPHS
-      // declared a TurtleBot3 Burger done at 16.8 % of rooms world 5 and
-      // 73.2 % of hazards world 3 (99.7 and 98.8 % with 5). By the body
+      // (10 for the paper's robot), and no fewer than 7. A sensor that sees
+      // 10 m past a door maps its far side as a band; a 3.5 m one sees only
+      // the edge at its range cap, sparse. TurtleBot3 Burger, generated
+      // rooms world 5 / hazards world 3 / indoor 1 seed 1: at 10 (or 8)
+      // HPHS declared rooms w5 done at 16.8 %; at 7, 99.7 % / 98.3 % /
+      // 473 m; at 5, 99.7 % / 98.8 % / 576 m (379 m at 10). By the body
       // instead (round(2 R / 0.06 m)), the TurtleBot2 got 6 and drove
       // 530 -> 812 m on indoor 1, ending stuck.
-      {{"hphs.selection.dense_check_min_cells", "= max(5, round(E / 1 m))"},
+      {{"hphs.selection.dense_check_min_cells", "= max(7, round(E / 1 m))"},
        [](RunConfig& c) {
          c.options<HphsOptions>("hphs").dense_check_min_cells =
-             std::max(5, static_cast<int>(std::lround(effective_range_m(c))));
+             std::max(7, static_cast<int>(std::lround(effective_range_m(c))));
        }},
       {{"hphs.selection.min_commit_s", "= 0.2 E / robot.max_speed_mps"},
        [](RunConfig& c) { c.options<HphsOptions>("hphs").min_commit_s = 0.2 * effective_range_m(c) / c.robot.max_speed_mps; }},

@@ -132,7 +132,7 @@ hphs:
                                 #   it, so the target cannot flip between subregions every cycle; 10 seeds:
                                 #   indoor 1 297.5 m mean (0 s: 309.5 m with a 571 m livelock run;
                                 #   3 s: 291 m, but maze and office 8 to 26 % longer) (s) [ours]
-    # dense_check_min_cells: 10 # derived = max(5, round(E / 1 m)); paper robot: 10
+    # dense_check_min_cells: 10 # derived = max(7, round(E / 1 m)); paper robot: 10
                                 #   before declaring completion, a dense frontier detection over the map:
                                 #   a group of at least this many cells reachable through the known free
                                 #   space keeps the exploration going (the published filter drops
@@ -142,7 +142,8 @@ hphs:
                                 #   and navigation decides). A 3.5 m sensor sees a door's far side only
                                 #   as the sparse edge at its range cap: at 10 for every robot a
                                 #   TurtleBot3 Burger was declared done at 73 % of a generated hazards
-                                #   world, the room behind two doors unseen (98.8 % with 5) [ours]
+                                #   world, the room behind two doors unseen (98.3 % with 7; with 5 the
+                                #   paper scenes cost it +50 % distance) [ours]
     dense_group_radius_cells: 3 # that check's frontier cells within this many cells (Chebyshev) form one
                                 #   group; the baselines' 2 split the sparse cells of an edge seen only at
                                 #   the range cap (a corridor's far end 10 m away) into groups of 9 and 5,

@@ -151,7 +151,8 @@ hphs:
     s_unknown: 5
     switch_margin: 0.1
     min_commit_s: 2.6923076923076925        # derived = 0.2 E / robot.max_speed_mps
-    dense_check_min_cells: 10
+    dense_check_min_cells: 7                # derived = max(7, round(E / 1 m))
+    dense_group_radius_cells: 3
     done_confirm_cycles: 10
     look_at_unreachable: true
     look_min_gain_cells: 50
