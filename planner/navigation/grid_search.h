@@ -31,7 +31,8 @@ class GridSearch {
   // negative value if the last expansion did not settle it.
   double settled_distance(const Costmap& costmap, CellIndex c) const;
 
-  // Nearest traversable cell to c within radius_m (by breadth-first rings);
+  // Nearest traversable cell to c within radius_m (Euclidean) whose
+  // straight line to c crosses no occupied cell (not through a wall);
   // false if none.
   static bool nearest_traversable(const Costmap& costmap, CellIndex c, double radius_m,
                                   CellIndex* out);
