@@ -43,6 +43,17 @@ const PrivateTempDir private_temp_dir;
 
 }  // namespace
 
+PlannerInput whole_map_input(const OccupancyGrid& g, const Costmap& cm, Pose2 pose, double t) {
+  PlannerInput in;
+  in.map = &g;
+  in.costmap = &cm;
+  in.pose = pose;
+  in.time_s = t;
+  in.dirty_lo = {0, 0};
+  in.dirty_hi = {g.width() - 1, g.height() - 1};
+  return in;
+}
+
 OccupancyGrid grid_from_ascii(const std::vector<std::string>& rows, double res) {
   OccupancyGrid g(res);
   const int h = static_cast<int>(rows.size());

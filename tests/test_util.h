@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/common/planner.h"
 #include "planner/navigation/costmap.h"
 #include "sim/core/occupancy_grid.h"
 #include "sim/truth/world.h"
@@ -18,6 +19,10 @@ OccupancyGrid grid_from_ascii(const std::vector<std::string>& rows, double resol
 
 // An axis-aligned box primitive spanning [x0, x1] x [y0, y1] over [z0, z1].
 Primitive box(double x0, double y0, double x1, double y1, double z0 = 0.0, double z1 = 2.5);
+
+// A planner's input over the whole of g (every cell dirty), at pose and
+// time t, not navigating, with no scan.
+PlannerInput whole_map_input(const OccupancyGrid& g, const Costmap& cm, Pose2 pose, double t = 0.0);
 
 // A costmap of g with these lethal and soft radii and no cost for unknown
 // cells.

@@ -261,17 +261,6 @@ TEST(Tdle, RegionOrderStartsNearTheRobotAndKeepsThePreviousOrder) {
 
 TEST(Tdle, ExploresASmallScene) { expect_explores("tdle"); }
 
-PlannerInput tdle_input(const OccupancyGrid& g, const Costmap& cm, Pose2 pose, double t) {
-  PlannerInput in;
-  in.map = &g;
-  in.costmap = &cm;
-  in.pose = pose;
-  in.time_s = t;
-  in.dirty_lo = {0, 0};
-  in.dirty_hi = {g.width() - 1, g.height() - 1};
-  return in;
-}
-
 // A closed 4.8 m x 2 m room, free, with four 3 x 3 unknown pockets 1 m
 // apart: frontier cells for the sweep, too small for the trees' filter.
 OccupancyGrid room_with_pockets() {
@@ -300,7 +289,7 @@ TEST(Tdle, ASweptCellIsTriedOnceAndAFailedTryIsNoStrike) {
   double t = 0.0;
   PlannerDecision d;
   for (; t < o.idle_done_s + 1.0; t += 0.1) {
-    d = p.plan(tdle_input(g, cm, robot, t));
+    d = p.plan(test::whole_map_input(g, cm, robot, t));
     if (d.kind != PlannerDecision::Kind::kKeep) break;
   }
   ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
@@ -310,12 +299,12 @@ TEST(Tdle, ASweptCellIsTriedOnceAndAFailedTryIsNoStrike) {
   EXPECT_LT(d.goal.x, 1.0);  // the pocket nearest the robot
   // Five seconds without a report: the look stands.
   for (int k = 0; k < 50; ++k) {
-    PlannerInput pursuing = tdle_input(g, cm, robot, t += 0.1);
+    PlannerInput pursuing = test::whole_map_input(g, cm, robot, t += 0.1);
     pursuing.navigating = true;
     EXPECT_EQ(p.plan(pursuing).kind, PlannerDecision::Kind::kKeep);
   }
   // Reached, nothing mapped (a strike); then three looks without a view point.
-  PlannerInput in = tdle_input(g, cm, robot, t += 0.1);
+  PlannerInput in = test::whole_map_input(g, cm, robot, t += 0.1);
   in.events = {{NavEvent::Kind::kReached, d.goal, d.goal_id}};
   for (int look = 1; look < 4; ++look) {
     d = p.plan(in);
@@ -323,7 +312,7 @@ TEST(Tdle, ASweptCellIsTriedOnceAndAFailedTryIsNoStrike) {
     EXPECT_TRUE(d.look);
     for (const Vec2& q : tried) EXPECT_GT(distance(d.goal, q), o.blacklist_radius_m) << look;
     tried.push_back(d.goal);
-    in = tdle_input(g, cm, robot, t += 0.1);
+    in = test::whole_map_input(g, cm, robot, t += 0.1);
     in.events = {{NavEvent::Kind::kUnreachable, d.goal, d.goal_id}};
   }
   // All four tried: done.
@@ -353,7 +342,7 @@ TEST(Tdle, APointBehindASlitIsNoGoalButIsLookedAt) {
   PlannerDecision d;
   double t = 0.0;
   for (; t < o.idle_done_s + 1.0; t += 0.1) {
-    d = p.plan(tdle_input(g, cm, robot, t));
+    d = p.plan(test::whole_map_input(g, cm, robot, t));
     if (d.kind == PlannerDecision::Kind::kGoal) break;
   }
   ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);

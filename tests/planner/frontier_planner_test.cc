@@ -41,16 +41,6 @@ TEST(FrontierDetection, UnknownNextToOnlyObstaclesIsNotFrontier) {
   for (int x = 0; x < 6; ++x) EXPECT_FALSE(f[g.index({x, 3})]);
 }
 
-PlannerInput input_for(const OccupancyGrid& g, const Costmap& cm, Pose2 pose) {
-  PlannerInput in;
-  in.map = &g;
-  in.costmap = &cm;
-  in.pose = pose;
-  in.dirty_lo = {0, 0};
-  in.dirty_hi = {g.width() - 1, g.height() - 1};
-  return in;
-}
-
 TEST(FrontierPlanner, GoesToTheGroupNearestByPathNotByStraightLine) {
   // Robot in the left room. The right frontier is 2.5 m away in a straight
   // line but behind a wall; the bottom-left one is 3 m away by path.
@@ -73,7 +63,7 @@ TEST(FrontierPlanner, GoesToTheGroupNearestByPathNotByStraightLine) {
   OccupancyGrid g = test::grid_from_ascii(rows);
   Costmap cm = test::bare_costmap(g);
   FrontierPlanner p{FrontierOptions{}};
-  PlannerDecision d = p.plan(input_for(g, cm, {2.2, 0.9, 0.0}));
+  PlannerDecision d = p.plan(test::whole_map_input(g, cm, {2.2, 0.9, 0.0}));
   ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
   EXPECT_LT(d.goal.x, 2.1);  // the bottom-left group
   EXPECT_LT(d.goal.y, 0.3);
@@ -112,7 +102,7 @@ TEST(FrontierRules, ASolidBlocksOutlineYieldsNoFrontier) {
                          {4.0, 5.5, 0}, {3.5, 5.4, 0}, {4.5, 5.4, 0}, {4.0, 5.0, 0}, {3.2, 5.0, 0}};
   double t = 0.0;
   for (const Pose2& v : views) {
-    PlannerInput in = input_for(g, cm, v);
+    PlannerInput in = test::whole_map_input(g, cm, v);
     in.time_s = t += 0.1;
     p.plan(in);
   }
@@ -135,9 +125,9 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
   FrontierPlanner p{o};
   // Done once the empty frontier has been confirmed for done_confirm_cycles.
   for (int k = 1; k < o.done_confirm_cycles; ++k) {
-    EXPECT_EQ(p.plan(input_for(closed, cm, {0.45, 0.15, 0})).kind, PlannerDecision::Kind::kKeep);
+    EXPECT_EQ(p.plan(test::whole_map_input(closed, cm, {0.45, 0.15, 0})).kind, PlannerDecision::Kind::kKeep);
   }
-  EXPECT_EQ(p.plan(input_for(closed, cm, {0.45, 0.15, 0})).kind, PlannerDecision::Kind::kDone);
+  EXPECT_EQ(p.plan(test::whole_map_input(closed, cm, {0.45, 0.15, 0})).kind, PlannerDecision::Kind::kDone);
 
   OccupancyGrid open = test::grid_from_ascii({
       "??????????",
@@ -147,7 +137,7 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
   });
   Costmap cm2 = test::bare_costmap(open);
   FrontierPlanner q{FrontierOptions{}};
-  PlannerInput in = input_for(open, cm2, {0.45, 0.05, 0});
+  PlannerInput in = test::whole_map_input(open, cm2, {0.45, 0.05, 0});
   PlannerDecision d = q.plan(in);
   ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
   // Navigation reports it unreachable: the group around it is dropped and,
@@ -182,13 +172,13 @@ TEST(FrontierPlanner, ALookThatMappedAWedgeKeepsItsPlaceOpen) {
   for (const int gain_cols : {6, 3}) {  // 72 cells mapped elsewhere by the look, then 36
     FrontierPlanner p{FrontierOptions{}};
     const Pose2 robot{0.25, 0.35, 0.0};
-    PlannerDecision d = p.plan(input_for(before, cm, robot));
+    PlannerDecision d = p.plan(test::whole_map_input(before, cm, robot));
     ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
     ASSERT_TRUE(d.look);
     EXPECT_GT(d.goal.x, 0.8);  // beyond the wall
     const OccupancyGrid after = room(30 - gain_cols);
     const Costmap cm2 = test::bare_costmap(after);
-    PlannerInput in = input_for(after, cm2, robot);
+    PlannerInput in = test::whole_map_input(after, cm2, robot);
     in.events = {{NavEvent::Kind::kReached, d.goal, d.goal_id}};
     PlannerDecision e = p.plan(in);
     in.events.clear();

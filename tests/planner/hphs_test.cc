@@ -212,14 +212,7 @@ TEST(Termination, AnEdgeSeenAtTheRangeCapIsOneFrontierGroup) {
     HphsPlanner p{o};
     PlannerDecision d;
     for (int k = 0; k < o.done_confirm_cycles + 1; ++k) {
-      PlannerInput in;
-      in.map = &g;
-      in.costmap = &cm;
-      in.pose = {1.7, 0.5, kPi / 2};
-      in.time_s = 0.1 * (k + 1);
-      in.dirty_lo = {0, 0};
-      in.dirty_hi = {g.width() - 1, g.height() - 1};
-      d = p.plan(in);
+      d = p.plan(test::whole_map_input(g, cm, {1.7, 0.5, kPi / 2}, 0.1 * (k + 1)));
       if (d.kind != PlannerDecision::Kind::kKeep) break;
     }
     return d;
