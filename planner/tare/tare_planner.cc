@@ -17,13 +17,19 @@ uint64_t key(CellIndex c) { return cell_key(c); }
 
 bool inside(const Box2& b, Vec2 p) { return p.x >= b.min_x && p.x <= b.max_x && p.y >= b.min_y && p.y <= b.max_y; }
 
-// Line of sight from a (free) to b through free cells; b itself may be
-// anything (a wall cell, a frontier cell).
+// Line of sight from a (free) to b through cells not mapped occupied; b
+// itself may be anything (a wall cell, a frontier cell). Unknown cells do
+// not occlude, as in TARE, where only the surfaces seen so far occlude a
+// viewpoint's coverage. Through free cells alone, a room seen through a
+// slit was visible only along the rays already cast, no viewpoint covered
+// its frontier, and it was given up (hazards soak worlds at 0.99 or more:
+// 22 of 100 with that rule, 75 with this one and global_exit's horizon
+// rule).
 bool line_of_sight(const OccupancyGrid& map, CellIndex a, CellIndex b) {
   bool ok = true;
   walk_line(a, b, [&](CellIndex c) {
     if (c == b) return false;
-    if (map.state(c) != CellState::kFree) {
+    if (map.state(c) == CellState::kOccupied) {
       ok = false;
       return false;
     }
@@ -154,11 +160,16 @@ bool TarePlanner::global_exit(const Costmap& cm, const std::vector<CellIndex>& T
     debug_.regions.push_back(b);
     debug_.region_states.push_back(exploring ? RegionState::kRemaining : RegionState::kFiltered);
     Vec2 centre{0.5 * (b.min_x + b.max_x), 0.5 * (b.min_y + b.max_y)};
-    if (!exploring || inside(horizon, centre)) continue;
-    // The subspace's reachable target nearest to its centre stands for it.
+    if (!exploring) continue;
+    // The subspace's reachable target nearest to its centre stands for it,
+    // among its targets outside the horizon (the local level covers those
+    // inside). Skipping every subspace whose centre lies in the horizon
+    // lost the targets in its part outside: neither level held them, and
+    // TARE declared maze soak world 148 done at 57 %.
     int pick = -1;
     double pick_d = 1e18, pick_path = -1;
     for (int m : members) {
+      if (inside(horizon, map.center_of(T[m]))) continue;
       double r = reach(cm, T[m]);
       double d = distance(map.center_of(T[m]), centre);
       if (r >= 0 && d < pick_d) {

@@ -7,12 +7,13 @@
 // (planner/frontier_planner's predicate), one per 2 x 2 block.
 // Global: a grid of cell_m subspaces, each UNSEEN (nothing known), EXPLORING
 // (more than covered_max_targets targets) or COVERED. An open tour from the
-// robot over the EXPLORING subspaces outside the local horizon, by nearest
+// robot over the EXPLORING subspaces' targets outside the local horizon, by nearest
 // neighbour, 2-opt and Or-opt (planner/common/tour.h); the robot's leg by
 // path distance, the others Euclidean.
 // Local: in the square horizon of horizon_m around the robot, viewpoints on
 // a viewpoint_spacing_m lattice of reachable known-free cells cover the
-// targets they see in line of sight within coverage_range_m, if at least
+// targets they see in line of sight (no occupied cell between; unknown
+// cells do not occlude) within coverage_range_m, if at least
 // min_view_gain; targets no such viewpoint sees are given up. Randomised
 // greedy set cover (one of the top_k by gain), then an open tour from the
 // robot that ends at the first global subspace (the stitch); repeated

@@ -363,5 +363,31 @@ TEST(Coverage, RandomisedCoverPicksAmongTheTopKAndIsSeeded) {
 
 TEST(Tare, ExploresASmallScene) { expect_explores("tare"); }
 
+// The maze of seed 148 as scripts/soak.sh makes it (36 x 33 m). A corridor
+// at the edge of a global subspace whose centre lay inside the local
+// horizon while the corridor lay outside it: the global tour skipped the
+// subspace, the local level did not hold the corridor's targets, and TARE
+// declared the maze done at 57.4 %.
+TEST(Tare, TargetsOutsideTheHorizonStayInTheGlobalTour) {
+  RunConfig config;
+  config.sim.max_time_s = 1200;
+  RunResult r = run_exploration(test::soak_world(148), config, "tare", 148);
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
+  EXPECT_GE(r.summary.completion, 0.99);
+}
+
+// The hazards world of seed 108 (22 x 22 m): a room seen only through a
+// slit narrower than the robot. Its frontier lies past cells no ray has
+// crossed yet; when unknown cells blocked a viewpoint's line of sight, no
+// viewpoint covered that frontier, it was given up and TARE ended at
+// 95.6 %. Unknown cells do not occlude now, as in TARE.
+TEST(Tare, AViewpointSeesThroughASlitAcrossUnknownCells) {
+  RunConfig config;
+  config.sim.max_time_s = 1200;
+  RunResult r = run_exploration(test::soak_world(108), config, "tare", 108);
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
+  EXPECT_GE(r.summary.completion, 0.99);
+}
+
 }  // namespace
 }  // namespace hphs
