@@ -111,6 +111,7 @@ void read_navigation(MapReader r, NavigationOptions* o) {
   r.get("min_speed_mps", &o->min_speed_mps, Range{0.0, 10.0, true});
   r.get("regulated_radius_m", &o->regulated_radius_m, Range::closed(0.0, 100.0));
   r.get("view_point_range_m", &o->view_point_range_m, Range::closed(0.0, 300.0));
+  r.get("view_point_slack_m", &o->view_point_slack_m, Range::closed(0.0, 100.0));
   r.finish();
 }
 

@@ -75,6 +75,9 @@ const std::vector<Rule>& rules() {
       // the far half of a room behind a slit had no view point.
       {{"navigation.view_point_range_m", "= 0.95 E"},
        [](RunConfig& c) { c.navigation.view_point_range_m = 0.95 * effective_range_m(c); }},
+      // The detour a look may take for a view point that sees more.
+      {{"navigation.view_point_slack_m", "= 0.3 E"},
+       [](RunConfig& c) { c.navigation.view_point_slack_m = 0.3 * effective_range_m(c); }},
       // Patience windows: what the robot can drive (or turn) in them.
       {{"navigation.recovery_backoff_s", "= 0.8 robot.radius_m / recovery_speed_mps (back off 0.8 body radii)"},
        [](RunConfig& c) {

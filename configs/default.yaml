@@ -110,6 +110,10 @@ navigation:
                             #   a goal no path reaches is looked at from the reachable free cell nearest by path
                             #   that sees it within this range through cells not mapped occupied, the sight
                             #   line crossing unknown cells (behind a slit, through a window); 0: off (m)
+  # view_point_slack_m: 3.0 # derived = 0.3 E; paper robot: 3.0
+                            #   of the view points at most this much farther by path than the nearest, the one
+                            #   whose look could map the most unknown cells (a fan of rays through the goal) is
+                            #   taken; 0: the nearest (m)
 
 odometry:                   # imperfect localisation, opt-in (configs/noise/): the robot's pose estimate from wheel
                             #   odometry with drift (sim/truth/odometry.h, Probabilistic Robotics Table 5.6) is what the

@@ -239,9 +239,66 @@ int nearest_view_point(GridSearch* search, const Costmap& costmap, CellIndex sta
   return found;
 }
 
+namespace {
+// Unknown cells a look from `from` toward `goal` could map: rays in a fan
+// of +-view_fan_deg about the line through the goal, out to range_m, each
+// ended by an occupied cell, the map's edge, or an unknown cell beside an
+// occupied one (a wall's unresolved outline, not an opening).
+int view_gain(const OccupancyGrid& map, CellIndex from, CellIndex goal, double range_m) {
+  constexpr int kRays = 9;
+  constexpr double kFanRad = 12.0 * kPi / 180.0;
+  const double base = std::atan2(goal.y - from.y, goal.x - from.x);
+  const double r = range_m / map.resolution();
+  int gain = 0;
+  for (int k = 0; k < kRays; ++k) {
+    const double a = base + kFanRad * (2.0 * k / (kRays - 1) - 1.0);
+    const CellIndex end{from.x + static_cast<int>(std::lround(r * std::cos(a))),
+                        from.y + static_cast<int>(std::lround(r * std::sin(a)))};
+    walk_line(from, end, [&](CellIndex c) {
+      if (!map.contains(c)) return false;
+      const CellState s = map.state_at(map.index(c));
+      if (s == CellState::kOccupied) return false;
+      if (s == CellState::kUnknown) {
+        if (beside_occupied(map, c)) return false;
+        ++gain;
+      }
+      return true;
+    });
+  }
+  return gain;
+}
+}  // namespace
+
 bool Navigation::find_view_cell(CellIndex start, Vec2 robot, CellIndex goal, CellIndex* out) {
-  return nearest_view_point(&search_, costmap_, start, robot, {goal}, options_.view_point_range_m,
-                            options_.goal_tolerance_m, out) == 0;
+  if (options_.view_point_slack_m <= 0.0) {
+    return nearest_view_point(&search_, costmap_, start, robot, {goal}, options_.view_point_range_m,
+                              options_.goal_tolerance_m, out) == 0;
+  }
+  // Of the view points at most view_point_slack_m farther by path than the
+  // nearest, the one whose look could map the most (view_gain). The nearest
+  // alone often looked through a slit at a sliver of the room behind it,
+  // mapped a few cells, and the planner gave the place up.
+  const OccupancyGrid& map = costmap_.map();
+  const double range_cells = options_.view_point_range_m / map.resolution();
+  double first = -1.0;
+  int best_gain = -1;
+  search_.dijkstra(costmap_, start, 1e9, [&](CellIndex c, double d) {
+    if (first >= 0.0 && d > first + options_.view_point_slack_m) return false;
+    if (distance(map.center_of(c), robot) < options_.goal_tolerance_m) return true;
+    if (map.state_at(map.index(c)) != CellState::kFree) return true;
+    if (std::hypot(c.x - goal.x, c.y - goal.y) > range_cells ||
+        !view_reveals(map, c, goal, options_.view_point_range_m)) {
+      return true;
+    }
+    if (first < 0.0) first = d;
+    const int g = view_gain(map, c, goal, options_.view_point_range_m);
+    if (g > best_gain) {
+      best_gain = g;
+      *out = c;
+    }
+    return true;
+  }, /*known_free_only=*/true);
+  return best_gain >= 0;
 }
 
 bool Navigation::path_blocked() const {

@@ -81,6 +81,10 @@ struct NavigationOptions {
   // the goal (so looking from there maps something). 0 turns it off: such
   // goals are reported unreachable at once.
   double view_point_range_m = 9.5;
+  // Of the view points at most this much farther by path than the nearest,
+  // the one whose look could map the most unknown cells is taken (m; 0: the
+  // nearest).
+  double view_point_slack_m = 3.0;
 };
 
 // View points, shared by navigation's looks and the planners that choose

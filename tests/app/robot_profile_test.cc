@@ -88,6 +88,7 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"sim.max_time_s", {3600.0 / 0.22, [](const RunConfig& c) { return c.sim.max_time_s; }}},
       {"sim.stuck_timeout_s", {480.0 / 0.22, [](const RunConfig& c) { return c.sim.stuck_timeout_s; }}},
       {"navigation.view_point_range_m", {0.95 * 3.5, [](const RunConfig& c) { return c.navigation.view_point_range_m; }}},
+      {"navigation.view_point_slack_m", {0.3 * 3.5, [](const RunConfig& c) { return c.navigation.view_point_slack_m; }}},
       {"hphs.lidar.max_range_m", {3.5, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").lidar.max_range_m; }}},
       {"hphs.lidar.min_range_m", {0.24, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").lidar.min_range_m; }}},
       {"hphs.lidar.r_gap_m", {0.42, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").lidar.r_gap_m; }}},

@@ -316,6 +316,40 @@ bool sees_through_the_slit(const Pose2& pose, Vec2 goal) {
   return y_at_wall > 2.8 && y_at_wall < 3.2;
 }
 
+// slit_room() with a block just past the slit, above it (x 4.3-5.0 m,
+// y 3.2-4.5 m): a look from below, along the diagonal through the slit,
+// ends at the block; a look along the wall's normal sees the room's depth.
+TEST(Navigation, ALookIsTakenFromTheViewPointThatCouldMapTheMost) {
+  std::vector<std::string> rows(60, std::string(90, '.'));
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 40; x < 42; ++x) {
+      if (y < 28 || y >= 32) rows[59 - y][x] = '#';
+    }
+    for (int x = 42; x < 90; ++x) rows[59 - y][x] = (x >= 43 && x < 50 && y >= 32 && y < 45) ? '#' : '?';
+  }
+  const OccupancyGrid g = test::grid_from_ascii(rows);
+  const Vec2 goal{4.35, 3.0};
+  auto stop_angle_deg = [&](double slack_m) {
+    NavigationOptions o;
+    o.view_point_slack_m = slack_m;
+    Navigation nav(o);
+    nav.map_updated(g, {0, 0}, {89, 59});
+    nav.set_goal(goal, /*look=*/true);
+    Pose2 pose{1.0, 1.0, 0.0};
+    std::vector<NavEvent> events;
+    drive(&nav, g, &pose, &events, 3000);
+    EXPECT_EQ(events.size(), 1u);
+    if (!events.empty()) EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+    EXPECT_TRUE(sees_through_the_slit(pose, goal)) << pose.x << ", " << pose.y;
+    return std::atan2(goal.y - pose.y, goal.x - pose.x) * 180.0 / kPi;
+  };
+  const double nearest = stop_angle_deg(0.0), best = stop_angle_deg(NavigationOptions{}.view_point_slack_m);
+  // The nearest view point looks up the diagonal (about 32 deg), the one
+  // taken looks along the normal (about 5 deg).
+  EXPECT_LT(std::abs(best), 15.0) << "nearest " << nearest;
+  EXPECT_GT(std::abs(nearest), 20.0) << "taken " << best;
+}
+
 TEST(Navigation, LooksThroughASlitAtAGoalNoPathReaches) {
   // slit_room(): a goal in the room has no path (the slit is narrower
   // than the robot), but it can be looked at through the slit: navigation
