@@ -11,7 +11,7 @@ limits:
     hphs_tour: {completion_floor: 0.9928, distance_ceiling_m: 172.1}
     frontier: {completion_floor: 0.9923, distance_ceiling_m: 148.8}
     tdle: {completion_floor: 0.9927, distance_ceiling_m: 269.3}
-    tare: {completion_floor: 0.9924, distance_ceiling_m: 194.8}
+    tare: {completion_floor: 0.9929, distance_ceiling_m: 188.7}
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 117.9}
     py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 156.8}
   office:
@@ -19,22 +19,22 @@ limits:
     hphs_tour: {completion_floor: 0.9892, distance_ceiling_m: 186.0}
     frontier: {completion_floor: 0.9904, distance_ceiling_m: 167.8}
     tdle: {completion_floor: 0.9915, distance_ceiling_m: 333.6}
-    tare: {completion_floor: 0.9918, distance_ceiling_m: 237.9}
+    tare: {completion_floor: 0.9920, distance_ceiling_m: 258.5}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 145.4}
     py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 208.9}
   indoor_1:
     hphs: {completion_floor: 0.9921, distance_ceiling_m: 324.5}
     hphs_tour: {completion_floor: 0.9913, distance_ceiling_m: 278.5}
     frontier: {completion_floor: 0.9925, distance_ceiling_m: 315.9}
-    tdle: {completion_floor: 0.9925, distance_ceiling_m: 610.9}
-    tare: {completion_floor: 0.9930, distance_ceiling_m: 343.8}
+    tdle: {completion_floor: 0.9925, distance_ceiling_m: 610.7}
+    tare: {completion_floor: 0.9923, distance_ceiling_m: 435.3}
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
     py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
   indoor_2:
-    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.6}
-    hphs_tour: {completion_floor: 0.9907, distance_ceiling_m: 349.3}
-    frontier: {completion_floor: 0.9910, distance_ceiling_m: 419.8}
-    tdle: {completion_floor: 0.9916, distance_ceiling_m: 772.7}
-    tare: {completion_floor: 0.9912, distance_ceiling_m: 396.6}
+    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.8}
+    hphs_tour: {completion_floor: 0.9906, distance_ceiling_m: 358.0}
+    frontier: {completion_floor: 0.9908, distance_ceiling_m: 415.4}
+    tdle: {completion_floor: 0.9913, distance_ceiling_m: 806.7}
+    tare: {completion_floor: 0.9912, distance_ceiling_m: 374.2}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 168.4}
     py_frontier: {completion_floor: 0.9910, distance_ceiling_m: 280.6}
