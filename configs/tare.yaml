@@ -3,7 +3,11 @@
 # implementation's facts in ../shared/paper/baselines.md, [ours] this
 # project's choice. Use with:  hphs-sim run --planner tare --config configs/tare.yaml
 # Targets are surface cells (occupied, bordering known free, not yet seen from
-# within coverage_range_m) and dense frontier cells, one per 2 x 2 block.
+# within coverage_range_m) and dense frontier cells, one per 2 x 2 block. A
+# viewpoint sees a target along a line that crosses no occupied cell: unknown
+# cells do not occlude [pub: coverage is occluded by the surfaces seen]. The
+# global tour takes each EXPLORING subspace's targets outside the local
+# horizon, also when the subspace's centre lies inside it [ours].
 
 tare:
   cell_m: 6.0                   # global subspace cell (m) [pub: about 6 m indoors]

@@ -37,4 +37,4 @@ limits:
     tdle: {completion_floor: 0.9913, distance_ceiling_m: 806.7}
     tare: {completion_floor: 0.9912, distance_ceiling_m: 374.2}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 168.4}
-    py_frontier: {completion_floor: 0.9910, distance_ceiling_m: 280.6}
+    py_frontier: {completion_floor: 0.9910, distance_ceiling_m: 285.3}

@@ -240,8 +240,8 @@ int nearest_view_point(GridSearch* search, const Costmap& costmap, CellIndex sta
 }
 
 namespace {
-// Unknown cells a look from `from` toward `goal` could map: rays in a fan
-// of +-view_fan_deg about the line through the goal, out to range_m, each
+// Unknown cells a look from `from` toward `goal` could map: a fan of nine
+// rays, +-12 deg about the line through the goal, out to range_m, each
 // ended by an occupied cell, the map's edge, or an unknown cell beside an
 // occupied one (a wall's unresolved outline, not an opening).
 int view_gain(const OccupancyGrid& map, CellIndex from, CellIndex goal, double range_m) {

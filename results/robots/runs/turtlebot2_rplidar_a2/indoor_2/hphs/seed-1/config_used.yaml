@@ -65,6 +65,7 @@ navigation:
   min_speed_mps: 0.25                       # derived = min(0.25 m/s, 0.5 robot.max_speed_mps)
   regulated_radius_m: 0.12249999999999998   # derived = robot.max_speed_mps^2 / 4 m/s^2 (the arc on which full speed pulls 4 m/s^2)
   view_point_range_m: 9.5                   # derived = 0.95 E
+  view_point_slack_m: 3                     # derived = 0.3 E
 odometry:
   enabled: false
   alpha1: 0
