@@ -218,28 +218,18 @@ bool view_reveals(const OccupancyGrid& map, CellIndex from, CellIndex goal, doub
   return !blocked && unknown;
 }
 
-int nearest_view_point(GridSearch* search, const Costmap& costmap, CellIndex start, Vec2 robot,
-                       const std::vector<CellIndex>& goals, double range_m, double min_from_robot_m,
-                       CellIndex* cell) {
-  const OccupancyGrid& map = costmap.map();
-  const double range_cells = range_m / map.resolution();
-  int found = -1;
-  search->dijkstra(costmap, start, 1e9, [&](CellIndex c, double) {
-    if (distance(map.center_of(c), robot) < min_from_robot_m) return true;
-    if (map.state_at(map.index(c)) != CellState::kFree) return true;
-    for (size_t k = 0; k < goals.size(); ++k) {
-      const CellIndex g = goals[k];
-      if (std::hypot(c.x - g.x, c.y - g.y) > range_cells || !view_reveals(map, c, g, range_m)) continue;
-      *cell = c;
-      found = static_cast<int>(k);
-      return false;
-    }
-    return true;
-  }, /*known_free_only=*/true);
-  return found;
+namespace {
+// A cell a look may be taken from: known free, and not within
+// min_from_robot_m of the robot (its last scan already holds that view).
+bool may_look_from(const OccupancyGrid& map, CellIndex c, Vec2 robot, double min_from_robot_m) {
+  return distance(map.center_of(c), robot) >= min_from_robot_m && map.state_at(map.index(c)) == CellState::kFree;
 }
 
-namespace {
+// From c, goal lies within range_m and view_reveals it.
+bool views(const OccupancyGrid& map, CellIndex c, CellIndex goal, double range_m) {
+  return std::hypot(c.x - goal.x, c.y - goal.y) <= range_m / map.resolution() && view_reveals(map, c, goal, range_m);
+}
+
 // Unknown cells a look from `from` toward `goal` could map: a fan of nine
 // rays, +-12 deg about the line through the goal, out to range_m, each
 // ended by an occupied cell, the map's edge, or an unknown cell beside an
@@ -269,6 +259,24 @@ int view_gain(const OccupancyGrid& map, CellIndex from, CellIndex goal, double r
 }
 }  // namespace
 
+int nearest_view_point(GridSearch* search, const Costmap& costmap, CellIndex start, Vec2 robot,
+                       const std::vector<CellIndex>& goals, double range_m, double min_from_robot_m,
+                       CellIndex* cell) {
+  const OccupancyGrid& map = costmap.map();
+  int found = -1;
+  search->dijkstra(costmap, start, 1e9, [&](CellIndex c, double) {
+    if (!may_look_from(map, c, robot, min_from_robot_m)) return true;
+    for (size_t k = 0; k < goals.size(); ++k) {
+      if (!views(map, c, goals[k], range_m)) continue;
+      *cell = c;
+      found = static_cast<int>(k);
+      return false;
+    }
+    return true;
+  }, /*known_free_only=*/true);
+  return found;
+}
+
 bool Navigation::find_view_cell(CellIndex start, Vec2 robot, CellIndex goal, CellIndex* out) {
   if (options_.view_point_slack_m <= 0.0) {
     return nearest_view_point(&search_, costmap_, start, robot, {goal}, options_.view_point_range_m,
@@ -279,15 +287,12 @@ bool Navigation::find_view_cell(CellIndex start, Vec2 robot, CellIndex goal, Cel
   // alone often looked through a slit at a sliver of the room behind it,
   // mapped a few cells, and the planner gave the place up.
   const OccupancyGrid& map = costmap_.map();
-  const double range_cells = options_.view_point_range_m / map.resolution();
   double first = -1.0;
   int best_gain = -1;
   search_.dijkstra(costmap_, start, 1e9, [&](CellIndex c, double d) {
     if (first >= 0.0 && d > first + options_.view_point_slack_m) return false;
-    if (distance(map.center_of(c), robot) < options_.goal_tolerance_m) return true;
-    if (map.state_at(map.index(c)) != CellState::kFree) return true;
-    if (std::hypot(c.x - goal.x, c.y - goal.y) > range_cells ||
-        !view_reveals(map, c, goal, options_.view_point_range_m)) {
+    if (!may_look_from(map, c, robot, options_.goal_tolerance_m) ||
+        !views(map, c, goal, options_.view_point_range_m)) {
       return true;
     }
     if (first < 0.0) first = d;

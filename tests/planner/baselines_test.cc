@@ -125,6 +125,16 @@ void expect_explores(const std::string& planner) {
   EXPECT_GE(r.summary.completion, 0.97) << planner;
 }
 
+// Soak world i (test::soak_world, seed i, as scripts/soak.sh runs it)
+// explored with the named planner ends complete at 99 % or more.
+void expect_finishes_soak_world(const std::string& planner, int i) {
+  RunConfig config;
+  config.sim.max_time_s = 1200;
+  RunResult r = run_exploration(test::soak_world(i), config, planner, static_cast<uint64_t>(i));
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
+  EXPECT_GE(r.summary.completion, 0.99);
+}
+
 TEST(Oracle, ExploresASmallSceneAndTravelsLessThanFrontierOnTheMaze) {
   expect_explores("oracle");
   // Its tour of the paper's maze is a reference: shorter than the frontier
@@ -210,13 +220,7 @@ TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
 // the cycles it swept, a corridor mapped while it waited never reached it,
 // the sweep found nothing and TDLE declared done at 63.8 %, the corridor to
 // a third of the maze in plain view.
-TEST(Tdle, TheSweepSeesWhatWasMappedWhileItWaited) {
-  RunConfig config;
-  config.sim.max_time_s = 1200;
-  RunResult r = run_exploration(test::soak_world(55), config, "tdle", 55);
-  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
-  EXPECT_GE(r.summary.completion, 0.99);
-}
+TEST(Tdle, TheSweepSeesWhatWasMappedWhileItWaited) { expect_finishes_soak_world("tdle", 55); }
 
 TEST(Tdle, RrtEdgeIsRejectedByObstaclesAndEndsAtUnknown) {
   // Row 0 at the top; cells of 0.1 m, so x = col * 0.1 + 0.05.
@@ -368,26 +372,14 @@ TEST(Tare, ExploresASmallScene) { expect_explores("tare"); }
 // horizon while the corridor lay outside it: the global tour skipped the
 // subspace, the local level did not hold the corridor's targets, and TARE
 // declared the maze done at 57.4 %.
-TEST(Tare, TargetsOutsideTheHorizonStayInTheGlobalTour) {
-  RunConfig config;
-  config.sim.max_time_s = 1200;
-  RunResult r = run_exploration(test::soak_world(148), config, "tare", 148);
-  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
-  EXPECT_GE(r.summary.completion, 0.99);
-}
+TEST(Tare, TargetsOutsideTheHorizonStayInTheGlobalTour) { expect_finishes_soak_world("tare", 148); }
 
 // The hazards world of seed 108 (22 x 22 m): a room seen only through a
 // slit narrower than the robot. Its frontier lies past cells no ray has
 // crossed yet; when unknown cells blocked a viewpoint's line of sight, no
 // viewpoint covered that frontier, it was given up and TARE ended at
 // 95.6 %. Unknown cells do not occlude now, as in TARE.
-TEST(Tare, AViewpointSeesThroughASlitAcrossUnknownCells) {
-  RunConfig config;
-  config.sim.max_time_s = 1200;
-  RunResult r = run_exploration(test::soak_world(108), config, "tare", 108);
-  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
-  EXPECT_GE(r.summary.completion, 0.99);
-}
+TEST(Tare, AViewpointSeesThroughASlitAcrossUnknownCells) { expect_finishes_soak_world("tare", 108); }
 
 }  // namespace
 }  // namespace hphs

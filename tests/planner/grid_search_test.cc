@@ -298,8 +298,8 @@ TEST(Navigation, EntersADoorAndCorridorWhoseMappedWidthIsTheRobotPlusOneCell) {
 }
 
 // A wall at x = 4.0-4.2 m with a 0.4 m slit at y = 2.8-3.2 m; behind it
-// an unknown room (9 x 6 m map, 0.1 m cells).
-OccupancyGrid slit_room() {
+// an unknown room (9 x 6 m map, 0.1 m cells). rows[59 - y][x] is cell (x, y).
+std::vector<std::string> slit_room_rows() {
   std::vector<std::string> rows(60, std::string(90, '.'));
   for (int y = 0; y < 60; ++y) {
     for (int x = 40; x < 42; ++x) {
@@ -307,8 +307,9 @@ OccupancyGrid slit_room() {
     }
     for (int x = 42; x < 90; ++x) rows[59 - y][x] = '?';
   }
-  return test::grid_from_ascii(rows);
+  return rows;
 }
+OccupancyGrid slit_room() { return test::grid_from_ascii(slit_room_rows()); }
 
 // The line from the robot to the goal crosses the wall inside the slit.
 bool sees_through_the_slit(const Pose2& pose, Vec2 goal) {
@@ -320,12 +321,9 @@ bool sees_through_the_slit(const Pose2& pose, Vec2 goal) {
 // y 3.2-4.5 m): a look from below, along the diagonal through the slit,
 // ends at the block; a look along the wall's normal sees the room's depth.
 TEST(Navigation, ALookIsTakenFromTheViewPointThatCouldMapTheMost) {
-  std::vector<std::string> rows(60, std::string(90, '.'));
-  for (int y = 0; y < 60; ++y) {
-    for (int x = 40; x < 42; ++x) {
-      if (y < 28 || y >= 32) rows[59 - y][x] = '#';
-    }
-    for (int x = 42; x < 90; ++x) rows[59 - y][x] = (x >= 43 && x < 50 && y >= 32 && y < 45) ? '#' : '?';
+  std::vector<std::string> rows = slit_room_rows();
+  for (int y = 32; y < 45; ++y) {
+    for (int x = 43; x < 50; ++x) rows[59 - y][x] = '#';
   }
   const OccupancyGrid g = test::grid_from_ascii(rows);
   const Vec2 goal{4.35, 3.0};
@@ -339,7 +337,9 @@ TEST(Navigation, ALookIsTakenFromTheViewPointThatCouldMapTheMost) {
     std::vector<NavEvent> events;
     drive(&nav, g, &pose, &events, 3000);
     EXPECT_EQ(events.size(), 1u);
-    if (!events.empty()) EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+    if (!events.empty()) {
+      EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+    }
     EXPECT_TRUE(sees_through_the_slit(pose, goal)) << pose.x << ", " << pose.y;
     return std::atan2(goal.y - pose.y, goal.x - pose.x) * 180.0 / kPi;
   };
