@@ -130,11 +130,15 @@ void read_scan_matching(MapReader r, ScanMatchingConfig* o) {
   r.get("enabled", &o->enabled);
   r.get("linear_window_m", &m.linear_window_m, Range::closed(0.0, 5.0));
   r.get("angular_window_deg", &m.angular_window_deg, Range::closed(0.0, 180.0));
+  r.get("window_sigmas", &m.window_sigmas, Range::closed(0.0, 10.0));
+  r.get("max_linear_window_m", &m.max_linear_window_m, Range::closed(0.0, 5.0));
+  r.get("max_angular_window_deg", &m.max_angular_window_deg, Range::closed(0.0, 180.0));
   r.get("angular_step_deg", &m.angular_step_deg, Range{0.0, 45.0, true});
   r.get("refine_iterations", &m.refine_iterations, Range::closed(0, 100));
   r.get("min_returns", &m.min_returns, Range::closed(1, 100000));
   r.get("min_score", &m.min_score, Range::closed(0.0, 1.0));
   r.get("prior_weight", &m.prior_weight, Range::closed(0.0, 100.0));
+  r.get("max_refused_scans", &o->max_refused_scans, Range::closed(0, 1000));
   r.finish();
 }
 

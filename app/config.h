@@ -48,6 +48,9 @@ struct OdometryConfig {
 struct ScanMatchingConfig {
   bool enabled = false;
   ScanMatcherOptions matcher;  // its max_range_m follows mapper.mapping_range_m
+  // Refused scans in a row left out of the map; the next is mapped at the
+  // prediction. 0: every refused scan is mapped at the prediction.
+  int max_refused_scans = 10;
 };
 
 struct RunConfig {

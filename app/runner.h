@@ -69,6 +69,7 @@ struct RunSummary {
   // truly free (GroundTruth::map_accuracy()).
   double map_occupied_accuracy = 1, map_free_accuracy = 1;
   int scan_matches = 0;  // scans the scan matcher corrected
+  int scans_refused = 0;  // scans it refused, left out of the map
 };
 
 // Wall-clock figures: vary between runs.

@@ -172,6 +172,7 @@ void Session::sense() {
   // hears; the scan goes into the map where the robot believes it is.
   lidar_.scan(physics_, truth, &scan_);
   faults_.apply(&scan_);
+  bool refused = false;
   if (localised_) {
     Pose2 belief = odometry_.estimate();
     if (config_.scan_matching.enabled && mapper_.grid().width() > 0) {
@@ -184,16 +185,40 @@ void Session::sense() {
         belief = m.pose;
         odometry_.correct(belief);
         ++scan_matches_;
+        refused_in_row_ = 0;
+      } else if (m.returns >= mo.min_returns && refused_in_row_ < config_.scan_matching.max_refused_scans) {
+        // A scan that fits the map nowhere in the window is left out of
+        // it, as a SLAM front end drops it: inserted at the prediction, a
+        // turn the odometry got wrong would draw a rotated copy of every
+        // wall into the map for good. The robot goes on on its odometry;
+        // the next scan is searched over the wider window its grown drift
+        // asks for. After max_refused_scans in a row the prediction is
+        // mapped after all (a robot that has lost its map still maps).
+        ++scans_refused_;
+        ++refused_in_row_;
+        refused = true;
+      } else {
+        refused_in_row_ = 0;
       }
     }
     scan_.pose = belief;
     const double e = distance(truth.position(), belief.position());
+    if (trace_) {
+      std::fprintf(stderr, "t=%.1f pose error %.3f m %.2f deg\n", t, e,
+                   rad_to_deg(wrap_angle(belief.yaw - truth.yaw)));
+    }
     pose_err_sq_sum_ += e * e;
     ++pose_err_count_;
   } else {
     ++pose_err_count_;  // error 0
   }
   pose_ = scan_.pose;
+  if (refused) {
+    // Neither mapped nor planned on; navigation's events wait for the next
+    // planner cycle.
+    result_.trajectory.push_back({t, truth.x, truth.y, truth.yaw});
+    return;
+  }
   mapper_.insert(scan_);
   known_count_.apply(mapper_.last_changes());
   nav_.map_updated(mapper_.grid(), mapper_.last_changes());
@@ -338,6 +363,7 @@ RunResult Session::result() const {
   s.map_occupied_accuracy = acc.occupied;
   s.map_free_accuracy = acc.free;
   s.scan_matches = scan_matches_;
+  s.scans_refused = scans_refused_;
   r.map = mapper_.grid();
   for (const CellIndex& c : truth_.free_region()) {
     if (!truth_.occupied(c) && !truth_.in_region(c)) r.never_observable.push_back(c);

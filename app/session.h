@@ -164,6 +164,8 @@ class Session {
   double pose_err_sq_sum_ = 0.0;  // squared position error at each scan (m^2)
   int64_t pose_err_count_ = 0;
   int scan_matches_ = 0;  // scans the matcher corrected
+  int scans_refused_ = 0;  // scans the matcher refused and the mapper never saw
+  int refused_in_row_ = 0;
   int known_ = 0, best_known_ = 0;
   int64_t best_known_tick_ = 0;
   int64_t tick_ = 0;

@@ -135,6 +135,12 @@ scan_matching:              # scan-matching front end (sim/mapping/scan_matcher.
   min_score: 0.55           # a match with a lower mean occupancy probability is refused
   prior_weight: 0.1         # prior toward the odometry's prediction: cost = mean (1 - M)^2 + (k |dt| / sigma_t)^2
                             #   + (k dyaw / sigma_yaw)^2, sigmas from the odometry model since the last match; 0: the map alone
+  window_sigmas: 3.0        # the windows widen to this many sigmas of the drift the odometry expects since the
+                            #   last match (AMCL's default alphas at 2 m/s: 3.2 deg a scan); 0: fixed windows
+  max_linear_window_m: 1.0  # ... up to +- this (m)
+  max_angular_window_deg: 30.0 # ... and +- this (deg)
+  max_refused_scans: 10     # a refused scan is left out of the map (the robot goes on on its odometry); after
+                            #   this many in a row the prediction is mapped after all; 0: refused scans are mapped
 
 sensor_faults:              # LiDAR faults beyond range noise, opt-in (sim/truth/sensor_faults.h), seeded by --seed
   angular_noise_deg: 0.0    # per-column azimuth noise, standard deviation (deg)
@@ -162,6 +168,9 @@ frontier:                   # --planner frontier (Orsulic et al. detection, Yama
                             #   a goal not reached in this long is dropped (s; explore_lite's default)
   goal_check_radius_m: 0.5  # the current goal stays while a frontier cell lies this close (m)
   done_confirm_cycles: 10   # done only after this many planner cycles in a row without a goal (1 s)
+  give_up_after_s: 60.0     # done once every goal for this long (100 at least) was unreachable, none reached
+                            #   between: nothing left it can reach (with a drifting pose, beyond a passage
+                            #   its own map closed); 0: never [ours, shared by every planner]
   look_min_gain_cells: 50   # a look (a goal no path reaches, seen from a view point) that mapped this many
                             #   cells is not blacklisted while its goal is still a frontier: behind a slit
                             #   each view maps one wedge of the room, the next is taken from elsewhere [ours]

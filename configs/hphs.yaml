@@ -155,6 +155,8 @@ hphs:
                                 #   frontier (1 s): the first scans can leave none (6 of 200 soak worlds
                                 #   ended at 4 to 51 %, the robot still in its start room); 1 = at once,
                                 #   as Algorithm 1 [ours, as the frontier baseline]
+    give_up_after_s: 60.0         # done once every goal for this long (100 at least) was unreachable, none reached
+                                #   between (planner/common/goal_tracker.h); 0: never [ours, every planner]
     look_at_unreachable: true   # before declaring completion, each goal navigation could not reach is
                                 #   looked at once from a view point within 0.95 E of it (what lies behind a
                                 #   slit narrower than the robot is observable); the goal whose view point

@@ -27,6 +27,8 @@ tare:
   replan_period_s: 1.0          # the local and global plans are redone this often while the viewpoint's
                                 #   targets are still open (s) [ours]
   blacklist_radius_m: 0.5       # targets this close to a goal found unreachable are dropped (m) [ours]
+  give_up_after_s: 60.0         # done once every goal for this long (100 at least) was unreachable, none reached
+                                #   between (planner/common/goal_tracker.h); 0: never [ours, every planner]
   look_at_unreachable: true     # before "done" while targets are left that no viewpoint covers, each is
                                 #   looked at once from a view point (behind a slit) [ours, as HPHS]
   look_min_gain_cells: 50       # a look that maps fewer new cells than this is a strike ...

@@ -37,6 +37,8 @@ tdle:
                                 #   instead (behind a slit the mouth's group is smaller than the sweep's
                                 #   minimum, and the room's frontier cells border walls no path reaches)
                                 #   [ours: random trees can miss a corridor for 20 s]
+  give_up_after_s: 60.0         # done once every goal for this long (100 at least) was unreachable, none reached
+                                #   between (planner/common/goal_tracker.h); 0: never [ours, every planner]
   sweep_min_gain_cells: 50      # a swept goal reached that maps fewer new cells than this and leaves
                                 #   its cell open is a strike (one no view point reached is none) ... [ours]
   max_sweep_strikes: 3          # ... and after this many strikes in a row the sweeps stop [ours]

@@ -3,8 +3,12 @@
 # prediction (correlative search, then Gauss-Newton), no loop closure.
 scan_matching:
   enabled: true
-  linear_window_m: 0.3      # +- search window in x and y (m)
-  angular_window_deg: 6.0   # +- search window in heading (deg)
+  linear_window_m: 0.3      # +- search window in x and y (m), at least
+  angular_window_deg: 6.0   # +- search window in heading (deg), at least
+  window_sigmas: 3.0        # both widen to 3 sigmas of the drift the odometry expects since the last match
+  max_linear_window_m: 1.0  #   up to +-1 m
+  max_angular_window_deg: 30.0 # and +-30 deg
+  max_refused_scans: 10     # a refused scan is left out of the map, up to this many in a row
   angular_step_deg: 0.5     # heading step (deg)
   refine_iterations: 8      # Gauss-Newton steps
   min_returns: 40           # fewer usable returns: the odometry stands

@@ -58,6 +58,41 @@ class GoalTracker {
   uint64_t last_id_ = 0;
 };
 
+// Goals navigation found unreachable one after another, none reached in
+// between. A planner whose every goal for `patience_s`, kMinGoals of them
+// at least, failed so has nothing left it can reach: each place it can
+// still name lies beyond what its map lets it pass (with a drifting pose,
+// beyond passages its own map has closed). It ends the exploration instead
+// of naming one unreachable place after another until the run's watchdog
+// calls it stuck, as explore_lite stops once every frontier it finds is
+// blacklisted. Both bounds are needed; measured on hazards soak worlds with
+// a perfect pose (HPHS, each streak then ended by a goal reached and the
+// run went on to >= 99.6 %): 120 failures within 15 s (world 135, LiDAR
+// samples past a slit), 45 over 65 s and 31 over 109 s (worlds 138, 63).
+// With the typical noise level and scan matching the streaks that ended
+// runs `stuck` were 510 failures over 246 s (office, frontier) and about
+// 1500 over 250 s (maze, HPHS). patience_s <= 0: never.
+class UnreachableStreak {
+ public:
+  static constexpr int kMinGoals = 100;
+  // e about the planner's own goal, at time t (s).
+  void record(const NavEvent& e, double t) {
+    if (e.kind != NavEvent::Kind::kUnreachable) {
+      count_ = 0;
+      return;
+    }
+    if (count_++ == 0) since_s_ = t;
+  }
+  bool exhausted(double t, double patience_s) const {
+    return patience_s > 0.0 && count_ >= kMinGoals && t - since_s_ >= patience_s;
+  }
+  int count() const { return count_; }
+
+ private:
+  int count_ = 0;
+  double since_s_ = 0.0;  // the streak's first failure (s)
+};
+
 // Places a planner gave up on: a candidate within `radius_m` of one is
 // not offered again.
 class Blacklist {

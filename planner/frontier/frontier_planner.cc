@@ -34,6 +34,7 @@ void FrontierPlanner::detect(const PlannerInput& in) {
 void FrontierPlanner::review_goal(const PlannerInput& in) {
   for (const NavEvent& e : in.events) {
     if (!goal_.about(e)) continue;
+    streak_.record(e, in.time_s);
     const bool mapped_a_wedge =
         looking_ && known_cell_count(*in.map) - known_before_look_ >= options_.look_min_gain_cells;
     if (e.kind == NavEvent::Kind::kUnreachable || (goal_still_frontier(*in.map) && !mapped_a_wedge)) {
@@ -100,6 +101,7 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   detect(in);
   review_goal(in);
+  if (streak_.exhausted(in.time_s, options_.give_up_after_s)) return PlannerDecision::done();
   if (goal_.active() && in.navigating && goal_still_frontier(map)) return PlannerDecision::keep();
   group(map);
 

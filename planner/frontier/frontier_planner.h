@@ -30,6 +30,9 @@ struct FrontierOptions : FrontierCellOptions {
   double progress_timeout_s = 30.0; // a goal held this long is blacklisted (explore_lite default)
   double goal_check_radius_m = 0.5; // the goal stays valid while a frontier cell lies this close
   int done_confirm_cycles = 10;     // done only after this many cycles in a row without a goal
+  // Done once every goal for this long was unreachable, none reached
+  // between (planner/common/goal_tracker.h, UnreachableStreak); 0: never.
+  double give_up_after_s = 60.0;
   // A look (a goal no path reaches, seen from a view point) that mapped at
   // least this many cells is not blacklisted although its goal is still a
   // frontier: behind a slit each view maps one wedge of the room, and the
@@ -52,6 +55,7 @@ class FrontierPlanner : public Planner {
   int generation_ = -1;  // the map window's, when flags_ was last sized
   Blacklist blacklist_;
   GoalTracker goal_;
+  UnreachableStreak streak_;
   GridSearch search_;
   PlannerDebug debug_;
   std::vector<int> group_of_;  // each live cell's group

@@ -15,6 +15,7 @@ void read_frontier(MapReader& r, FrontierOptions* o) {
   r.get("progress_timeout_s", &o->progress_timeout_s, kDurationRange);
   r.get("goal_check_radius_m", &o->goal_check_radius_m, Range::closed(0.0, 100.0));
   r.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 100000));
+  r.get("give_up_after_s", &o->give_up_after_s, Range::closed(0.0, 86400.0));
   r.get("look_min_gain_cells", &o->look_min_gain_cells, Range::closed(0, 1e9));
   r.finish();
 }

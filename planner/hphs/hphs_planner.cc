@@ -231,6 +231,7 @@ void HphsPlanner::take_events(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   for (const NavEvent& e : in.events) {
     if (!goal_.about(e)) continue;
+    streak_.record(e, in.time_s);
     const Vec2 goal = goal_.goal();
     if (looking_) {
       looks_.looked(e.kind == NavEvent::Kind::kReached, known_cell_count(map) - known_before_look_);
@@ -469,6 +470,7 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   const Pose2& pose = in.pose;
   take_events(in);
+  if (streak_.exhausted(in.time_s, options_.give_up_after_s)) return PlannerDecision::done();
   now_s_ = in.time_s;
   phantom_.update(map, pose.position());
   if (map.state(map.cell_of(pose.position())) != CellState::kFree) return PlannerDecision::keep();

@@ -100,6 +100,9 @@ struct HphsOptions {
   // Ours: completion is declared only after this many cycles in a row
   // without a frontier (1 = Algorithm 1 at once). As the frontier baseline.
   int done_confirm_cycles = 10;
+  // Done once every goal for this long was unreachable, none reached
+  // between (planner/common/goal_tracker.h, UnreachableStreak); 0: never.
+  double give_up_after_s = 60.0;
   // Ours: goals navigation could not reach are looked at once from a view
   // point before the exploration is declared done (what lies behind a slit
   // narrower than the robot is observable; planner/common/look_backlog.h).
@@ -161,6 +164,7 @@ class HphsPlanner : public Planner {
   int n_w_ = 0, n_h_ = 0;
   int selected_ = -1;
   GoalTracker goal_;
+  UnreachableStreak streak_;
   PlannerDebug debug_;
   PathField field_;
   double field_time_s_ = -1e9;

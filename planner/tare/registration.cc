@@ -18,6 +18,7 @@ void read_tare(MapReader& r, TareOptions* o) {
   r.get("replan_period_s", &o->replan_period_s, Range::closed(0.0, 3600.0));
   r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::closed(0.0, 100.0));
   r.get("look_at_unreachable", &o->look_at_unreachable);
+  r.get("give_up_after_s", &o->give_up_after_s, Range::closed(0.0, 86400.0));
   r.get("look_min_gain_cells", &o->look.min_gain_cells, Range::closed(0, 1e9));
   r.get("look_max_strikes", &o->look.max_strikes, Range::closed(0, 1e6));
   r.get("look_max_distance_m", &o->look.max_distance_m, Range::closed(0.0, 1e9));

@@ -88,6 +88,7 @@ bool TarePlanner::take_events(const PlannerInput& in) {
   bool replan = false;
   for (const NavEvent& e : in.events) {
     if (!goal_.about(e)) continue;
+    streak_.record(e, in.time_s);
     if (looking_) {
       looks_.looked(e.kind == NavEvent::Kind::kReached, known_cell_count(map) - known_before_look_);
       looking_ = false;
@@ -280,6 +281,7 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
   // The viewpoint being driven to is kept until it is reached or what it
   // was chosen for is covered on the way (its tour is then replanned).
   const bool replan = take_events(in);
+  if (streak_.exhausted(in.time_s, options_.give_up_after_s)) return PlannerDecision::done();
   if (!replan && goal_.active() && in.navigating && keep_viewpoint(in)) return PlannerDecision::keep();
   last_plan_s_ = in.time_s;
 

@@ -49,6 +49,9 @@ struct TareOptions {
   int cover_rounds = 10;
   double replan_period_s = 1.0;
   double blacklist_radius_m = 0.5;  // targets this close to an unreachable goal are dropped
+  // Done once every goal for this long was unreachable, none reached
+  // between (planner/common/goal_tracker.h, UnreachableStreak); 0: never.
+  double give_up_after_s = 60.0;
   uint64_t seed = 1;
   PhantomOptions phantom;  // the shared rule (set from frontier_rules)
   // Ours: before "done" while targets are left that no viewpoint covers,
@@ -80,6 +83,7 @@ class TarePlanner : public Planner {
   bool looking_ = false;  // the goal is the backlog's, handed over as a look
   int known_before_look_ = 0;
   GoalTracker goal_;
+  UnreachableStreak streak_;
   double last_plan_s_ = -1e9;
   GridSearch search_;
   PlannerDebug debug_;

@@ -23,6 +23,7 @@ void read_tdle(MapReader& r, TdleOptions* o) {
   r.get("resend_period_s", &o->resend_period_s, Range::closed(0.0, 3600.0));
   r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::closed(0.0, 100.0));
   r.get("idle_done_s", &o->idle_done_s, kDurationRange);
+  r.get("give_up_after_s", &o->give_up_after_s, Range::closed(0.0, 86400.0));
   r.get("sweep_min_gain_cells", &o->sweep_min_gain_cells, Range::closed(0, 1e9));
   r.get("max_sweep_strikes", &o->max_sweep_strikes, Range::closed(0, 1e6));
   int seed = static_cast<int>(o->seed);

@@ -244,6 +244,7 @@ void TdlePlanner::take_events(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   for (const NavEvent& e : in.events) {
     if (!goal_.about(e)) continue;
+    streak_.record(e, in.time_s);
     const Vec2 goal = goal_.goal();
     if (swept(goal)) {
       // A sweep's point is tried once (swept_ keeps it from the next
@@ -495,6 +496,7 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
   // Sampling: both trees grow; their frontier points are filtered.
   grow_trees(map, box, robot, in.time_s);
   take_events(in);
+  if (streak_.exhausted(in.time_s, options_.give_up_after_s)) return PlannerDecision::done();
   filter_points(in);
   drop_unreachable(in);
   // The trees' idle clock: the last cycle a point of theirs was left (a

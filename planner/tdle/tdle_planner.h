@@ -74,6 +74,9 @@ struct TdleOptions {
   double resend_period_s = 0.7;
   double blacklist_radius_m = 0.5;  // points this close to an unreachable goal are dropped
   double idle_done_s = 20.0;
+  // Done once every goal for this long was unreachable, none reached
+  // between (planner/common/goal_tracker.h, UnreachableStreak); 0: never.
+  double give_up_after_s = 60.0;
   uint64_t seed = 1;              // the trees' sampling
   PhantomOptions phantom;         // the shared rule (set from frontier_rules)
   int sweep_min_gain_cells = 50;  // a swept goal reached that maps fewer new cells than this (its cell left open) is a strike ...
@@ -131,6 +134,7 @@ class TdlePlanner : public Planner {
   double last_time_ = 0.0, last_found_s_ = 0.0, last_goal_s_ = -1e9;
   double iteration_credit_ = 0.0;
   GoalTracker goal_;
+  UnreachableStreak streak_;
   PlannerDebug debug_;
   KnownBounds known_;
 

@@ -71,14 +71,18 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
 
   // 1. Correlative search over a window of poses.
   const double res = map.resolution();
-  const int lin = static_cast<int>(std::ceil(o.linear_window_m / res));
+  const double linear_window =
+      std::max(o.linear_window_m, std::min(o.max_linear_window_m, o.window_sigmas * o.position_sigma_m));
+  const double angular_window_deg = std::max(
+      o.angular_window_deg, std::min(o.max_angular_window_deg, o.window_sigmas * rad_to_deg(o.heading_sigma_rad)));
+  const int lin = static_cast<int>(std::ceil(linear_window / res));
   double reach = 0.0;
   for (const Vec2& p : pts) reach = std::max(reach, norm(p));
-  reach += o.linear_window_m + 2.0 * res;
+  reach += linear_window + 2.0 * res;
   const CellIndex c0 = map.cell_of(prediction.position());
   const int rc = static_cast<int>(std::ceil(reach / res));
   const Patch probability(map, {c0.x - rc, c0.y - rc}, {c0.x + rc, c0.y + rc});
-  const int ang = static_cast<int>(std::ceil(o.angular_window_deg / o.angular_step_deg));
+  const int ang = static_cast<int>(std::ceil(angular_window_deg / o.angular_step_deg));
   const double step = deg_to_rad(o.angular_step_deg);
   std::vector<CellIndex> cells(pts.size());
   const double wt = o.prior_weight / std::max(o.position_sigma_m, 0.5 * map.resolution());

@@ -33,8 +33,17 @@
 namespace hphs {
 
 struct ScanMatcherOptions {
-  double linear_window_m = 0.3;     // search +- this in x and y around the prediction (m)
-  double angular_window_deg = 6.0;  // ... and +- this in heading (deg)
+  double linear_window_m = 0.3;     // search +- at least this in x and y around the prediction (m)
+  double angular_window_deg = 6.0;  // ... and +- at least this in heading (deg)
+  // The windows widen to this many sigmas of the drift the odometry
+  // expects since the last match (position_sigma_m, heading_sigma_rad
+  // below), up to the caps: a fast robot drifts further between two
+  // scans than a fixed window holds (AMCL's default alphas at 2 m/s: a
+  // heading sigma of 3.2 deg per 0.1 s scan, so a +-6 deg window misses
+  // one scan in twenty). 0: the fixed windows above.
+  double window_sigmas = 3.0;
+  double max_linear_window_m = 1.0;
+  double max_angular_window_deg = 30.0;
   double angular_step_deg = 0.5;    // heading step of the search (deg)
   int refine_iterations = 8;        // Gauss-Newton steps after the search
   int min_returns = 40;             // fewer in-band returns: no match (the prediction stands)

@@ -6,29 +6,26 @@ namespace hphs {
 
 Pose2 apply_odometry_noise(const Pose2& from, const Pose2& before, const Pose2& after, const OdometryOptions& o,
                            GaussianNoise* noise) {
+  // What the wheel encoders measure: the distance the wheels rolled and the
+  // turn they made. A differential drive's step is an arc, so its chord
+  // runs at half the turn: d_rot1 = d_rot2 = d_theta / 2 and d_trans the
+  // travel along that chord, negative when reversing. Motion across the
+  // wheels (a push at a contact, the solver's lateral jitter) is not felt
+  // by them and never reaches the estimate; it is the truth's, an error the
+  // estimate does not know of.
+  // (Decomposing the true displacement instead, as AMCL does over its
+  // 0.2 m updates, gives a physics step of a few millimetres sideways a
+  // d_rot1 near pi/2 and so rotation noise of sqrt(alpha1) pi/2 in one
+  // step: an 11 deg jump in a tenth of a second at AMCL's default alphas.)
   const double dx = after.x - before.x, dy = after.y - before.y;
-  const double trans = std::hypot(dx, dy);
-  // A turn on the spot has no direction of travel: all of it is d_rot1.
-  // A move backwards is a forward move with both turns flipped by pi,
-  // which would inflate the rotation noise; it is folded back so that a
-  // reversing robot has the noise of a driving one (as AMCL does).
-  // A step shorter than a millimetre (a turn on the spot at the physics
-  // rate) has no meaningful direction: its bearing is the solver's lateral
-  // jitter, and as d_rot1 it would draw rotation noise of up to
-  // sqrt(alpha1) pi/2 per step. It is taken as a move along the heading.
-  // (AMCL never meets this: it updates only after 0.2 m or 0.5 rad.)
-  double rot1 = trans < 1e-3 ? 0.0 : wrap_angle(std::atan2(dy, dx) - before.yaw);
-  double signed_trans = trans;
-  if (trans < 1e-3) {
-    signed_trans = dx * std::cos(before.yaw) + dy * std::sin(before.yaw);
-  } else if (std::fabs(rot1) > 0.5 * kPi) {
-    rot1 = wrap_angle(rot1 + kPi);
-    signed_trans = -trans;
-  }
-  const double rot2 = wrap_angle(after.yaw - before.yaw - rot1);
+  const double turn = wrap_angle(after.yaw - before.yaw);
+  const double chord = before.yaw + 0.5 * turn;
+  const double signed_trans = dx * std::cos(chord) + dy * std::sin(chord);
+  const double trans = std::fabs(signed_trans);
+  const double rot1 = 0.5 * turn, rot2 = 0.5 * turn;
   // Table 5.6 with AMCL's reading of the alphas as variance weights.
   const double s_rot1 = std::sqrt(o.alpha1 * rot1 * rot1 + o.alpha2 * trans * trans);
-  const double s_trans = std::sqrt(o.alpha3 * signed_trans * signed_trans + o.alpha4 * (rot1 * rot1 + rot2 * rot2));
+  const double s_trans = std::sqrt(o.alpha3 * trans * trans + o.alpha4 * (rot1 * rot1 + rot2 * rot2));
   const double s_rot2 = std::sqrt(o.alpha1 * rot2 * rot2 + o.alpha2 * trans * trans);
   const double r1 = rot1 - noise->sample(s_rot1);
   const double t = signed_trans - noise->sample(s_trans);
@@ -53,12 +50,16 @@ void Odometry::step(const Pose2& before, const Pose2& after) {
     return;
   }
   estimate_ = apply_odometry_noise(estimate_, before, after, options_, &noise_);
-  // The model's variances for this step (Table 5.6's, as above).
-  const double trans = std::hypot(after.x - before.x, after.y - before.y);
-  const double rot = wrap_angle(after.yaw - before.yaw);
+  // The model's variances for this step (Table 5.6's, as above, with
+  // d_rot1 = d_rot2 = d_theta / 2: the heading's error is the sum of the
+  // two turns' errors).
+  const double turn = wrap_angle(after.yaw - before.yaw);
+  const double chord = before.yaw + 0.5 * turn;
+  const double trans =
+      std::fabs((after.x - before.x) * std::cos(chord) + (after.y - before.y) * std::sin(chord));
   const OdometryOptions& o = options_;
-  heading_var_ += o.alpha1 * rot * rot + 2.0 * o.alpha2 * trans * trans;
-  along_var_ += o.alpha3 * trans * trans + o.alpha4 * rot * rot;
+  heading_var_ += 0.5 * o.alpha1 * turn * turn + 2.0 * o.alpha2 * trans * trans;
+  along_var_ += o.alpha3 * trans * trans + 0.5 * o.alpha4 * turn * turn;
   travelled_ += trans;
 }
 

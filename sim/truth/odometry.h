@@ -7,8 +7,9 @@
 //   alpha2  rotation noise from translation
 //   alpha3  translation noise from translation
 //   alpha4  translation noise from rotation
-// A true motion between two physics steps, decomposed into a first turn
-// d_rot1, a straight move d_trans and a second turn d_rot2, is reported as
+// A true motion between two physics steps, as the wheels measure it (the
+// turn d_theta and the travel along the arc's chord, so d_rot1 = d_rot2 =
+// d_theta / 2; motion across the wheels is not measured), is reported as
 //   d_rot1'  = d_rot1  - N(0, alpha1 d_rot1^2 + alpha2 d_trans^2)
 //   d_trans' = d_trans - N(0, alpha3 d_trans^2 + alpha4 (d_rot1^2 + d_rot2^2))
 //   d_rot2'  = d_rot2  - N(0, alpha1 d_rot2^2 + alpha2 d_trans^2)

@@ -104,6 +104,25 @@ TEST(Localisation, ScanMatchingKeepsThePoseErrorBounded) {
   EXPECT_GT(drift.summary.final_pose_error_m, matched.summary.final_pose_error_m);
 }
 
+// The typical level with scan matching (configs/noise/typical.yaml, AMCL's
+// default alphas at up to 2 m/s) on the maze: HPHS ends complete at 0.97 or
+// more. Before the odometry took its increments from the wheels, before the
+// window widened with the expected drift and before refused scans were
+// left out of the map, the heading jumped by 11 to 23 deg within a second
+// and the run ended stuck at 99.3 % after 361 s, one unreachable goal a
+// cycle in a pocket its own map had closed (measured after: complete at
+// 99.46 %, 120 s, final error 0.14 m).
+TEST(Localisation, TypicalNoiseWithScanMatchingEndsComplete) {
+  World world = load_scene("worlds/maze.yaml");
+  RunConfig c;
+  apply_config_file("configs/noise/typical.yaml", &c);
+  apply_config_file("configs/noise/scan_matching.yaml", &c);
+  RunResult r = run_exploration(world, c, "hphs", 1);
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete);
+  EXPECT_GE(r.summary.completion, 0.97);
+  EXPECT_LT(r.summary.final_pose_error_m, 1.0);
+}
+
 // Map accuracy falls as noise rises.
 TEST(Localisation, MapAccuracyFallsWithNoise) {
   World world = load_scene("tests/data/two_rooms.yaml");

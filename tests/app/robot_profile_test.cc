@@ -210,7 +210,7 @@ TEST(DerivedParams, ThePaperRobotsCommittedFiguresDoNotMove) {
     // Fields newer than the committed files (issue 19's pose-error and
     // map-accuracy figures) are not compared until results/ is remade.
     for (const char* k : {"final_pose_error_m", "final_heading_error_deg", "rms_position_error_m",
-                          "map_occupied_accuracy", "map_free_accuracy", "scan_matches"}) {
+                          "map_occupied_accuracy", "map_free_accuracy", "scan_matches", "scans_refused"}) {
       if (!committed.contains(k)) got.erase(k);
     }
     EXPECT_EQ(got.dump(), committed.dump()) << planner;

@@ -31,6 +31,31 @@ TEST(GoalTracker, EachGoalGetsANewIdAndOnlyItsReportsMatch) {
   EXPECT_FALSE(t.holds({1.0, 2.0}));
 }
 
+// The streak runs from the first of the unreachable reports in a row; a
+// goal reached ends it; it needs kMinGoals failures and the patience.
+TEST(UnreachableStreak, EveryGoalUnreachableForThePatienceEndsTheExploration) {
+  UnreachableStreak s;
+  const NavEvent fail{NavEvent::Kind::kUnreachable, {1.0, 2.0}, 1};
+  const NavEvent reached{NavEvent::Kind::kReached, {1.0, 2.0}, 2};
+  const int n = UnreachableStreak::kMinGoals;
+  // Many failures in a short time are not yet a streak (HPHS trying LiDAR
+  // samples past a slit one a cycle) ...
+  for (int i = 0; i < n; ++i) s.record(fail, 10.0 + 0.1 * i);
+  EXPECT_FALSE(s.exhausted(10.0 + 0.1 * n, 60.0));
+  // ... they are once the patience has run out with no goal reached.
+  EXPECT_TRUE(s.exhausted(70.0, 60.0));
+  EXPECT_FALSE(s.exhausted(70.0, 0.0));  // 0: never
+  s.record(reached, 71.0);
+  EXPECT_EQ(s.count(), 0);
+  EXPECT_FALSE(s.exhausted(200.0, 60.0));
+  // Few failures over a long time are not one either: goals driven to for
+  // a while and then found unreachable, mapping on the way.
+  for (int i = 0; i < n - 1; ++i) s.record(fail, 300.0 + 2.0 * i);
+  EXPECT_FALSE(s.exhausted(1000.0, 60.0));
+  s.record(fail, 1000.0);
+  EXPECT_TRUE(s.exhausted(1000.0, 60.0));
+}
+
 TEST(Blacklist, NearMeansStrictlyWithinTheRadius) {
   Blacklist b;
   EXPECT_FALSE(b.near({0.0, 0.0}, 1.0));

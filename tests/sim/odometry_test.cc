@@ -57,6 +57,33 @@ TEST(Odometry, IncrementsHaveTheConfiguredMeanAndSpread) {
   EXPECT_NEAR(sd_r, std::sqrt(var_rot), 0.1 * std::sqrt(var_rot));
 }
 
+// A push across the wheels (a contact, the solver's lateral jitter) is
+// not what encoders measure: the estimate does not move and its heading
+// gains no noise. Decomposing the true displacement instead made a 3 mm
+// sideways step a first turn of pi/2, with sqrt(alpha1) pi/2 of heading
+// noise in one physics step.
+TEST(Odometry, APushAcrossTheWheelsIsNotMeasured) {
+  OdometryOptions o;
+  o.alpha1 = o.alpha2 = o.alpha3 = o.alpha4 = 0.2;  // AMCL's defaults
+  GaussianNoise noise(5);
+  const Pose2 before{1.0, 2.0, 0.7};
+  const Pose2 after{before.x - 0.003 * std::sin(before.yaw), before.y + 0.003 * std::cos(before.yaw), before.yaw};
+  for (int i = 0; i < 1000; ++i) {
+    const Pose2 p = apply_odometry_noise(before, before, after, o, &noise);
+    EXPECT_NEAR(p.x, before.x, 1e-12);
+    EXPECT_NEAR(p.y, before.y, 1e-12);
+    EXPECT_NEAR(p.yaw, before.yaw, 1e-12);
+  }
+  // A reverse step reports a reverse travel with the driving noise.
+  const Pose2 back{before.x - 0.02 * std::cos(before.yaw), before.y - 0.02 * std::sin(before.yaw), before.yaw};
+  double sum = 0.0;
+  for (int i = 0; i < 1000; ++i) {
+    const Pose2 p = apply_odometry_noise(before, before, back, o, &noise);
+    sum += (p.x - before.x) * std::cos(before.yaw) + (p.y - before.y) * std::sin(before.yaw);
+  }
+  EXPECT_NEAR(sum / 1000.0, -0.02, 5.0 * std::sqrt(0.2) * 0.02 / std::sqrt(1000.0));
+}
+
 std::vector<Pose2> drive(uint64_t seed) {
   OdometryOptions o;
   o.alpha1 = o.alpha2 = o.alpha3 = o.alpha4 = 0.1;

@@ -76,6 +76,28 @@ TEST(ScanMatcher, TheOdometryPriorHoldsTheMatchNearThePrediction) {
   EXPECT_LT(distance(free.pose.position(), truth.position()), 0.03);
 }
 
+// A prediction 11 deg off (one scan of AMCL's default alphas at 2 m/s,
+// 3.4 sigma): the fixed +-6 deg window cannot hold the fit and the match is
+// refused or wrong; widened to three sigmas of the drift the odometry
+// expects (4.5 deg: +-13.5 deg) it finds the truth.
+TEST(ScanMatcher, TheWindowWidensWithTheDriftTheOdometryExpects) {
+  MappedRoom room;
+  const Pose2 truth{0.2, -0.3, 0.4};
+  const Scan scan = room.map_from(truth);
+  const Pose2 prediction{truth.x + 0.05, truth.y - 0.04, truth.yaw + deg_to_rad(11.0)};
+  ScanMatcherOptions o;
+  o.position_sigma_m = 0.1;
+  o.heading_sigma_rad = deg_to_rad(4.5);
+  o.window_sigmas = 0.0;  // the fixed windows
+  const ScanMatch fixed = match_scan(room.mapper.grid(), scan, prediction, o);
+  EXPECT_FALSE(fixed.ok && std::fabs(rad_to_deg(wrap_angle(fixed.pose.yaw - truth.yaw))) < 0.5) << fixed.score;
+  o.window_sigmas = 3.0;
+  const ScanMatch wide = match_scan(room.mapper.grid(), scan, prediction, o);
+  ASSERT_TRUE(wide.ok) << wide.score;
+  EXPECT_LT(distance(wide.pose.position(), truth.position()), 0.03);
+  EXPECT_LT(std::fabs(rad_to_deg(wrap_angle(wide.pose.yaw - truth.yaw))), 0.5);
+}
+
 TEST(ScanMatcher, TooFewReturnsLeaveThePredictionStanding) {
   MappedRoom room;
   Scan scan;
