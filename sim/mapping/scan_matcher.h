@@ -40,7 +40,7 @@ struct ScanMatcherOptions {
   // below), up to the caps: a fast robot drifts further between two
   // scans than a fixed window holds (AMCL's default alphas at 2 m/s: a
   // heading sigma of 3.2 deg per 0.1 s scan, so a +-6 deg window misses
-  // one scan in twenty). 0: the fixed windows above.
+  // one scan in sixteen). 0: the fixed windows above.
   double window_sigmas = 3.0;
   double max_linear_window_m = 1.0;
   double max_angular_window_deg = 30.0;

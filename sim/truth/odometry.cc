@@ -4,25 +4,38 @@
 
 namespace hphs {
 
-Pose2 apply_odometry_noise(const Pose2& from, const Pose2& before, const Pose2& after, const OdometryOptions& o,
-                           GaussianNoise* noise) {
-  // What the wheel encoders measure: the distance the wheels rolled and the
-  // turn they made. A differential drive's step is an arc, so its chord
-  // runs at half the turn: d_rot1 = d_rot2 = d_theta / 2 and d_trans the
-  // travel along that chord, negative when reversing. Motion across the
-  // wheels (a push at a contact, the solver's lateral jitter) is not felt
-  // by them and never reaches the estimate; it is the truth's, an error the
-  // estimate does not know of.
-  // (Decomposing the true displacement instead, as AMCL does over its
-  // 0.2 m updates, gives a physics step of a few millimetres sideways a
-  // d_rot1 near pi/2 and so rotation noise of sqrt(alpha1) pi/2 in one
-  // step: an 11 deg jump in a tenth of a second at AMCL's default alphas.)
+namespace {
+
+// What the wheel encoders measure of one physics step: the turn they made
+// and the distance they rolled. A differential drive's step is an arc, so
+// its chord runs at half the turn: d_rot1 = d_rot2 = d_theta / 2 and
+// d_trans the travel along that chord, negative when reversing. Motion
+// across the wheels (a push at a contact, the solver's lateral jitter) is
+// not felt by them and never reaches the estimate; it is the truth's, an
+// error the estimate does not know of. (Decomposing the true displacement
+// instead, as AMCL does over its 0.2 m updates, made a physics step of a
+// few millimetres sideways a d_rot1 near pi/2, with sqrt(alpha1) pi/2 of
+// rotation noise in one step.)
+struct WheelStep {
+  double turn;          // d_theta (rad)
+  double signed_trans;  // along the chord (m)
+};
+
+WheelStep wheel_step(const Pose2& before, const Pose2& after) {
   const double dx = after.x - before.x, dy = after.y - before.y;
   const double turn = wrap_angle(after.yaw - before.yaw);
   const double chord = before.yaw + 0.5 * turn;
-  const double signed_trans = dx * std::cos(chord) + dy * std::sin(chord);
+  return {turn, dx * std::cos(chord) + dy * std::sin(chord)};
+}
+
+}  // namespace
+
+Pose2 apply_odometry_noise(const Pose2& from, const Pose2& before, const Pose2& after, const OdometryOptions& o,
+                           GaussianNoise* noise) {
+  const WheelStep w = wheel_step(before, after);
+  const double signed_trans = w.signed_trans;
   const double trans = std::fabs(signed_trans);
-  const double rot1 = 0.5 * turn, rot2 = 0.5 * turn;
+  const double rot1 = 0.5 * w.turn, rot2 = 0.5 * w.turn;
   // Table 5.6 with AMCL's reading of the alphas as variance weights.
   const double s_rot1 = std::sqrt(o.alpha1 * rot1 * rot1 + o.alpha2 * trans * trans);
   const double s_trans = std::sqrt(o.alpha3 * trans * trans + o.alpha4 * (rot1 * rot1 + rot2 * rot2));
@@ -53,10 +66,8 @@ void Odometry::step(const Pose2& before, const Pose2& after) {
   // The model's variances for this step (Table 5.6's, as above, with
   // d_rot1 = d_rot2 = d_theta / 2: the heading's error is the sum of the
   // two turns' errors).
-  const double turn = wrap_angle(after.yaw - before.yaw);
-  const double chord = before.yaw + 0.5 * turn;
-  const double trans =
-      std::fabs((after.x - before.x) * std::cos(chord) + (after.y - before.y) * std::sin(chord));
+  const WheelStep w = wheel_step(before, after);
+  const double turn = w.turn, trans = std::fabs(w.signed_trans);
   const OdometryOptions& o = options_;
   heading_var_ += 0.5 * o.alpha1 * turn * turn + 2.0 * o.alpha2 * trans * trans;
   along_var_ += o.alpha3 * trans * trans + 0.5 * o.alpha4 * turn * turn;
