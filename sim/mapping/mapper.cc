@@ -54,6 +54,7 @@ void Mapper::insert(const Scan& scan) {
   hits_.clear();
   segs_.resize(static_cast<size_t>(nk) * nc);
   seg_end_.assign(nk, -1.0f);
+  blind_.assign(nk, 1);
   // Each channel's slope and each column's direction, once per scan: both
   // loops below use them for every beam.
   chan_.resize(nc);
@@ -78,6 +79,7 @@ void Mapper::insert(const Scan& scan) {
       const float r = scan.range(c, k);
       double end = range;
       if (r != Scan::kNoReturn) {
+        blind_[k] = 0;
         const double planar = r * chan_[c].cos_e;
         const double z = h0 + r * chan_[c].sin_e;
         if (planar <= range) {
@@ -142,28 +144,37 @@ void Mapper::insert(const Scan& scan) {
   // those hits (a beam over or under an obstacle says nothing about it).
   const double half = 0.5 * res;
   const double height_tol = 0.02;  // m, beyond the beam's rise across a cell
+  stopped_.resize(nc);
   for (int k = 0; k < nk; ++k) {
     if (seg_end_[k] <= 0) continue;
     const double ca = dir_[k].x, sa = dir_[k].y;
     const double far = seg_end_[k];
     const CellIndex end = grid_.cell_of({o.x + far * ca, o.y + far * sa});
     const Segment* sg = &segs_[static_cast<size_t>(k) * nc];
+    std::fill(stopped_.begin(), stopped_.end(), 0);
     walk_line(c0, end, [&](CellIndex c) {
       const int i = grid_.index(c);
-      if (stamp_[i] >= miss_stamp) return true;  // missed or hit already this scan
       const double d = ((c.x + 0.5) * res - o.x) * ca + ((c.y + 0.5) * res - o.y) * sa;
       const bool ever_hit = hit_lo_[i] <= hit_hi_[i];
-      bool clear = false;
-      for (int ch = 0; ch < nc && !clear; ++ch) {
-        if (!(sg[ch].hi > sg[ch].lo) || d < sg[ch].lo - half || d > sg[ch].hi + half) continue;
-        if (!ever_hit) {
-          clear = true;
-          break;
-        }
+      // Channel ch is in band here and, for a cell ever hit, crosses it at
+      // the heights of those hits.
+      auto crosses = [&](int ch) {
+        if (stopped_[ch] || !(sg[ch].hi > sg[ch].lo) || d < sg[ch].lo - half || d > sg[ch].hi + half) return false;
+        if (!ever_hit) return true;
         const double z = h0 + d * sg[ch].tan_elev;
         const double spread = 0.75 * res * std::abs(sg[ch].tan_elev) + height_tol;
-        clear = z + spread >= hit_lo_[i] && z - spread <= hit_hi_[i];
+        return z + spread >= hit_lo_[i] && z - spread <= hit_hi_[i];
+      };
+      // In a column without a return, a beam ends at a surface the map
+      // holds at its height, without clearing it.
+      if (blind_[k] && ever_hit && grid_.classify(data[i]) == CellState::kOccupied) {
+        for (int ch = 0; ch < nc; ++ch) {
+          if (crosses(ch)) stopped_[ch] = 1;
+        }
       }
+      if (stamp_[i] >= miss_stamp) return true;  // missed or hit already this scan
+      bool clear = false;
+      for (int ch = 0; ch < nc && !clear; ++ch) clear = crosses(ch);
       if (clear) {
         stamp_[i] = miss_stamp;
         update(c, i, std::max(min_, data[i] + miss_));

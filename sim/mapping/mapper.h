@@ -19,6 +19,16 @@
 // holes into it. (Sparing the hit's neighbours from misses as well was
 // tried: it left the wall cells in front of the surface unknown for good,
 // 0.5 % of completion on indoor 1.)
+//
+// A column in which no beam returned says "no surface within range" and is
+// traced free to mapping_range_m, but each of its beams only up to the first
+// cell the map holds occupied at that beam's height: a surface the map knows
+// there contradicts the empty column (returns dropped by glass, a black
+// surface or a fault), and a dropped column must not clear the far side of a
+// wall it never saw. A beam that passed over an obstacle at another height
+// goes on, as above. (A 3-D LiDAR's lower beams meet the floor, so with
+// perfect sensing none of its columns is empty; a 2-D LiDAR's column is
+// empty wherever nothing lies within range.)
 #pragma once
 
 #include <cstdint>
@@ -80,6 +90,8 @@ class Mapper {
   };
   std::vector<Segment> segs_;      // per column x channel, in-band planar intervals
   std::vector<float> seg_end_;     // per column: the farthest segment end
+  std::vector<uint8_t> blind_;     // per column: no beam returned
+  std::vector<uint8_t> stopped_;   // per channel, in the column being traced
   struct Channel {
     double tan_e, cos_e, sin_e;
   };

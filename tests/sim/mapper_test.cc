@@ -58,6 +58,27 @@ TEST(Mapper, OneMissDoesNotClearAWallButRepeatedMissesDo) {
   EXPECT_EQ(m.grid().state(c), CellState::kFree);
 }
 
+// A column whose return was dropped (glass, a black surface, a sensor
+// fault) is traced free to the mapping range, but not through a wall the map
+// already holds: the far side stays unknown, and the wall stays.
+TEST(Mapper, AColumnWithoutAReturnDoesNotClearPastAMappedWall) {
+  MapperOptions o;
+  Mapper m(o);
+  Scan wall = synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, 2.02f, Scan::kNoReturn});
+  m.insert(wall);
+  const CellIndex c = m.grid().cell_of({2.12, 0.05});
+  ASSERT_EQ(m.grid().state(c), CellState::kOccupied);
+  Scan dropped = synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, Scan::kNoReturn, Scan::kNoReturn});
+  for (int i = 0; i < 10; ++i) m.insert(dropped);
+  EXPECT_EQ(m.grid().state(c), CellState::kOccupied);
+  for (double x = 2.3; x < 9.9; x += 0.1) {
+    EXPECT_EQ(m.grid().state(m.grid().cell_of({x, 0.05})), CellState::kUnknown) << x;
+  }
+  EXPECT_EQ(m.grid().state(m.grid().cell_of({1.0, 0.05})), CellState::kFree);
+  // The columns that met no wall are still free to the range.
+  EXPECT_EQ(m.grid().state(m.grid().cell_of({0.05, 9.5})), CellState::kFree);
+}
+
 TEST(Mapper, GridGrowsWithTheRobotAndKeepsWhatItKnew) {
   MapperOptions o;
   Mapper m(o);
