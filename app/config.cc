@@ -139,6 +139,7 @@ void read_scan_matching(MapReader r, ScanMatchingConfig* o) {
   r.get("min_score", &m.min_score, Range::closed(0.0, 1.0));
   r.get("prior_weight", &m.prior_weight, Range::closed(0.0, 100.0));
   r.get("max_refused_scans", &o->max_refused_scans, Range::closed(0, 1000));
+  r.get("refine_resolution_m", &o->refine_resolution_m, Range::closed(0.0, 1.0));
   r.finish();
 }
 
@@ -240,6 +241,11 @@ void validate_config(const RunConfig& c, const std::string& source) {
   if (c.scan_matching.enabled && !c.odometry.enabled) {
     throw InputError(source + ": key 'scan_matching.enabled': scan matching corrects odometry drift; it needs "
                      "odometry.enabled (with perfect localisation there is nothing to correct)");
+  }
+  if (c.scan_matching.enabled && c.scan_matching.refine_resolution_m >= c.mapper.resolution_m) {
+    throw InputError(source + ": key 'scan_matching.refine_resolution_m': " +
+                     std::to_string(c.scan_matching.refine_resolution_m) + " m is not finer than mapper.resolution_m (" +
+                     std::to_string(c.mapper.resolution_m) + " m); 0 refines on the robot's map");
   }
   // The costmap stores squared cell distances in 16 bits.
   if (c.navigation.costmap.soft_radius_m / c.mapper.resolution_m > 250.0) {

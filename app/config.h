@@ -51,6 +51,16 @@ struct ScanMatchingConfig {
   // Refused scans in a row left out of the map; the next is mapped at the
   // prediction. 0: every refused scan is mapped at the prediction.
   int max_refused_scans = 10;
+  // The matcher's own map, this fine (m), of the same scans at the same
+  // poses: the search runs on the robot's map, the Gauss-Newton refinement
+  // on this one (Hector SLAM's coarse to fine; Cartographer matches on 5 cm
+  // submaps apart from the map it publishes). On the 0.1 m map alone the
+  // match of a scan against a map drawn from the true poses was off by
+  // 0.7 to 2.3 cm and 0.06 to 0.25 deg on average (the paper scenes),
+  // refined on a 0.05 m map by 0.1 to 0.6 cm and 0.004 to 0.044 deg: a
+  // bias that each new room inherits.
+  // 0: refine on the robot's map.
+  double refine_resolution_m = 0.05;
 };
 
 struct RunConfig {

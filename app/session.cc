@@ -99,6 +99,11 @@ Session::Session(const World& world, const RunConfig& config, const std::string&
       mapper_(config_.mapper),
       nav_(navigation_options(config_)),
       truth_(world_, ground_truth_options(config_)) {
+  if (localised_ && config_.scan_matching.enabled && config_.scan_matching.refine_resolution_m > 0) {
+    MapperOptions fine = config_.mapper;
+    fine.resolution_m = config_.scan_matching.refine_resolution_m;
+    refine_map_.emplace(fine);
+  }
   const GroundTruthOptions gt = ground_truth_options(config_);
   // A robot that cannot move its own width has nothing to explore: say so
   // rather than report a ratio of nothing.
@@ -180,7 +185,7 @@ void Session::sense() {
       mo.max_range_m = config_.mapper.mapping_range_m;
       mo.position_sigma_m = odometry_.position_sigma_m();
       mo.heading_sigma_rad = odometry_.heading_sigma_rad();
-      const ScanMatch m = match_scan(mapper_.grid(), scan_, belief, mo);
+      const ScanMatch m = match_scan(mapper_.grid(), scan_, belief, mo, refine_map_ ? &refine_map_->grid() : nullptr);
       if (m.ok) {
         belief = m.pose;
         odometry_.correct(belief);
@@ -220,6 +225,7 @@ void Session::sense() {
     return;
   }
   mapper_.insert(scan_);
+  if (refine_map_) refine_map_->insert(scan_);
   known_count_.apply(mapper_.last_changes());
   nav_.map_updated(mapper_.grid(), mapper_.last_changes());
   // The trajectory is the true one (ground truth, as the metrics).

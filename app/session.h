@@ -148,6 +148,9 @@ class Session {
   const bool localised_;
   Odometry odometry_;
   Mapper mapper_;
+  // The scan matcher's finer map of the same scans (scan_matching.
+  // refine_resolution_m), when matching is on.
+  std::optional<Mapper> refine_map_;
   Navigation nav_;
   GroundTruth truth_;
   KnownCount known_count_{truth_};  // the region cells the map knows, from each insert's changes

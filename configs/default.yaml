@@ -141,6 +141,9 @@ scan_matching:              # scan-matching front end (sim/mapping/scan_matcher.
   max_angular_window_deg: 30.0 # ... and +- this (deg)
   max_refused_scans: 10     # a refused scan is left out of the map (the robot goes on on its odometry); after
                             #   this many in a row the prediction is mapped after all; 0: refused scans are mapped
+  refine_resolution_m: 0.05 # the matcher's own map of the same scans, this fine (m): the search runs on the robot's
+                            #   map, the Gauss-Newton refinement on this one (coarse to fine, as Hector SLAM); finer
+                            #   than mapper.resolution_m; 0: refine on the robot's map
 
 sensor_faults:              # LiDAR faults beyond range noise, opt-in (sim/truth/sensor_faults.h), seeded by --seed
   angular_noise_deg: 0.0    # per-column azimuth noise, standard deviation (deg)

@@ -9,6 +9,8 @@ scan_matching:
   max_linear_window_m: 1.0  #   up to +-1 m
   max_angular_window_deg: 30.0 # and +-30 deg
   max_refused_scans: 10     # a refused scan is left out of the map, up to this many in a row
+  refine_resolution_m: 0.05 # refined on the matcher's own 0.05 m map (README: a bias of 0.7-2.3 cm and
+                            #   0.06-0.25 deg on the 0.1 m map alone)
   angular_step_deg: 0.5     # heading step (deg)
   refine_iterations: 8      # Gauss-Newton steps
   min_returns: 40           # fewer usable returns: the odometry stands

@@ -54,14 +54,18 @@ void Mapper::insert(const Scan& scan) {
   hits_.clear();
   segs_.resize(static_cast<size_t>(nk) * nc);
   seg_end_.assign(nk, -1.0f);
-  blind_.assign(nk, 1);
   // Each channel's slope and each column's direction, once per scan: both
-  // loops below use them for every beam.
+  // loops below use them for every beam. A sensor with a beam that meets
+  // the floor within its range returns something in every column; an
+  // empty column of such a sensor is a fault (see the header).
   chan_.resize(nc);
+  bool sees_floor = false;
   for (int c = 0; c < nc; ++c) {
     const double e = scan.elevation_rad[c];
     chan_[c] = {std::tan(e), std::cos(e), std::sin(e)};
+    if (e < 0 && h0 > 0 && h0 <= -std::sin(e) * scan.max_range_m) sees_floor = true;
   }
+  blind_.assign(nk, sees_floor ? 1 : 0);
   dir_.resize(nk);
   for (int k = 0; k < nk; ++k) {
     const double a = scan.pose.yaw + scan.azimuth_rad[k];

@@ -20,15 +20,17 @@
 // tried: it left the wall cells in front of the surface unknown for good,
 // 0.5 % of completion on indoor 1.)
 //
-// A column in which no beam returned says "no surface within range" and is
-// traced free to mapping_range_m, but each of its beams only up to the first
-// cell the map holds occupied at that beam's height: a surface the map knows
-// there contradicts the empty column (returns dropped by glass, a black
-// surface or a fault), and a dropped column must not clear the far side of a
-// wall it never saw. A beam that passed over an obstacle at another height
-// goes on, as above. (A 3-D LiDAR's lower beams meet the floor, so with
-// perfect sensing none of its columns is empty; a 2-D LiDAR's column is
-// empty wherever nothing lies within range.)
+// A 3-D LiDAR whose lower beams meet the floor within range returns
+// something in every column; a column in which none of its beams returned
+// is a fault (returns dropped by glass, a black surface, the sensor). Such a
+// column is traced free to mapping_range_m as before, but each of its beams
+// only up to the first cell the map holds occupied at that beam's height: a
+// surface the map knows there contradicts the empty column, and a dropped
+// column must not clear the far side of a wall it never saw. A beam that
+// passed over an obstacle at another height goes on, as above. With perfect
+// sensing no such column occurs. A 2-D LiDAR's column is empty wherever
+// nothing lies within range, so there a dropped column cannot be told from
+// open space, and is traced free to the range (as on a real robot).
 #pragma once
 
 #include <cstdint>

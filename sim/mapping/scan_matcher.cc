@@ -37,9 +37,30 @@ class Patch {
   std::vector<float> p_;
 };
 
+// The same probabilities over the same square, each computed when read:
+// the refinement reads a few thousand cells of a finer map, fewer than the
+// square holds.
+class LazyPatch {
+ public:
+  LazyPatch(const OccupancyGrid& map, CellIndex lo, CellIndex hi)
+      : map_(map), lo_(lo), w_(hi.x - lo.x + 1), h_(hi.y - lo.y + 1) {}
+  double operator()(CellIndex c) const {
+    const int x = c.x - lo_.x, y = c.y - lo_.y;
+    if (x < 0 || y < 0 || x >= w_ || y >= h_) return 0.5;
+    const float l = map_.log_odds(c);
+    return static_cast<float>(1.0 - 1.0 / (1.0 + std::exp(static_cast<double>(l))));
+  }
+
+ private:
+  const OccupancyGrid& map_;
+  CellIndex lo_;
+  int w_, h_;
+};
+
 // Bilinear interpolation of the probability at p (metres) and its
 // gradient (Hector SLAM, Eq. 4-6), on the lattice of cell centres.
-double interpolate(const Patch& probability, double res, Vec2 p, Eigen::Vector2d* grad) {
+template <class Probability>
+double interpolate(const Probability& probability, double res, Vec2 p, Eigen::Vector2d* grad) {
   const double gx = p.x / res - 0.5, gy = p.y / res - 0.5;
   const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
   const double fx = gx - x0, fy = gy - y0;
@@ -54,7 +75,7 @@ double interpolate(const Patch& probability, double res, Vec2 p, Eigen::Vector2d
 }  // namespace
 
 ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& prediction,
-                     const ScanMatcherOptions& o) {
+                     const ScanMatcherOptions& o, const OccupancyGrid* fine) {
   ScanMatch out;
   out.pose = prediction;
   // The returns in the sensor frame, half a cell behind the surface.
@@ -123,7 +144,14 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
   }
 
   // 2. Gauss-Newton refinement (Hector SLAM, Eq. 12-13), each return's
-  // residual weighted 1/N, plus the prior's residuals (wt dx, wt dy, wr dyaw).
+  // residual weighted 1/N, plus the prior's residuals (wt dx, wt dy, wr dyaw),
+  // on the finer map when there is one (Hector's coarse-to-fine: the search
+  // lands within a coarse cell, the fine map's slopes take it the rest).
+  const OccupancyGrid& rmap = fine != nullptr ? *fine : map;
+  const double rres = rmap.resolution();
+  const CellIndex f0 = rmap.cell_of(prediction.position());
+  const int frc = static_cast<int>(std::ceil(reach / rres));
+  const LazyPatch refine_probability(rmap, {f0.x - frc, f0.y - frc}, {f0.x + frc, f0.y + frc});
   Pose2 xi = best_pose;
   const double inv_n = 1.0 / static_cast<double>(pts.size());
   for (int it = 0; it < o.refine_iterations; ++it) {
@@ -133,7 +161,7 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
     for (const Vec2& p : pts) {
       const Vec2 w{xi.x + c * p.x - s * p.y, xi.y + s * p.x + c * p.y};
       Eigen::Vector2d grad;
-      const double m = interpolate(probability, res, w, &grad);
+      const double m = interpolate(refine_probability, rres, w, &grad);
       // dS/dxi = [1 0 -sin(yaw) px - cos(yaw) py; 0 1 cos(yaw) px - sin(yaw) py]
       Eigen::Vector3d J(grad(0), grad(1), grad(0) * (-s * p.x - c * p.y) + grad(1) * (c * p.x - s * p.y));
       H += J * J.transpose();
@@ -155,21 +183,22 @@ ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& pr
     xi = {xi.x + d(0), xi.y + d(1), wrap_angle(xi.yaw + d(2))};
     if (std::hypot(d(0), d(1)) < 1e-4 && std::fabs(d(2)) < 1e-5) break;
   }
-  // The refined pose is kept only if its cost is no higher; the score
-  // reported (and held against min_score) is the fit alone.
-  auto score_at = [&](const Pose2& q) {
+  // The refined pose is kept only if its cost on the refining map is no
+  // higher; the score reported (and held against min_score) is the fit
+  // alone, on the search's map.
+  auto score_at = [&](const auto& prob, double r, const Pose2& q) {
     const double c = std::cos(q.yaw), s = std::sin(q.yaw);
     double sum = 0.0;
     for (const Vec2& p : pts) {
       Eigen::Vector2d grad;
-      sum += interpolate(probability, res, {q.x + c * p.x - s * p.y, q.y + s * p.x + c * p.y}, &grad);
+      sum += interpolate(prob, r, {q.x + c * p.x - s * p.y, q.y + s * p.x + c * p.y}, &grad);
     }
     return sum / static_cast<double>(pts.size());
   };
-  const double refined = score_at(xi), searched = score_at(best_pose);
+  const double refined = score_at(refine_probability, rres, xi), searched = score_at(refine_probability, rres, best_pose);
   const bool take_refined = refined - prior(xi) >= searched - prior(best_pose);
   out.pose = take_refined ? xi : best_pose;
-  out.score = take_refined ? refined : searched;
+  out.score = fine == nullptr ? (take_refined ? refined : searched) : score_at(probability, res, out.pose);
   out.ok = out.score >= o.min_score;
   if (!out.ok) out.pose = prediction;
   return out;

@@ -67,7 +67,9 @@ struct ScanMatch {
   int returns = 0;     // returns used
 };
 
+// `fine`, if given, is a finer map of the same scans (the matcher's own):
+// the search runs on `map`, the refinement on `fine`.
 ScanMatch match_scan(const OccupancyGrid& map, const Scan& scan, const Pose2& prediction,
-                     const ScanMatcherOptions& options);
+                     const ScanMatcherOptions& options, const OccupancyGrid* fine = nullptr);
 
 }  // namespace hphs

@@ -111,7 +111,8 @@ TEST(Localisation, ScanMatchingKeepsThePoseErrorBounded) {
 // left out of the map, the heading jumped by 11 to 23 deg within a second
 // and the run ended stuck at 99.3 % after 361 s, one unreachable goal a
 // cycle in a pocket its own map had closed (measured after: complete at
-// 99.46 %, 120 s, final error 0.14 m).
+// 99.46 %, 120 s, final error 0.14 m; refined on the matcher's 0.05 m map
+// as well: 99.45 %, 115 s, 0.008 m).
 TEST(Localisation, TypicalNoiseWithScanMatchingEndsComplete) {
   World world = load_scene("worlds/maze.yaml");
   RunConfig c;
@@ -147,6 +148,26 @@ TEST(Localisation, NoiseConfigsLoadAndScanMatchingNeedsOdometry) {
   }
   RunConfig c;
   EXPECT_THROW(apply_config_file("configs/noise/scan_matching.yaml", &c), InputError);
+}
+
+// The matcher's refining map must be finer than the robot's; the error
+// names the file and the key.
+TEST(Localisation, ARefiningMapNoFinerThanTheRobotsIsRefused) {
+  RunConfig c;
+  apply_config_file("configs/noise/typical.yaml", &c);
+  apply_config_file("configs/noise/scan_matching.yaml", &c);
+  const std::string path = test::write_temp_file("coarse_refine.yaml", "scan_matching:\n  refine_resolution_m: 0.1\n");
+  try {
+    apply_config_file(path, &c);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("coarse_refine.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scan_matching.refine_resolution_m"), std::string::npos) << e.what();
+  }
+  RunConfig ok;
+  apply_config_file("configs/noise/typical.yaml", &ok);
+  apply_config_file("configs/noise/scan_matching.yaml", &ok);
+  EXPECT_DOUBLE_EQ(ok.scan_matching.refine_resolution_m, 0.05);
 }
 
 }  // namespace

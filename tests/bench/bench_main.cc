@@ -98,22 +98,32 @@ void BM_MapperInsert(benchmark::State& st) {
 BENCHMARK(BM_MapperInsert)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 
 // The scan matcher (issue 19's front end) on a scene's start: the map of
-// ten scans, then one scan matched from a prediction 0.15 m and 3 deg off.
+// ten scans, then one scan matched from a prediction 0.15 m and 3 deg off;
+// range(1) = 1: refined on the matcher's own 0.05 m map, as a run does by
+// default (scan_matching.refine_resolution_m).
 void BM_ScanMatch(benchmark::State& st) {
   World w = scene(static_cast<int>(st.range(0)));
+  const bool refine = st.range(1) != 0;
   Physics physics(w, RobotOptions{}, 0.02);
   Lidar lidar(LidarOptions{}, 1);
   Scan scan;
   Mapper mapper(MapperOptions{});
+  MapperOptions fine_options;
+  fine_options.resolution_m = 0.05;
+  Mapper fine(fine_options);
   for (int i = 0; i < 10; ++i) {
     lidar.scan(physics, w.start, &scan);
     mapper.insert(scan);
+    fine.insert(scan);
   }
   const Pose2 prediction{w.start.x + 0.15, w.start.y - 0.1, w.start.yaw + deg_to_rad(3.0)};
-  for (auto _ : st) benchmark::DoNotOptimize(match_scan(mapper.grid(), scan, prediction, ScanMatcherOptions{}));
-  st.SetLabel(kScenes[st.range(0)]);
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(
+        match_scan(mapper.grid(), scan, prediction, ScanMatcherOptions{}, refine ? &fine.grid() : nullptr));
+  }
+  st.SetLabel(std::string(kScenes[st.range(0)]) + (refine ? ", refined on 0.05 m" : ""));
 }
-BENCHMARK(BM_ScanMatch)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScanMatch)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 // The observable-area reference, once per run (sim/truth/ground_truth.h).
 void BM_GroundTruthObservable(benchmark::State& st) {

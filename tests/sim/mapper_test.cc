@@ -58,25 +58,52 @@ TEST(Mapper, OneMissDoesNotClearAWallButRepeatedMissesDo) {
   EXPECT_EQ(m.grid().state(c), CellState::kFree);
 }
 
-// A column whose return was dropped (glass, a black surface, a sensor
-// fault) is traced free to the mapping range, but not through a wall the map
-// already holds: the far side stays unknown, and the wall stays.
-TEST(Mapper, AColumnWithoutAReturnDoesNotClearPastAMappedWall) {
-  MapperOptions o;
-  Mapper m(o);
-  Scan wall = synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, 2.02f, Scan::kNoReturn});
-  m.insert(wall);
-  const CellIndex c = m.grid().cell_of({2.12, 0.05});
-  ASSERT_EQ(m.grid().state(c), CellState::kOccupied);
-  Scan dropped = synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, Scan::kNoReturn, Scan::kNoReturn});
+// The same columns from a two-channel 3-D LiDAR at 0.75 m: a level beam
+// (the band's return, as given) and one 0.2 rad down that meets the floor
+// within range (or the same surface first). kDropped: neither returned.
+constexpr float kDropped = -2.0f;
+Scan synthetic_3d_scan(Pose2 pose, const std::vector<float>& band) {
+  Scan s = synthetic_scan(pose, band);
+  const float down = -0.2f;
+  s.elevation_rad = {0.0f, down};
+  const int n = s.columns();
+  const float floor_range = static_cast<float>(s.mount_height_m / std::sin(-down));
+  s.range_m.assign(2 * n, Scan::kNoReturn);
+  for (int k = 0; k < n; ++k) {
+    if (band[k] == kDropped) {
+      s.band_range_m[k] = Scan::kNoReturn;
+      continue;
+    }
+    s.range_m[k] = band[k];
+    s.range_m[n + k] = band[k] == Scan::kNoReturn ? floor_range : std::min(floor_range, band[k] / std::cos(down));
+  }
+  return s;
+}
+
+// A column whose returns were all dropped (glass, a black surface, a
+// sensor fault) is traced free to the mapping range, but not through a wall
+// the map already holds: the far side stays unknown, and the wall stays.
+// A 2-D LiDAR's empty column is open space and is traced free as before.
+TEST(Mapper, ADroppedColumnDoesNotClearPastAMappedWall) {
+  Mapper m{MapperOptions{}};
+  m.insert(synthetic_3d_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, 2.02f, Scan::kNoReturn}));
+  const CellIndex wall = m.grid().cell_of({2.12, 0.05});
+  ASSERT_EQ(m.grid().state(wall), CellState::kOccupied);
+  const Scan dropped = synthetic_3d_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, kDropped, Scan::kNoReturn});
   for (int i = 0; i < 10; ++i) m.insert(dropped);
-  EXPECT_EQ(m.grid().state(c), CellState::kOccupied);
+  EXPECT_EQ(m.grid().state(wall), CellState::kOccupied);
   for (double x = 2.3; x < 9.9; x += 0.1) {
     EXPECT_EQ(m.grid().state(m.grid().cell_of({x, 0.05})), CellState::kUnknown) << x;
   }
   EXPECT_EQ(m.grid().state(m.grid().cell_of({1.0, 0.05})), CellState::kFree);
   // The columns that met no wall are still free to the range.
   EXPECT_EQ(m.grid().state(m.grid().cell_of({0.05, 9.5})), CellState::kFree);
+
+  Mapper planar{MapperOptions{}};
+  planar.insert(synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, 2.02f, Scan::kNoReturn}));
+  const Scan open = synthetic_scan({0.05, 0.05, 0.0}, {Scan::kNoReturn, Scan::kNoReturn, Scan::kNoReturn, Scan::kNoReturn});
+  for (int i = 0; i < 3; ++i) planar.insert(open);
+  EXPECT_EQ(planar.grid().state(planar.grid().cell_of({5.0, 0.05})), CellState::kFree);
 }
 
 TEST(Mapper, GridGrowsWithTheRobotAndKeepsWhatItKnew) {

@@ -98,6 +98,49 @@ TEST(ScanMatcher, TheWindowWidensWithTheDriftTheOdometryExpects) {
   EXPECT_LT(std::fabs(rad_to_deg(wrap_angle(wide.pose.yaw - truth.yaw))), 0.5);
 }
 
+// The search lands on the robot's 0.1 m lattice and the refinement on a
+// 0.1 m map keeps part of that quantisation; refined on a 0.05 m map of the
+// same scans (what a run does, scan_matching.refine_resolution_m) the
+// matches of scans taken all over the room come closer to the truth.
+TEST(ScanMatcher, RefinedOnAFinerMapTheMatchComesCloserToTheTruth) {
+  MappedRoom room;
+  MapperOptions fo;
+  fo.resolution_m = 0.05;
+  Mapper fine(fo);
+  Physics physics(room.world, RobotOptions{}, 0.02);
+  Lidar lidar(LidarOptions{}, 1);
+  Scan scan;
+  for (int i = 0; i < 20; ++i) {
+    const Pose2 p{-0.5 + 0.05 * i, -0.5 + 0.03 * i, 0.1 * i};
+    lidar.scan(physics, p, &scan);
+    room.mapper.insert(scan);
+    fine.insert(scan);
+  }
+  ScanMatcherOptions o;
+  o.position_sigma_m = 0.05;
+  o.heading_sigma_rad = deg_to_rad(2.0);
+  double coarse_err = 0.0, fine_err = 0.0, coarse_yaw = 0.0, fine_yaw = 0.0;
+  const int n = 40;
+  for (int i = 0; i < n; ++i) {
+    // Poses within the mapped stretch, predictions off by up to 7 cm and 2 deg.
+    const Pose2 truth{-0.45 + 0.023 * i, -0.48 + 0.0137 * i, 0.05 * i};
+    lidar.scan(physics, truth, &scan);
+    const Pose2 pred{truth.x + 0.07 * std::sin(1.3 * i), truth.y + 0.07 * std::cos(0.7 * i),
+                     truth.yaw + deg_to_rad(2.0 * std::sin(2.1 * i))};
+    const ScanMatch a = match_scan(room.mapper.grid(), scan, pred, o);
+    const ScanMatch b = match_scan(room.mapper.grid(), scan, pred, o, &fine.grid());
+    ASSERT_TRUE(a.ok && b.ok) << i;
+    coarse_err += distance(a.pose.position(), truth.position()) / n;
+    fine_err += distance(b.pose.position(), truth.position()) / n;
+    coarse_yaw += std::fabs(rad_to_deg(wrap_angle(a.pose.yaw - truth.yaw))) / n;
+    fine_yaw += std::fabs(rad_to_deg(wrap_angle(b.pose.yaw - truth.yaw))) / n;
+  }
+  // Measured: 6.7 mm and 0.043 deg on the 0.1 m map, 4.8 mm and 0.025 deg
+  // refined on the 0.05 m map.
+  EXPECT_LT(fine_err, 0.85 * coarse_err);
+  EXPECT_LT(fine_yaw, 0.75 * coarse_yaw);
+}
+
 TEST(ScanMatcher, TooFewReturnsLeaveThePredictionStanding) {
   MappedRoom room;
   Scan scan;
