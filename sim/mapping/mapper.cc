@@ -155,30 +155,36 @@ void Mapper::insert(const Scan& scan) {
     const double far = seg_end_[k];
     const CellIndex end = grid_.cell_of({o.x + far * ca, o.y + far * sa});
     const Segment* sg = &segs_[static_cast<size_t>(k) * nc];
-    std::fill(stopped_.begin(), stopped_.end(), 0);
+    const bool blind = blind_[k] != 0;
+    if (blind) std::fill(stopped_.begin(), stopped_.end(), 0);
+    // Channel ch is in band at d and, for a cell ever hit, crosses it at
+    // the heights of those hits.
+    auto crosses = [&](int ch, double d, int i, bool ever_hit) {
+      if (!(sg[ch].hi > sg[ch].lo) || d < sg[ch].lo - half || d > sg[ch].hi + half) return false;
+      if (!ever_hit) return true;
+      const double z = h0 + d * sg[ch].tan_elev;
+      const double spread = 0.75 * res * std::abs(sg[ch].tan_elev) + height_tol;
+      return z + spread >= hit_lo_[i] && z - spread <= hit_hi_[i];
+    };
+    auto distance_to = [&](CellIndex c) { return ((c.x + 0.5) * res - o.x) * ca + ((c.y + 0.5) * res - o.y) * sa; };
     walk_line(c0, end, [&](CellIndex c) {
       const int i = grid_.index(c);
-      const double d = ((c.x + 0.5) * res - o.x) * ca + ((c.y + 0.5) * res - o.y) * sa;
-      const bool ever_hit = hit_lo_[i] <= hit_hi_[i];
-      // Channel ch is in band here and, for a cell ever hit, crosses it at
-      // the heights of those hits.
-      auto crosses = [&](int ch) {
-        if (stopped_[ch] || !(sg[ch].hi > sg[ch].lo) || d < sg[ch].lo - half || d > sg[ch].hi + half) return false;
-        if (!ever_hit) return true;
-        const double z = h0 + d * sg[ch].tan_elev;
-        const double spread = 0.75 * res * std::abs(sg[ch].tan_elev) + height_tol;
-        return z + spread >= hit_lo_[i] && z - spread <= hit_hi_[i];
-      };
       // In a column without a return, a beam ends at a surface the map
       // holds at its height, without clearing it.
-      if (blind_[k] && ever_hit && grid_.classify(data[i]) == CellState::kOccupied) {
+      if (blind && hit_lo_[i] <= hit_hi_[i] && grid_.classify(data[i]) == CellState::kOccupied) {
+        const double d = distance_to(c);
         for (int ch = 0; ch < nc; ++ch) {
-          if (crosses(ch)) stopped_[ch] = 1;
+          if (!stopped_[ch] && crosses(ch, d, i, true)) stopped_[ch] = 1;
         }
       }
       if (stamp_[i] >= miss_stamp) return true;  // missed or hit already this scan
+      const double d = distance_to(c);
+      const bool ever_hit = hit_lo_[i] <= hit_hi_[i];
       bool clear = false;
-      for (int ch = 0; ch < nc && !clear; ++ch) clear = crosses(ch);
+      for (int ch = 0; ch < nc && !clear; ++ch) {
+        if (blind && stopped_[ch]) continue;
+        clear = crosses(ch, d, i, ever_hit);
+      }
       if (clear) {
         stamp_[i] = miss_stamp;
         update(c, i, std::max(min_, data[i] + miss_));
