@@ -325,9 +325,31 @@ void Session::act(const std::optional<DriveCommand>& command) {
   }
   Pose2 after = physics_.pose();
   if (localised_) odometry_.step(before, after);
+  if (config_.robot.bumper) feel_contacts(after);
   distance_m_ += distance(before.position(), after.position());
   ++tick_;
   sensed_ = false;
+}
+
+// The bumper: each contact begun this step within +-90 deg of the heading
+// is where the robot believes it is, relative to its body: the point half a
+// cell past the contact, along the bearing, is marked an obstacle at the
+// bottom of the body, below any LiDAR plane.
+void Session::feel_contacts(const Pose2& truth) {
+  const Pose2 belief = localised_ ? odometry_.estimate() : truth;
+  const double reach = 0.5 * config_.mapper.resolution_m;
+  const auto z_lo = static_cast<float>(config_.robot.ground_clearance_m);
+  const auto z_hi = static_cast<float>(config_.robot.ground_clearance_m + 0.05);
+  for (const Vec2& contact : physics_.episodes_begun()) {
+    const Vec2 rel{contact.x - truth.x, contact.y - truth.y};
+    const double r = norm(rel);
+    if (r < 1e-9) continue;
+    const double bearing = wrap_angle(std::atan2(rel.y, rel.x) - truth.yaw);
+    if (std::fabs(bearing) > 0.5 * kPi) continue;
+    const double a = belief.yaw + bearing, d = r + reach;
+    mapper_.mark_obstacle({belief.x + d * std::cos(a), belief.y + d * std::sin(a)}, z_lo, z_hi);
+    if (trace_) std::fprintf(stderr, "bumper: contact at %.0f deg marked\n", rad_to_deg(bearing));
+  }
 }
 
 void Session::run_scan_cycle(const std::optional<DriveCommand>& command) {

@@ -151,6 +151,7 @@ class Session {
   // The scan matcher's finer map of the same scans (scan_matching.
   // refine_resolution_m), when matching is on.
   std::optional<Mapper> refine_map_;
+  void feel_contacts(const Pose2& truth);
   Navigation nav_;
   GroundTruth truth_;
   KnownCount known_count_{truth_};  // the region cells the map knows, from each insert's changes

@@ -30,6 +30,9 @@ robot:
   max_yaw_rate_dps: 90.0    # yaw-rate limit (deg/s)
   max_accel_mps2: 2.5       # linear acceleration limit (m/s^2)
   max_yaw_accel_dps2: 360.0 # yaw acceleration limit (deg/s^2)
+  bumper: false             # a front bumper: a contact within +-90 deg of the heading marks its cell occupied
+                            #   in the robot's map (below the LiDAR's plane, beams do not clear it); off: only
+                            #   the LiDAR maps
 
 lidar:
   channels: 16              # beams, evenly spread over the elevation range (VLP-16 / RS-Helios-16P)

@@ -14,6 +14,7 @@ robot:
   max_yaw_rate_dps: 180.0   # [kobuki] maximum rotational velocity 180 deg/s
   max_accel_mps2: 1.0       # ours (kobuki_velocity_smoother's default accel_lim_v 1.0 m/s^2)
   max_yaw_accel_dps2: 360.0 # ours
+  bumper: true              # [kobuki] three bumpers (left, centre, right) at the front
 
 lidar:                      # a 2-D LiDAR: one channel, its plane at the mount height
   channels: 1

@@ -12,6 +12,11 @@ struct RobotOptions {
   double max_yaw_rate_dps = 90.0;
   double max_accel_mps2 = 2.5;
   double max_yaw_accel_dps2 = 360.0;
+  // A front bumper (the Kobuki's three switches): a contact within +-90 deg
+  // of the heading marks its cell occupied in the robot's own map, at the
+  // bottom of the body, as kobuki_bumper2pc feeds a costmap. Off: the
+  // robot learns of an obstacle only from its LiDAR.
+  bool bumper = false;
 };
 
 }  // namespace hphs

@@ -38,6 +38,12 @@ void Mapper::remap_heights() {
   hz_h_ = h;
 }
 
+void Mapper::mark_obstacle(Vec2 p, float z_lo, float z_hi) {
+  const CellIndex c = grid_.cell_of(p);
+  marks_.push_back({c, z_lo});
+  marks_.push_back({c, z_hi});
+}
+
 void Mapper::insert(const Scan& scan) {
   const int nk = scan.columns();
   const int nc = scan.channels();
@@ -76,6 +82,7 @@ void Mapper::insert(const Scan& scan) {
     lo = {std::min(lo.x, e.x), std::min(lo.y, e.y)};
     hi = {std::max(hi.x, e.x), std::max(hi.y, e.y)};
   };
+  for (const Hit& m : marks_) widen(m.cell);
   for (int k = 0; k < nk; ++k) {
     const double ca = dir_[k].x, sa = dir_[k].y;
     for (int c = 0; c < nc; ++c) {
@@ -142,6 +149,16 @@ void Mapper::insert(const Scan& scan) {
     stamp_[i] = hit_stamp;
     update(h.cell, i, std::min(max_, data[i] + hit_));
   }
+  // A felt obstacle is certain: the cell goes to the clamp, whatever the
+  // beams said before.
+  for (const Hit& m : marks_) {
+    const int i = grid_.index(m.cell);
+    hit_lo_[i] = std::min(hit_lo_[i], m.z);
+    hit_hi_[i] = std::max(hit_hi_[i], m.z);
+    stamp_[i] = hit_stamp;
+    update(m.cell, i, max_);
+  }
+  marks_.clear();
   // Bresenham from the sensor cell to the farthest in-band end of each
   // column; a cell gets a miss if some channel's in-band interval covers it
   // and, if the cell was ever hit, that channel crossed it at the heights of

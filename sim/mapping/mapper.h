@@ -57,6 +57,11 @@ class Mapper {
   explicit Mapper(const MapperOptions& options);
 
   void insert(const Scan& scan);
+  // An obstacle felt (a bumper's contact) at p, between the heights z_lo and
+  // z_hi: its cell is set occupied (the clamp) with the next scan, so that
+  // scan's changes hold it; a beam that passes over or under those heights
+  // does not clear it.
+  void mark_obstacle(Vec2 p, float z_lo, float z_hi);
 
   const OccupancyGrid& grid() const { return grid_; }
   const MapperOptions& options() const { return options_; }
@@ -87,6 +92,7 @@ class Mapper {
     float z;
   };
   std::vector<Hit> hits_;
+  std::vector<Hit> marks_;  // felt since the last insert
   struct Segment {
     float lo, hi, tan_elev;
   };

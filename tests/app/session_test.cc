@@ -63,6 +63,36 @@ TEST(Session, ACallerDrivesWithoutAPlanner) {
   EXPECT_GT(r.summary.completion, 0.3);
 }
 
+// A TurtleBot2-like robot (a 2-D LiDAR at 0.3 m) drives into a 0.1 m box
+// its LiDAR passes over. With a bumper the contact marks the box's cell
+// occupied in the robot's map, and the beams over it do not clear it;
+// without one the map says free where the robot is pinned.
+TEST(Session, ABumperMarksWhatTheLidarPassesOver) {
+  World world = test::square_room(4.0);
+  world.primitives.push_back(test::box(1.0, -0.6, 1.4, 0.6, 0.0, 0.1));
+  for (bool bumper : {false, true}) {
+    RunConfig config = short_run(8);
+    config.robot.radius_m = 0.176;
+    config.robot.ground_clearance_m = 0.015;
+    config.robot.height_m = 0.42;
+    config.robot.bumper = bumper;
+    config.lidar.channels = 1;
+    config.lidar.min_elevation_deg = config.lidar.max_elevation_deg = 0.0;
+    config.lidar.mount_height_m = 0.3;
+    Session s(world, config, "", 1);
+    while (!s.finished()) s.run_scan_cycle(DriveCommand{0.3, 0.0});
+    EXPECT_LT(s.pose().x, 1.0 - 0.15) << bumper;  // pinned against the box
+    const CellState at_box = s.map().state(s.map().cell_of({1.05, world.start.y}));
+    if (bumper) {
+      EXPECT_EQ(at_box, CellState::kOccupied);
+    } else {
+      EXPECT_EQ(at_box, CellState::kFree);
+    }
+    const RunResult r = s.finish();
+    EXPECT_GT(r.summary.collisions_unmapped, 0) << bumper;
+  }
+}
+
 // A goal handed to navigation is driven to and reported reached.
 TEST(Session, NavigationReportsAGoalSet) {
   World world = test::square_room(3.0);
