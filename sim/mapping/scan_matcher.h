@@ -12,7 +12,10 @@
 //     each translation a shift of cell indices.
 //  2. Refinement: Gauss-Newton on sum_i (1 - M(S_i(xi)))^2, M the bilinear
 //     interpolation of the occupancy probability and S_i the i-th return
-//     under pose xi (Hector's Eq. 7-13), from the best search pose.
+//     under pose xi (Hector's Eq. 7-13), from the best search pose; on a
+//     finer map of the same scans when one is given (coarse to fine, as
+//     Hector's map pyramid), which takes out most of the bias the 0.1 m
+//     lattice leaves (app/config.h, refine_resolution_m).
 // Both stages weigh the fit against the distance from the prediction, as
 // Cartographer's scan matchers do (translation and rotation residuals of
 // its CeresScanMatcher2D, the delta cost of its correlative matcher):
