@@ -129,6 +129,8 @@ class Session {
   int append_coverage(int64_t tick, RunResult* r) const;
   double record_coverage(int64_t tick);
   void plan_cycle(double t);
+  // The bumper (robot.bumper): marks this step's front contacts in the map.
+  void feel_contacts(const Pose2& truth);
 
   const World world_;
   const RunConfig config_;
@@ -151,7 +153,6 @@ class Session {
   // The scan matcher's finer map of the same scans (scan_matching.
   // refine_resolution_m), when matching is on.
   std::optional<Mapper> refine_map_;
-  void feel_contacts(const Pose2& truth);
   Navigation nav_;
   GroundTruth truth_;
   KnownCount known_count_{truth_};  // the region cells the map knows, from each insert's changes

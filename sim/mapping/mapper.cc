@@ -39,9 +39,7 @@ void Mapper::remap_heights() {
 }
 
 void Mapper::mark_obstacle(Vec2 p, float z_lo, float z_hi) {
-  const CellIndex c = grid_.cell_of(p);
-  marks_.push_back({c, z_lo});
-  marks_.push_back({c, z_hi});
+  marks_.push_back({grid_.cell_of(p), z_lo, z_hi});
 }
 
 void Mapper::insert(const Scan& scan) {
@@ -82,7 +80,7 @@ void Mapper::insert(const Scan& scan) {
     lo = {std::min(lo.x, e.x), std::min(lo.y, e.y)};
     hi = {std::max(hi.x, e.x), std::max(hi.y, e.y)};
   };
-  for (const Hit& m : marks_) widen(m.cell);
+  for (const Mark& m : marks_) widen(m.cell);
   for (int k = 0; k < nk; ++k) {
     const double ca = dir_[k].x, sa = dir_[k].y;
     for (int c = 0; c < nc; ++c) {
@@ -151,10 +149,10 @@ void Mapper::insert(const Scan& scan) {
   }
   // A felt obstacle is certain: the cell goes to the clamp, whatever the
   // beams said before.
-  for (const Hit& m : marks_) {
+  for (const Mark& m : marks_) {
     const int i = grid_.index(m.cell);
-    hit_lo_[i] = std::min(hit_lo_[i], m.z);
-    hit_hi_[i] = std::max(hit_hi_[i], m.z);
+    hit_lo_[i] = std::min(hit_lo_[i], m.z_lo);
+    hit_hi_[i] = std::max(hit_hi_[i], m.z_hi);
     stamp_[i] = hit_stamp;
     update(m.cell, i, max_);
   }

@@ -92,7 +92,11 @@ class Mapper {
     float z;
   };
   std::vector<Hit> hits_;
-  std::vector<Hit> marks_;  // felt since the last insert
+  struct Mark {
+    CellIndex cell;
+    float z_lo, z_hi;
+  };
+  std::vector<Mark> marks_;  // felt since the last insert
   struct Segment {
     float lo, hi, tan_elev;
   };

@@ -10,6 +10,11 @@ namespace hphs {
 
 namespace {
 
+// A cell's occupancy probability from its log-odds, as the matcher reads it.
+float probability_of(float log_odds) {
+  return static_cast<float>(1.0 - 1.0 / (1.0 + std::exp(static_cast<double>(log_odds))));
+}
+
 // The occupancy probabilities of the map's cells around the robot,
 // computed once per match (the search reads each cell dozens of times);
 // a never-observed cell (log-odds 0) and anything outside is 0.5, as in
@@ -20,8 +25,7 @@ class Patch {
     p_.resize(static_cast<size_t>(w_) * h_);
     for (int y = 0; y < h_; ++y) {
       for (int x = 0; x < w_; ++x) {
-        const float l = map.log_odds({lo.x + x, lo.y + y});
-        p_[static_cast<size_t>(y) * w_ + x] = static_cast<float>(1.0 - 1.0 / (1.0 + std::exp(static_cast<double>(l))));
+        p_[static_cast<size_t>(y) * w_ + x] = probability_of(map.log_odds({lo.x + x, lo.y + y}));
       }
     }
   }
@@ -47,8 +51,7 @@ class LazyPatch {
   double operator()(CellIndex c) const {
     const int x = c.x - lo_.x, y = c.y - lo_.y;
     if (x < 0 || y < 0 || x >= w_ || y >= h_) return 0.5;
-    const float l = map_.log_odds(c);
-    return static_cast<float>(1.0 - 1.0 / (1.0 + std::exp(static_cast<double>(l))));
+    return probability_of(map_.log_odds(c));
   }
 
  private:
