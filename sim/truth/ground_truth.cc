@@ -177,23 +177,39 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
   // cell along a ray is skipped and none behind a corner is counted. Every
   // viewpoint is a cell centre, so a ray's cells, as offsets from its
   // viewpoint, are the same from every one: each direction is walked once,
-  // up to the range, into a table, and the viewpoints only replay it (the
-  // same cells in the same order as walking each ray, at a fraction of the
-  // cost; this sweep was a sixth of a maze run).
-  std::vector<uint8_t> seen(n, 0);
+  // up to the range. Rays share their first cells (near the viewpoint, 360
+  // rays cross a few dozen cells), so the walks are merged into a prefix
+  // tree of cells, laid out depth first with, per node, where its subtree
+  // ends. A viewpoint replays the tree: a node is reached when every cell
+  // before it on its rays was free; an occupied cell is marked and its
+  // subtree skipped, as each ray through it stops there. The cells marked
+  // are those the rays mark one by one, at a fifth to a half of the steps
+  // in a building (the sweep was a sixth of a maze run).
   const double range = o.mapping_range_m / res;
   const int rays = std::max(8, o.sweep_rays);
-  struct Step {
-    int dx, dy;
+  // The truth laid out with a border wider than the range, one byte a cell:
+  // the border stops a ray as an occupied cell does, so the replay needs no
+  // bounds test (what it marks there is never read), and the seen bit lives
+  // beside the occupancy it is read with.
+  constexpr uint8_t kOcc = 1, kSeen = 2;
+  const int pad = static_cast<int>(std::ceil(range)) + 2;
+  const int pw = width_ + 2 * pad;
+  std::vector<uint8_t> cells(static_cast<size_t>(pw) * (height_ + 2 * pad), kOcc);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) cells[static_cast<size_t>(y + pad) * pw + x + pad] = occ_[y * width_ + x] ? kOcc : 0;
+  }
+  struct TrieNode {
+    int offset;                 // the cell, as an offset from the viewpoint's in `cells`
+    std::vector<int> children;  // node indices
   };
-  std::vector<Step> steps;
-  std::vector<size_t> ray_first(rays + 1, 0);
+  std::vector<TrieNode> trie(1, TrieNode{0, {}});  // the root: the viewpoint itself
   for (int k = 0; k < rays; ++k) {
     const double dx = std::cos(2.0 * M_PI * (k + 0.5) / rays), dy = std::sin(2.0 * M_PI * (k + 0.5) / rays);
     int x = 0, y = 0;
     const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
     const double tdx = std::abs(1.0 / dx), tdy = std::abs(1.0 / dy);
     double tx = 0.5 * tdx, ty = 0.5 * tdy;  // from the centre to the first x / y boundary
+    int node = 0;
     for (;;) {
       double t;
       if (tx < ty) {
@@ -206,22 +222,86 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
         y += sy;
       }
       if (t > range) break;
-      steps.push_back({x, y});
-    }
-    ray_first[k + 1] = steps.size();
-  }
-  for (int v : views) {
-    const int vx = v % width_, vy = v / width_;
-    seen[v] = 1;
-    for (int k = 0; k < rays; ++k) {
-      for (size_t q = ray_first[k]; q < ray_first[k + 1]; ++q) {
-        const int x = vx + steps[q].dx, y = vy + steps[q].dy;
-        if (x < 0 || y < 0 || x >= width_ || y >= height_) break;
-        const int i = y * width_ + x;
-        seen[i] = 1;
-        if (occ_[i]) break;
+      const int offset = y * pw + x;
+      int next = -1;
+      for (int c : trie[node].children) {
+        if (trie[c].offset == offset) next = c;
       }
+      if (next < 0) {
+        next = static_cast<int>(trie.size());
+        trie[node].children.push_back(next);
+        trie.push_back(TrieNode{offset, {}});
+      }
+      node = next;
     }
+  }
+  // Depth first, without the root: each node's offset and the index just
+  // past its subtree.
+  struct Node {
+    int offset, skip;
+  };
+  std::vector<Node> tree;
+  tree.reserve(trie.size());
+  {
+    std::vector<std::pair<int, size_t>> dfs{{0, 0}};  // node, next child
+    std::vector<size_t> open;                          // where the nodes on `dfs` (but the root) lie
+    while (!dfs.empty()) {
+      const int node = dfs.back().first;
+      const size_t cursor = dfs.back().second++;
+      if (cursor < trie[node].children.size()) {
+        const int child = trie[node].children[cursor];
+        open.push_back(tree.size());
+        tree.push_back({trie[child].offset, 0});
+        dfs.push_back({child, 0});
+        continue;
+      }
+      if (node != 0) {
+        tree[open.back()].skip = static_cast<int>(tree.size());
+        open.pop_back();
+      }
+      dfs.pop_back();
+    }
+  }
+  uint8_t* const g = cells.data();
+  const Node* const t = tree.data();
+  const int nodes = static_cast<int>(tree.size());
+  // Each replay is a chain of dependent loads (the next node depends on the
+  // cell just read), so four viewpoints are replayed side by side, for the
+  // processor to overlap their chains; a lane that finishes takes the next
+  // viewpoint.
+  constexpr int kLanes = 4;
+  struct Lane {
+    uint8_t* base = nullptr;  // the viewpoint's cell; null: idle
+    int q = 0;                // the next node
+  };
+  Lane lanes[kLanes];
+  size_t next_view = 0;
+  auto start = [&](Lane& lane) {
+    if (next_view == views.size()) {
+      lane.base = nullptr;
+      return;
+    }
+    const int v = views[next_view++];
+    lane.base = g + static_cast<size_t>(v / width_ + pad) * pw + v % width_ + pad;
+    *lane.base |= kSeen;
+    lane.q = 0;
+  };
+  for (Lane& lane : lanes) start(lane);
+  for (bool busy = true; busy;) {
+    busy = false;
+    for (Lane& lane : lanes) {
+      if (!lane.base) continue;
+      busy = true;
+      uint8_t* const c = lane.base + t[lane.q].offset;
+      const uint8_t here = *c;
+      *c = here | kSeen;
+      lane.q = (here & kOcc) ? t[lane.q].skip : lane.q + 1;
+      if (lane.q >= nodes) start(lane);
+    }
+  }
+  std::vector<uint8_t> seen(n, 0);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) seen[y * width_ + x] = (cells[static_cast<size_t>(y + pad) * pw + x + pad] & kSeen) != 0;
   }
 
   // 3. Seen cells, plus occupied cells bordering seen free cells.
