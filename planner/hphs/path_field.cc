@@ -56,20 +56,57 @@ void PathField::update(const Costmap& cm, int factor, const std::vector<CellChan
 }
 
 void PathField::expand(Vec2 from) {
-  dist_.assign(passable_.size(), -1.0f);
+  const size_t n = passable_.size();
+  dist_.assign(n, -1.0f);
   int sx, sy;
   const int s = coarse_index(from, &sx, &sy);
   if (s < 0) return;
-  // The robot's own cell is the source even inside the inflation; the
-  // grid itself stays the costmap's.
+  // Dijkstra with a bucket queue (Dial's): buckets half a cell wide, so a
+  // step (at least a cell) always lands in a later bucket, and every label
+  // in the bucket being emptied is final, whatever order it is emptied in.
+  // The distances are the search's unique fixed point (planner/navigation/
+  // best_first.h), those of a heap-ordered Dijkstra, at O(1) a push and pop
+  // instead of O(log n): this search was a tenth of an HPHS run. The robot's
+  // own cell is the source even inside the inflation; the grid itself stays
+  // the costmap's.
   const float cell = static_cast<float>(cell_m_);
-  search_.run(
-      w_, h_, s, 0.0f, [&](int, int j, int k) { return passable_[j] ? kNeighbourStep[k] * cell : -1.0f; },
-      [](int, int) { return 0.0f; },
-      [&](int i, float g) {
-        dist_[i] = g;
-        return true;
-      });
+  float step[8];
+  for (int k = 0; k < 8; ++k) step[k] = kNeighbourStep[k] * cell;
+  const float buckets_per_m = 2.0f / cell;
+  const int off[8] = {1, -1, w_, -w_, w_ + 1, -w_ + 1, w_ - 1, -w_ - 1};
+  label_.assign(n, INFINITY);
+  for (std::vector<int>& bucket : buckets_) bucket.clear();
+  auto push = [&](int j, float g) {
+    const size_t b = static_cast<size_t>(g * buckets_per_m);
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    buckets_[b].push_back(j);
+  };
+  label_[s] = 0.0f;
+  push(s, 0.0f);
+  for (size_t b = 0; b < buckets_.size(); ++b) {
+    // Steps from this bucket land in later ones, so it does not grow here
+    // (the outer vector may: index, not iterators).
+    for (size_t e = 0; e < buckets_[b].size(); ++e) {
+      const int i = buckets_[b][e];
+      if (dist_[i] >= 0.0f) continue;  // settled from a lower bucket
+      const float gi = label_[i];
+      dist_[i] = gi;
+      const int x = i % w_, y = i / w_;
+      const bool inner = x > 0 && y > 0 && x < w_ - 1 && y < h_ - 1;
+      for (int k = 0; k < 8; ++k) {
+        if (!inner) {
+          const int nx = x + kNeighbourDx[k], ny = y + kNeighbourDy[k];
+          if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
+        }
+        const int j = i + off[k];
+        if (dist_[j] >= 0.0f || !passable_[j]) continue;
+        const float ng = gi + step[k];
+        if (ng >= label_[j]) continue;
+        label_[j] = ng;
+        push(j, ng);
+      }
+    }
+  }
 }
 
 int PathField::coarse_index(Vec2 p, int* cx, int* cy) const {

@@ -38,8 +38,9 @@ class PathField {
   double cell_m_ = 0.3;
   int ox_ = 0, oy_ = 0, w_ = 0, h_ = 0;  // coarse origin (global coarse index) and size
   std::vector<uint8_t> passable_;
-  std::vector<float> dist_;  // metres; < 0 unreached
-  BestFirst search_;
+  std::vector<float> dist_;   // metres; < 0 unreached
+  std::vector<float> label_;  // the search's tentative distances
+  std::vector<std::vector<int>> buckets_;  // the search's queue: cells by distance, half a coarse cell a bucket
   int generation_ = -1;
   const OccupancyGrid* map_ = nullptr;
   int coarse_index(Vec2 p, int* cx, int* cy) const;

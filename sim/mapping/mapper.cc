@@ -182,6 +182,25 @@ void Mapper::insert(const Scan& scan) {
       return z + spread >= hit_lo_[i] && z - spread <= hit_hi_[i];
     };
     auto distance_to = [&](CellIndex c) { return ((c.x + 0.5) * res - o.x) * ca + ((c.y + 0.5) * res - o.y) * sa; };
+    // A cell never hit is cleared where some channel's in-band interval
+    // covers it. When every interval starts at the same distance (a sensor
+    // mounted inside the band: all start at the sensor), their union is one
+    // interval, which answers that without a pass over the channels.
+    bool one_interval = !blind;
+    double union_lo = 0.0, union_hi = -1.0;
+    bool any = false;
+    for (int ch = 0; ch < nc && one_interval; ++ch) {
+      if (!(sg[ch].hi > sg[ch].lo)) continue;
+      if (!any) {
+        union_lo = sg[ch].lo - half;
+        union_hi = sg[ch].hi + half;
+        any = true;
+      } else if (sg[ch].lo - half != union_lo) {
+        one_interval = false;
+      } else {
+        union_hi = std::max(union_hi, sg[ch].hi + half);
+      }
+    }
     walk_line(c0, end, [&](CellIndex c) {
       const int i = grid_.index(c);
       // In a column without a return, a beam ends at a surface the map
@@ -196,9 +215,13 @@ void Mapper::insert(const Scan& scan) {
       const double d = distance_to(c);
       const bool ever_hit = hit_lo_[i] <= hit_hi_[i];
       bool clear = false;
-      for (int ch = 0; ch < nc && !clear; ++ch) {
-        if (blind && stopped_[ch]) continue;
-        clear = crosses(ch, d, i, ever_hit);
+      if (!ever_hit && one_interval) {
+        clear = d >= union_lo && d <= union_hi;
+      } else {
+        for (int ch = 0; ch < nc && !clear; ++ch) {
+          if (blind && stopped_[ch]) continue;
+          clear = crosses(ch, d, i, ever_hit);
+        }
       }
       if (clear) {
         stamp_[i] = miss_stamp;
