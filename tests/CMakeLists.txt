@@ -12,6 +12,7 @@ add_executable(hphs_tests
   sim/scan_matcher_test.cc
   sim/sensor_faults_test.cc
   sim/ground_truth_test.cc
+  sim/ray_tree_test.cc
   sim/generate_test.cc
   sim/import_test.cc
   sim/gazebo_import_test.cc

@@ -1,5 +1,7 @@
 #include "planner/common/frontier_rules.h"
 
+#include "sim/core/ray_tree.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,22 +40,42 @@ void PhantomFrontiers::update(const OccupancyGrid& map, Vec2 sensor) {
   const CellIndex from = map.cell_of(sensor);
   if (!map.contains(from)) return;
   const double range_cells = options_.view_range_m / map.resolution();
-  for (int k = 0; k < options_.rays; ++k) {
-    const double a = 2.0 * kPi * k / options_.rays;
-    const CellIndex to{from.x + static_cast<int>(std::lround(range_cells * std::cos(a))),
-                       from.y + static_cast<int>(std::lround(range_cells * std::sin(a)))};
-    walk_line(from, to, [&](CellIndex c) {
-      if (c == from) return true;
-      if (!map.contains(c)) return false;
-      const int i = map.index(c);
-      const CellState s = map.state_at(i);
-      if (s == CellState::kFree) return true;
-      if (s == CellState::kUnknown && epoch_[i] != current_) {
-        epoch_[i] = current_;
-        if (views_[i] < 255) ++views_[i];
-      }
-      return false;  // the first cell that is not free ends the look
-    });
+  if (range_cells != tree_range_cells_) {
+    // The rays' Bresenham lines, as offsets from the robot's cell (a line's
+    // cells depend only on its end's offset), merged into one tree.
+    std::vector<std::vector<CellIndex>> rays(options_.rays);
+    for (int k = 0; k < options_.rays; ++k) {
+      const double a = 2.0 * kPi * k / options_.rays;
+      const CellIndex to{static_cast<int>(std::lround(range_cells * std::cos(a))),
+                         static_cast<int>(std::lround(range_cells * std::sin(a)))};
+      walk_line({0, 0}, to, [&](CellIndex c) {
+        if (c != CellIndex{0, 0}) rays[k].push_back(c);
+        return true;
+      });
+    }
+    tree_ = build_ray_tree(rays);
+    tree_range_cells_ = range_cells;
+  }
+  // Each ray walks free cells; the first cell that is not free (or outside
+  // the map) ends the look, for every ray through it.
+  const int n = static_cast<int>(tree_.size());
+  for (int q = 0; q < n;) {
+    const CellIndex c{from.x + tree_[q].offset.x, from.y + tree_[q].offset.y};
+    if (!map.contains(c)) {
+      q = tree_[q].skip;
+      continue;
+    }
+    const int i = map.index(c);
+    const CellState s = map.state_at(i);
+    if (s == CellState::kFree) {
+      ++q;
+      continue;
+    }
+    if (s == CellState::kUnknown && epoch_[i] != current_) {
+      epoch_[i] = current_;
+      if (views_[i] < 255) ++views_[i];
+    }
+    q = tree_[q].skip;
   }
 }
 

@@ -22,6 +22,7 @@
 
 #include "sim/core/geometry.h"
 #include "sim/core/occupancy_grid.h"
+#include "sim/core/ray_tree.h"
 
 namespace hphs {
 
@@ -60,6 +61,8 @@ class PhantomFrontiers {
   uint32_t current_ = 1;
   bool has_anchor_ = false;
   Vec2 anchor_;                  // where the current epoch began
+  std::vector<RayTreeNode> tree_;  // the looks' rays from the robot's cell, merged
+  double tree_range_cells_ = -1.0;
   void fit(const OccupancyGrid& map);
 };
 

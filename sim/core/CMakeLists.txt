@@ -4,5 +4,6 @@ hphs_object_library(hphs_core
   yaml_reader.cc
   file_io.cc
   occupancy_grid.cc
+  ray_tree.cc
   noise.cc)
 target_link_libraries(hphs_core PUBLIC yaml-cpp)

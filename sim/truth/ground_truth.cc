@@ -1,5 +1,7 @@
 #include "sim/truth/ground_truth.h"
 
+#include "sim/core/ray_tree.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -177,14 +179,13 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
   // cell along a ray is skipped and none behind a corner is counted. Every
   // viewpoint is a cell centre, so a ray's cells, as offsets from its
   // viewpoint, are the same from every one: each direction is walked once,
-  // up to the range. Rays share their first cells (near the viewpoint, 360
-  // rays cross a few dozen cells), so the walks are merged into a prefix
-  // tree of cells, laid out depth first with, per node, where its subtree
-  // ends. A viewpoint replays the tree: a node is reached when every cell
-  // before it on its rays was free; an occupied cell is marked and its
-  // subtree skipped, as each ray through it stops there. The cells marked
-  // are those the rays mark one by one, at a fifth to a half of the steps
-  // in a building (the sweep was a sixth of a maze run).
+  // up to the range, and the walks are merged into a prefix tree of cells
+  // (sim/core/ray_tree.h). A viewpoint replays the tree: a node is reached
+  // when every cell before it on its rays was free; an occupied cell is
+  // marked and its subtree skipped, as each ray through it stops there. The
+  // cells marked are those the rays mark one by one; the sharing is largest
+  // near the viewpoint, where rays in a building mostly end (this sweep was
+  // a sixth of a maze run).
   const double range = o.mapping_range_m / res;
   const int rays = std::max(8, o.sweep_rays);
   // The truth laid out with a border wider than the range, one byte a cell:
@@ -198,18 +199,13 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) cells[static_cast<size_t>(y + pad) * pw + x + pad] = occ_[y * width_ + x] ? kOcc : 0;
   }
-  struct TrieNode {
-    int offset;                 // the cell, as an offset from the viewpoint's in `cells`
-    std::vector<int> children;  // node indices
-  };
-  std::vector<TrieNode> trie(1, TrieNode{0, {}});  // the root: the viewpoint itself
+  std::vector<std::vector<CellIndex>> ray_cells(rays);
   for (int k = 0; k < rays; ++k) {
     const double dx = std::cos(2.0 * M_PI * (k + 0.5) / rays), dy = std::sin(2.0 * M_PI * (k + 0.5) / rays);
     int x = 0, y = 0;
     const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
     const double tdx = std::abs(1.0 / dx), tdy = std::abs(1.0 / dy);
     double tx = 0.5 * tdx, ty = 0.5 * tdy;  // from the centre to the first x / y boundary
-    int node = 0;
     for (;;) {
       double t;
       if (tx < ty) {
@@ -222,46 +218,16 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
         y += sy;
       }
       if (t > range) break;
-      const int offset = y * pw + x;
-      int next = -1;
-      for (int c : trie[node].children) {
-        if (trie[c].offset == offset) next = c;
-      }
-      if (next < 0) {
-        next = static_cast<int>(trie.size());
-        trie[node].children.push_back(next);
-        trie.push_back(TrieNode{offset, {}});
-      }
-      node = next;
+      ray_cells[k].push_back({x, y});
     }
   }
-  // Depth first, without the root: each node's offset and the index just
-  // past its subtree.
+  const std::vector<RayTreeNode> ray_tree = build_ray_tree(ray_cells);
   struct Node {
-    int offset, skip;
+    int offset, skip;  // the cell as an offset in `cells`
   };
   std::vector<Node> tree;
-  tree.reserve(trie.size());
-  {
-    std::vector<std::pair<int, size_t>> dfs{{0, 0}};  // node, next child
-    std::vector<size_t> open;                          // where the nodes on `dfs` (but the root) lie
-    while (!dfs.empty()) {
-      const int node = dfs.back().first;
-      const size_t cursor = dfs.back().second++;
-      if (cursor < trie[node].children.size()) {
-        const int child = trie[node].children[cursor];
-        open.push_back(tree.size());
-        tree.push_back({trie[child].offset, 0});
-        dfs.push_back({child, 0});
-        continue;
-      }
-      if (node != 0) {
-        tree[open.back()].skip = static_cast<int>(tree.size());
-        open.pop_back();
-      }
-      dfs.pop_back();
-    }
-  }
+  tree.reserve(ray_tree.size());
+  for (const RayTreeNode& r : ray_tree) tree.push_back({r.offset.y * pw + r.offset.x, r.skip});
   uint8_t* const g = cells.data();
   const Node* const t = tree.data();
   const int nodes = static_cast<int>(tree.size());
