@@ -1,9 +1,8 @@
 #include "sim/truth/ground_truth.h"
 
-#include "sim/core/ray_tree.h"
-
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace hphs {
 
@@ -161,7 +160,7 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
   // 2. Viewpoints: a lattice of reachable cells (and optionally the boundary
   // of the reachable region, where the robot gets closest to gaps and corners).
   const int step = std::max(1, static_cast<int>(std::lround(o.sweep_spacing_m / res)));
-  std::vector<int> views;
+  std::vector<int> views;  // those off the lattice
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
       int i = y * width_ + x;
@@ -172,7 +171,7 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
         boundary = x == 0 || y == 0 || x == width_ - 1 || y == height_ - 1 || !reach_mask_[i - 1] ||
                    !reach_mask_[i + 1] || !reach_mask_[i - width_] || !reach_mask_[i + width_];
       }
-      if (lattice || boundary || i == si) views.push_back(i);
+      if (!lattice && (boundary || i == si)) views.push_back(i);
     }
   }
   // Rays by exact cell traversal (Amanatides-Woo) from the cell centre, so no
@@ -183,9 +182,9 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
   // (sim/core/ray_tree.h). A viewpoint replays the tree: a node is reached
   // when every cell before it on its rays was free; an occupied cell is
   // marked and its subtree skipped, as each ray through it stops there. The
-  // cells marked are those the rays mark one by one; the sharing is largest
-  // near the viewpoint, where rays in a building mostly end (this sweep was
-  // a sixth of a maze run).
+  // lattice's viewpoints replay it 64 at a time (replay_lattice), the few
+  // others one by one. Either way the cells marked are those the rays mark
+  // one by one (this sweep was a sixth of a maze run; it is now a thirtieth).
   const double range = o.mapping_range_m / res;
   const int rays = std::max(8, o.sweep_rays);
   // The truth laid out with a border wider than the range, one byte a cell:
@@ -231,44 +230,23 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
   uint8_t* const g = cells.data();
   const Node* const t = tree.data();
   const int nodes = static_cast<int>(tree.size());
-  // Each replay is a chain of dependent loads (the next node depends on the
-  // cell just read), so four viewpoints are replayed side by side, for the
-  // processor to overlap their chains; a lane that finishes takes the next
-  // viewpoint.
-  constexpr int kLanes = 4;
-  struct Lane {
-    uint8_t* base = nullptr;  // the viewpoint's cell; null: idle
-    int q = 0;                // the next node
-  };
-  Lane lanes[kLanes];
-  size_t next_view = 0;
-  auto start = [&](Lane& lane) {
-    if (next_view == views.size()) {
-      lane.base = nullptr;
-      return;
-    }
-    const int v = views[next_view++];
-    lane.base = g + static_cast<size_t>(v / width_ + pad) * pw + v % width_ + pad;
-    *lane.base |= kSeen;
-    lane.q = 0;
-  };
-  for (Lane& lane : lanes) start(lane);
-  for (bool busy = true; busy;) {
-    busy = false;
-    for (Lane& lane : lanes) {
-      if (!lane.base) continue;
-      busy = true;
-      uint8_t* const c = lane.base + t[lane.q].offset;
+  // The viewpoints off the lattice (the start, the boundary's), one by one.
+  for (int v : views) {
+    uint8_t* const base = g + static_cast<size_t>(v / width_ + pad) * pw + v % width_ + pad;
+    *base |= kSeen;
+    for (int q = 0; q < nodes;) {
+      uint8_t* const c = base + t[q].offset;
       const uint8_t here = *c;
       *c = here | kSeen;
-      lane.q = (here & kOcc) ? t[lane.q].skip : lane.q + 1;
-      if (lane.q >= nodes) start(lane);
+      q = (here & kOcc) ? t[q].skip : q + 1;
     }
   }
   std::vector<uint8_t> seen(n, 0);
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) seen[y * width_ + x] = (cells[static_cast<size_t>(y + pad) * pw + x + pad] & kSeen) != 0;
   }
+  // The lattice's viewpoints, 64 at a time.
+  replay_lattice(ray_tree, step, pad, &seen);
 
   // 3. Seen cells, plus occupied cells bordering seen free cells.
   region_mask_.assign(n, 0);
@@ -291,6 +269,97 @@ void GroundTruth::sweep(const World& world, const GroundTruthOptions& o) {
         region_mask_[i] = 1;
         region_.push_back({lo_.x + x, lo_.y + y});
       }
+    }
+  }
+}
+
+// Bit-parallel over viewpoints: the lattice's viewpoints of one row are
+// `step` cells apart, so for a tree node at (dx, dy) the cells they reach
+// all lie in one row and one residue class (x mod step), `step` cells
+// apart too. With each row's cells split by residue into bit rows (bit b:
+// x = step * (b - pb) + r), 64 viewpoints side by side read and mark their
+// 64 cells with one shifted word: a node is reached by the viewpoints
+// whose rays were free up to it (a mask per tree depth), marks the cell
+// for all of them, and passes on those for which it is free; a subtree
+// nobody reaches is skipped. The same cells as one viewpoint at a time.
+void GroundTruth::replay_lattice(const std::vector<RayTreeNode>& tree, int step, int pad,
+                                 std::vector<uint8_t>* seen) const {
+  using Wide = unsigned __int128;
+  const int pb = pad / step + 1;  // lattice columns of border on either side
+  const int lattice_cols = (width_ + step - 1) / step;
+  const int words = (lattice_cols + 2 * pb + 63) / 64 + 2;
+  const int rows = height_ + 2 * pad;
+  auto row_of = [&](int r, int y_padded) { return (static_cast<std::ptrdiff_t>(r) * rows + y_padded) * words; };
+  std::vector<uint64_t> free_bits(static_cast<size_t>(step) * rows * words, 0);
+  std::vector<uint64_t> seen_bits(free_bits.size(), 0);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      if (occ_[y * width_ + x]) continue;
+      const int b = x / step + pb;
+      free_bits[row_of(x % step, y + pad) + (b >> 6)] |= uint64_t{1} << (b & 63);
+    }
+  }
+  struct Node {
+    std::ptrdiff_t row;  // the node's bit row from its viewpoints' (residue 0, their row)
+    int shift;      // its bit from its viewpoint's: dx = step * shift + residue
+    int depth, skip;
+  };
+  std::vector<Node> nodes;
+  nodes.reserve(tree.size());
+  std::vector<int> open;  // subtree ends of the nodes above
+  int max_depth = 0;
+  for (size_t q = 0; q < tree.size(); ++q) {
+    while (!open.empty() && static_cast<int>(q) >= open.back()) open.pop_back();
+    const int dx = tree[q].offset.x, dy = tree[q].offset.y;
+    const int r = ((dx % step) + step) % step;
+    nodes.push_back({(static_cast<std::ptrdiff_t>(r) * rows + dy) * words, (dx - r) / step, static_cast<int>(open.size()),
+                     tree[q].skip});
+    max_depth = std::max(max_depth, static_cast<int>(open.size()));
+    open.push_back(tree[q].skip);
+  }
+  std::vector<uint64_t> masks(max_depth + 2, 0);
+  const int chunks = (lattice_cols + 63) / 64;
+  const int n = static_cast<int>(nodes.size());
+  for (int vy = 0; vy < height_; vy += step) {
+    const std::ptrdiff_t base = row_of(0, vy + pad);
+    for (int c = 0; c < chunks; ++c) {
+      uint64_t root = 0;
+      for (int t = 0; t < 64; ++t) {
+        const int x = step * (64 * c + t);
+        if (x < width_ && reach_mask_[vy * width_ + x]) root |= uint64_t{1} << t;
+      }
+      if (root == 0) continue;
+      auto mark = [&](std::ptrdiff_t row, int pos, uint64_t m) {
+        const Wide v = static_cast<Wide>(m) << (pos & 63);
+        uint64_t* w = &seen_bits[row + (pos >> 6)];
+        w[0] |= static_cast<uint64_t>(v);
+        w[1] |= static_cast<uint64_t>(v >> 64);
+      };
+      const int pos0 = 64 * c + pb;
+      mark(base, pos0, root);
+      masks[0] = root;
+      for (int q = 0; q < n;) {
+        const Node& nd = nodes[q];
+        const uint64_t reach = masks[nd.depth];
+        const std::ptrdiff_t row = base + nd.row;
+        const int pos = pos0 + nd.shift;
+        mark(row, pos, reach);
+        const uint64_t* f = &free_bits[row + (pos >> 6)];
+        const uint64_t free_here = static_cast<uint64_t>(((static_cast<Wide>(f[1]) << 64) | f[0]) >> (pos & 63));
+        const uint64_t go_on = reach & free_here;
+        if (go_on) {
+          masks[nd.depth + 1] = go_on;
+          ++q;
+        } else {
+          q = nd.skip;
+        }
+      }
+    }
+  }
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const int b = x / step + pb;
+      if ((seen_bits[row_of(x % step, y + pad) + (b >> 6)] >> (b & 63)) & 1) (*seen)[y * width_ + x] = 1;
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include "sim/core/geometry.h"
 #include "sim/core/occupancy_grid.h"
+#include "sim/core/ray_tree.h"
 #include "sim/truth/world.h"
 
 namespace hphs {
@@ -124,6 +125,10 @@ class GroundTruth {
   void rasterise(const World& world, double lo_m, double hi_m, double within_m, std::vector<uint8_t>* out) const;
   void flood_free(const World& world);
   void sweep(const World& world, const GroundTruthOptions& o);
+  // The sweep's rays (a tree of cell offsets, sim/core/ray_tree.h) from
+  // every reachable cell on the lattice of this step, marked into seen
+  // (one byte per window cell); pad: more cells than the rays reach.
+  void replay_lattice(const std::vector<RayTreeNode>& tree, int step, int pad, std::vector<uint8_t>* seen) const;
   bool mask_at(const std::vector<uint8_t>& m, CellIndex c) const {
     int x = c.x - lo_.x, y = c.y - lo_.y;
     if (x < 0 || y < 0 || x >= width_ || y >= height_) return false;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "sim/truth/generate.h"
 #include "sim/truth/lidar.h"
 #include "sim/mapping/mapper.h"
 #include "sim/truth/physics.h"
@@ -203,6 +204,77 @@ TEST(KnownCount, EqualsTheRecountAfterEveryInsert) {
     checked += count.region_cells() > 0;
   }
   EXPECT_GT(checked, 30);
+}
+
+// The sweep's definition, ray by ray: from every reachable cell on the
+// 0.3 m lattice (and the start's cell), 360 rays walked cell by cell up to
+// the range, each stopping at the first occupied cell (observable) or at
+// the raster's edge; occupied cells next to an observable free one join.
+// The sweep replays its rays as a tree, 64 viewpoints at a time; it must
+// find exactly this region, cell for cell.
+TEST(GroundTruth, TheObservableRegionIsWhatRaysFromTheLatticeSeeOneByOne) {
+  for (const char* kind : {"hazards", "maze", "rooms"}) {
+    GenerateOptions g;
+    g.kind = kind;
+    g.seed = 11;
+    g.width_m = 24.0;
+    g.height_m = 17.0;
+    World w = generate_world(g);
+    GroundTruthOptions o;
+    o.robot_radius_m = 0.3;
+    o.mapping_range_m = 6.0;
+    GroundTruth gt(w, o);
+    const int W = gt.width(), H = gt.height();
+    auto occ = [&](int x, int y) { return gt.occupied({gt.lo().x + x, gt.lo().y + y}); };
+    std::vector<uint8_t> seen(static_cast<size_t>(W) * H, 0);
+    const CellIndex start{static_cast<int>(std::floor(w.start.x / 0.1)) - gt.lo().x,
+                          static_cast<int>(std::floor(w.start.y / 0.1)) - gt.lo().y};
+    const double range = o.mapping_range_m / 0.1;
+    for (int vy = 0; vy < H; ++vy) {
+      for (int vx = 0; vx < W; ++vx) {
+        const bool lattice = vx % 3 == 0 && vy % 3 == 0;
+        if (!gt.reachable({gt.lo().x + vx, gt.lo().y + vy}) || !(lattice || CellIndex{vx, vy} == start)) continue;
+        seen[vy * W + vx] = 1;
+        for (int k = 0; k < 360; ++k) {
+          const double dx = std::cos(2.0 * M_PI * (k + 0.5) / 360), dy = std::sin(2.0 * M_PI * (k + 0.5) / 360);
+          int x = vx, y = vy;
+          const double tdx = std::abs(1.0 / dx), tdy = std::abs(1.0 / dy);
+          double tx = 0.5 * tdx, ty = 0.5 * tdy;
+          for (;;) {
+            double t;
+            if (tx < ty) {
+              t = tx;
+              tx += tdx;
+              x += dx > 0 ? 1 : -1;
+            } else {
+              t = ty;
+              ty += tdy;
+              y += dy > 0 ? 1 : -1;
+            }
+            if (t > range || x < 0 || y < 0 || x >= W || y >= H) break;
+            seen[y * W + x] = 1;
+            if (occ(x, y)) break;
+          }
+        }
+      }
+    }
+    int mismatches = 0, in_region = 0;
+    for (int y = 0; y < H; ++y) {
+      for (int x = 0; x < W; ++x) {
+        bool in = seen[y * W + x] != 0;
+        for (int ddy = -1; ddy <= 1 && !in && occ(x, y); ++ddy) {
+          for (int ddx = -1; ddx <= 1 && !in; ++ddx) {
+            const int xx = x + ddx, yy = y + ddy;
+            in = xx >= 0 && yy >= 0 && xx < W && yy < H && seen[yy * W + xx] && !occ(xx, yy);
+          }
+        }
+        in_region += in;
+        if (in != gt.in_region({gt.lo().x + x, gt.lo().y + y})) ++mismatches;
+      }
+    }
+    EXPECT_GT(in_region, 10000) << kind;
+    EXPECT_EQ(mismatches, 0) << kind;
+  }
 }
 
 }  // namespace
