@@ -186,13 +186,9 @@ std::vector<double> HphsPlanner::path_distances(const PlannerInput& in) {
 void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   const int w = map.width(), h = map.height();
-  std::vector<uint8_t> flags(static_cast<size_t>(w) * h, 0);
-  FrontierCellOptions dense;
-  dense.group_radius_cells = options_.dense_group_radius_cells;
-  detect_frontier_cells(map, {map.origin_x(), map.origin_y()}, {map.origin_x() + w - 1, map.origin_y() + h - 1},
-                        dense, &flags);
+  const std::vector<uint8_t>& flags = dense_flags_;  // up to date (plan())
   std::vector<int> group_of, sizes;
-  group_frontier_cells(flags, w, h, dense.group_radius_cells, &group_of, &sizes);
+  group_frontier_cells(flags, w, h, options_.dense_group_radius_cells, &group_of, &sizes);
   if (in.costmap != nullptr) {
     field_.update(*in.costmap, options_.path_cell_factor, nullptr);
     field_.expand(in.pose.position());
@@ -470,6 +466,11 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   const Pose2& pose = in.pose;
   take_events(in);
+  if (options_.dense_check_min_cells > 0) {
+    // Every cycle, so that no change is missed; the predicate's thresholds
+    // are the defaults (the group radius only matters to the grouping).
+    update_frontier_cells(in, FrontierCellOptions{}, &dense_generation_, &dense_flags_);
+  }
   if (streak_.exhausted(in.time_s, options_.give_up_after_s)) return PlannerDecision::done();
   now_s_ = in.time_s;
   phantom_.update(map, pose.position());

@@ -172,6 +172,11 @@ class HphsPlanner : public Planner {
   int field_generation_ = -1;
   KnownBounds known_;
   PhantomFrontiers phantom_{options_.phantom};
+  // The termination's dense frontier cells, kept up to date every cycle
+  // from the map's changes (a full detection at each check read the whole
+  // window, mostly unknown margin, a twentieth of an indoor 2 run).
+  std::vector<uint8_t> dense_flags_;
+  int dense_generation_ = -1;
   std::vector<double> path_distances(const PlannerInput& in);
   void add_dense_frontier(const PlannerInput& in);
   // The stages of plan(), Algorithm 1's, in order.
