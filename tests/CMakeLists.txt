@@ -36,7 +36,7 @@ add_executable(hphs_tests
   fuzz/entries.cc
   fuzz/corpus_test.cc)
 target_include_directories(hphs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hphs_tests PRIVATE hphs_app GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio)
+target_link_libraries(hphs_tests PRIVATE hphs_app GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 target_compile_definitions(hphs_tests PRIVATE HPHS_SIM_BINARY="$<TARGET_FILE:hphs-sim>")
 add_dependencies(hphs_tests hphs-sim)
 # Tests that compare a run with the committed results/paper figures move

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -90,6 +91,80 @@ std::vector<FrontierPoint> sample_binned(const std::vector<double>& r, const Pos
   return out;
 }
 
+namespace {
+
+// What cv::drawContours(img, contours, -1, 0, thickness) clears, drawn
+// faster. A contour from findContours (CHAIN_APPROX_NONE) steps between
+// 8-neighbours and is drawn closed: one thick line per step, a rectangle
+// and a disc at its end, so every point gets a disc. Since every point is
+// also the start of a step, the union is that of cv::line's thick lines
+// (a disc at either end) over the steps, and a line between neighbours in
+// pixel coordinates is the same set of pixels wherever it lies: each of
+// the eight directions is drawn once by OpenCV into a stamp, and the
+// contours are stamped (clipped at the image's edge, as OpenCV clips its
+// spans). A contour of one point is its disc. The pixels are OpenCV's own;
+// drawing each step through OpenCV was an eighth of an indoor 2 run.
+class ContourEraser {
+ public:
+  explicit ContourEraser(int thickness) : thickness_(thickness) {
+    const int r = thickness + 2;
+    const int size = 2 * r + 1;
+    for (int k = 0; k < 9; ++k) {
+      cv::Mat scratch(size, size, CV_8UC1, cv::Scalar(0));
+      const cv::Point c(r, r);
+      if (k < 8) {
+        cv::line(scratch, c, c + cv::Point(kDx[k], kDy[k]), cv::Scalar(255), thickness, cv::LINE_8);
+      } else {
+        cv::drawContours(scratch, std::vector<std::vector<cv::Point>>{{c}}, -1, cv::Scalar(255), thickness);
+      }
+      for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+          if (scratch.at<uchar>(y, x)) stamps_[k].push_back({x - r, y - r});
+        }
+      }
+    }
+  }
+  int thickness() const { return thickness_; }
+  void erase(cv::Mat* img, const std::vector<std::vector<cv::Point>>& contours) const {
+    for (const std::vector<cv::Point>& ct : contours) {
+      if (ct.size() == 1) {
+        stamp(img, ct[0], stamps_[8]);
+        continue;
+      }
+      for (size_t i = 0; i < ct.size(); ++i) {
+        const cv::Point& a = ct[i == 0 ? ct.size() - 1 : i - 1];
+        const cv::Point& b = ct[i];
+        const int k = direction(b - a);
+        if (k >= 0) {
+          stamp(img, a, stamps_[k]);
+        } else {  // not a step between neighbours (not from findContours): OpenCV's line
+          cv::line(*img, a, b, cv::Scalar(0), thickness_, cv::LINE_8);
+        }
+      }
+    }
+  }
+
+ private:
+  static constexpr int kDx[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+  static constexpr int kDy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+  static int direction(cv::Point d) {
+    for (int k = 0; k < 8; ++k) {
+      if (d.x == kDx[k] && d.y == kDy[k]) return k;
+    }
+    return -1;
+  }
+  static void stamp(cv::Mat* img, cv::Point at, const std::vector<cv::Point>& offsets) {
+    for (const cv::Point& o : offsets) {
+      const int x = at.x + o.x, y = at.y + o.y;
+      if (x >= 0 && y >= 0 && x < img->cols && y < img->rows) img->at<uchar>(y, x) = 0;
+    }
+  }
+  int thickness_;
+  std::vector<cv::Point> stamps_[9];  // per direction (kDx, kDy), then the disc of a one-point contour
+};
+
+}  // namespace
+
 std::vector<FrontierPoint> sample_lidar_frontiers(const Scan& scan, const LidarSamplingOptions& o) {
   return sample_binned(bin_slice(scan, o), scan.pose, o);
 }
@@ -127,7 +202,9 @@ std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2
   // edges: what is left separates free from unknown space.
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(obstacles, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
-  cv::drawContours(edges, contours, -1, cv::Scalar(0), o.obstacle_grow_px);
+  thread_local std::optional<ContourEraser> eraser;
+  if (!eraser || eraser->thickness() != o.obstacle_grow_px) eraser.emplace(o.obstacle_grow_px);
+  eraser->erase(&edges, contours);
   contours.clear();
   cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
   for (const auto& ct : contours) {

@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+
+#include <opencv2/imgproc.hpp>
 
 #include "app/runner.h"
+#include "planner/hphs/sampling.h"
 #include "test_util.h"
 
 namespace hphs {
@@ -89,6 +93,61 @@ TEST(LidarSampling, AClosedCircleFillsEveryBinAndGivesNoFrontier) {
   ASSERT_EQ(r.size(), 360u);
   for (double v : r) EXPECT_NEAR(v, 3.0, 1e-6);
   EXPECT_TRUE(sample_lidar_frontiers(scan, lidar_options()).empty());
+}
+
+// The image sampling grows obstacles by stamping OpenCV's own thick lines
+// instead of drawing each contour step through cv::drawContours; the
+// frontier points must be those of the published pipeline, drawn by
+// OpenCV, on maps with obstacles everywhere, along the window's edges too.
+TEST(ImageSampling, StampedObstacleGrowthGivesOpenCVsPoints) {
+  std::mt19937 rng(3);
+  int points = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    OccupancyGrid map(0.1);
+    map.ensure_contains({0, 0}, {79, 59}, 0);
+    const int w = map.width(), h = map.height();
+    std::uniform_int_distribution<int> cx(0, w - 1), cy(0, h - 1), len(1, 12);
+    for (int i = 0; i < w * h; ++i) map.data()[i] = 0.0f;  // unknown
+    for (int k = 0; k < 6; ++k) {  // free rooms
+      const int x = cx(rng), y = cy(rng), a = 3 * len(rng), b = 3 * len(rng);
+      for (int yy = y; yy < std::min(h, y + b); ++yy)
+        for (int xx = x; xx < std::min(w, x + a); ++xx) map.data()[yy * w + xx] = -3.0f;
+    }
+    for (int k = 0; k < 25; ++k) {  // obstacles, some on the edges
+      const int x = k < 4 ? (k % 2) * (w - 1) : cx(rng), y = cy(rng), a = len(rng), b = len(rng);
+      for (int yy = y; yy < std::min(h, y + b); ++yy)
+        for (int xx = x; xx < std::min(w, x + a); ++xx) map.data()[yy * w + xx] = 3.0f;
+    }
+    ImageSamplingOptions o;
+    o.obstacle_grow_px = 1 + trial % 7;
+    const std::vector<FrontierPoint> got = sample_image_frontiers(map, {4.0, 3.0}, 50.0, o);
+    // The published pipeline.
+    cv::Mat img(h, w, CV_8UC1), obstacles(h, w, CV_8UC1, cv::Scalar(0));
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const CellState st = map.state_at(y * w + x);
+        img.at<uchar>(y, x) = st == CellState::kOccupied ? 0 : (st == CellState::kFree ? 255 : 205);
+        obstacles.at<uchar>(y, x) = st == CellState::kOccupied ? 255 : 0;
+      }
+    }
+    cv::Mat edges;
+    cv::Canny(img, edges, 50, 150);
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(obstacles, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+    cv::drawContours(edges, contours, -1, cv::Scalar(0), o.obstacle_grow_px);
+    contours.clear();
+    cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+    ASSERT_EQ(got.size(), contours.size()) << "trial " << trial;
+    for (size_t i = 0; i < contours.size(); ++i) {
+      const cv::Moments m = cv::moments(contours[i]);
+      if (std::fabs(m.m00) > 1e-9) {
+        EXPECT_DOUBLE_EQ(got[i].p.x, (m.m10 / m.m00 + 0.5) * 0.1) << "trial " << trial;
+        EXPECT_DOUBLE_EQ(got[i].p.y, (m.m01 / m.m00 + 0.5) * 0.1) << "trial " << trial;
+      }
+    }
+    points += static_cast<int>(got.size());
+  }
+  EXPECT_GT(points, 200);
 }
 
 TEST(Dtw, IdenticalSequencesAreZeroAndShiftsCost) {
