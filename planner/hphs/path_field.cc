@@ -47,10 +47,28 @@ void PathField::update(const Costmap& cm, int factor, const std::vector<CellChan
     rebuild(cm, 0, 0, w_ - 1, h_ - 1);
   } else {
     // A changed cell moves the inflation around it up to the lethal radius.
+    // The coarse cells that covers are marked first, so that each is
+    // rebuilt once however many changes lie near it.
     const int reach = static_cast<int>(std::ceil(cm.options().lethal_radius_m / map.resolution())) + 1;
+    dirty_.resize(passable_.size(), 0);
+    dirty_list_.clear();
     for (const CellChange& c : *changes) {
-      rebuild(cm, floor_div(c.cell.x - reach, factor) - ox_, floor_div(c.cell.y - reach, factor) - oy_,
-              floor_div(c.cell.x + reach, factor) - ox_, floor_div(c.cell.y + reach, factor) - oy_);
+      const int cx0 = std::max(floor_div(c.cell.x - reach, factor) - ox_, 0);
+      const int cy0 = std::max(floor_div(c.cell.y - reach, factor) - oy_, 0);
+      const int cx1 = std::min(floor_div(c.cell.x + reach, factor) - ox_, w_ - 1);
+      const int cy1 = std::min(floor_div(c.cell.y + reach, factor) - oy_, h_ - 1);
+      for (int cy = cy0; cy <= cy1; ++cy) {
+        for (int cx = cx0; cx <= cx1; ++cx) {
+          const int i = cy * w_ + cx;
+          if (dirty_[i]) continue;
+          dirty_[i] = 1;
+          dirty_list_.push_back(i);
+        }
+      }
+    }
+    for (const int i : dirty_list_) {
+      rebuild(cm, i % w_, i / w_, i % w_, i / w_);
+      dirty_[i] = 0;
     }
   }
 }

@@ -40,7 +40,9 @@ class PathField {
   std::vector<uint8_t> passable_;
   std::vector<float> dist_;   // metres; < 0 unreached
   std::vector<float> label_;  // the search's tentative distances
-  std::vector<std::vector<int>> buckets_;  // the search's queue: cells by distance, half a coarse cell a bucket
+  std::vector<std::vector<int>> buckets_;
+  std::vector<uint8_t> dirty_;    // update(): coarse cells to rebuild (all 0 between calls)
+  std::vector<int> dirty_list_;  // the search's queue: cells by distance, half a coarse cell a bucket
   int generation_ = -1;
   const OccupancyGrid* map_ = nullptr;
   int coarse_index(Vec2 p, int* cx, int* cy) const;
