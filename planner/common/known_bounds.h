@@ -31,6 +31,7 @@ class KnownBounds {
     }
     return valid_;
   }
+  bool valid() const { return valid_; }  // something is known
   // Global cells, inclusive.
   CellIndex lo() const { return lo_; }
   CellIndex hi() const { return hi_; }

@@ -258,8 +258,10 @@ void HphsPlanner::sample(const PlannerInput& in) {
   // Hybrid sampling, filter.
   if (options_.lidar_sampling) add_samples(sample_lidar_frontiers(*in.scan, options_.lidar), map, pose.position());
   if (options_.image_sampling) {
-    add_samples(sample_image_frontiers(map, pose.position(), options_.image.window_half_m, options_.image), map,
-                pose.position());
+    const CellBox known{known_.lo(), known_.hi()};
+    add_samples(sample_image_frontiers(map, pose.position(), options_.image.window_half_m, options_.image,
+                                       known_.valid() ? &known : nullptr),
+                map, pose.position());
   }
   prune(map, pose);
 }
@@ -274,7 +276,9 @@ std::optional<PlannerDecision> HphsPlanner::terminate(const PlannerInput& in) {
   // costly searches run on the first and the last of them.
   ++idle_cycles_;
   if (idle_cycles_ == 1 || idle_cycles_ >= options_.done_confirm_cycles) {
-    add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image),
+    const CellBox known{known_.lo(), known_.hi()};
+    add_samples(sample_image_frontiers(map, pose.position(), options_.image.global_window_half_m, options_.image,
+                                       known_.valid() ? &known : nullptr),
                 map, pose.position(), /*global=*/true);
     prune(map, pose);
     if (frontiers_.empty() && options_.dense_check_min_cells > 0) add_dense_frontier(in);
@@ -308,9 +312,7 @@ std::optional<PlannerDecision> HphsPlanner::terminate(const PlannerInput& in) {
 void HphsPlanner::segment_known(const PlannerInput& in, std::vector<int>* region_of_out) {
   const OccupancyGrid& map = *in.map;
   // Subregions over the known map's bounding box; the grid grows with it.
-  // Known bounds, kept incrementally from the map's changes (a full scan
-  // only when the map's window moved).
-  known_.update(in);
+  // Known bounds, kept incrementally from the map's changes (plan()).
   const CellIndex lo = known_.lo(), hi = known_.hi();
   const double res = map.resolution();
   Box2 bounds{lo.x * res, lo.y * res, (hi.x + 1) * res, (hi.y + 1) * res};
@@ -466,6 +468,8 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
   const Pose2& pose = in.pose;
   take_events(in);
+  // Kept from the map's changes, so every cycle, whatever it decides.
+  known_.update(in);
   if (options_.dense_check_min_cells > 0) {
     // Every cycle, so that no change is missed; the predicate's thresholds
     // are the defaults (the group radius only matters to the grouping).

@@ -170,7 +170,7 @@ std::vector<FrontierPoint> sample_lidar_frontiers(const Scan& scan, const LidarS
 }
 
 std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2 centre, double half_m,
-                                                  const ImageSamplingOptions& o) {
+                                                  const ImageSamplingOptions& o, const CellBox* known) {
   // One thread per run: OpenCV's worker pool spins (sched_yield) for
   // images this small and costs more than it saves.
   static const bool single_threaded = [] {
@@ -185,15 +185,30 @@ std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2
   int x1 = std::min(map.origin_x() + map.width() - 1, c.x + h);
   int y1 = std::min(map.origin_y() + map.height() - 1, c.y + h);
   if (x1 - x0 < 3 || y1 - y0 < 3) return out;
-  cv::Mat img(y1 - y0 + 1, x1 - x0 + 1, CV_8UC1);
+  // The image is drawn over the window's part that holds known cells and a
+  // margin of unknown ones: outside it the image is uniform, so Canny finds
+  // no edge there and none inside changes (its 3 x 3 gradients and their
+  // suppression reach two pixels), and the contours, taken with the crop's
+  // offset, have the window's coordinates (the same moments, to the bit).
+  int ix0 = x0, iy0 = y0, ix1 = x1, iy1 = y1;
+  if (known != nullptr) {
+    constexpr int kMargin = 4;
+    ix0 = std::max(x0, known->lo.x - kMargin);
+    iy0 = std::max(y0, known->lo.y - kMargin);
+    ix1 = std::min(x1, known->hi.x + kMargin);
+    iy1 = std::min(y1, known->hi.y + kMargin);
+    if (ix0 > ix1 || iy0 > iy1) return out;  // nothing known in the window: a uniform image
+  }
+  cv::Mat img(iy1 - iy0 + 1, ix1 - ix0 + 1, CV_8UC1);
   cv::Mat obstacles(img.size(), CV_8UC1, cv::Scalar(0));
-  for (int y = y0; y <= y1; ++y) {
-    uchar* row = img.ptr<uchar>(y - y0);
-    uchar* orow = obstacles.ptr<uchar>(y - y0);
-    for (int x = x0; x <= x1; ++x) {
-      CellState s = map.state_at(map.index({x, y}));
-      row[x - x0] = s == CellState::kOccupied ? 0 : (s == CellState::kFree ? 255 : 205);
-      orow[x - x0] = s == CellState::kOccupied ? 255 : 0;
+  for (int y = iy0; y <= iy1; ++y) {
+    uchar* row = img.ptr<uchar>(y - iy0);
+    uchar* orow = obstacles.ptr<uchar>(y - iy0);
+    const int i0 = map.index({ix0, y});
+    for (int x = 0; x <= ix1 - ix0; ++x) {
+      const CellState s = map.state_at(i0 + x);
+      row[x] = s == CellState::kOccupied ? 0 : (s == CellState::kFree ? 255 : 205);
+      orow[x] = s == CellState::kOccupied ? 255 : 0;
     }
   }
   cv::Mat edges;
@@ -206,7 +221,7 @@ std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2
   if (!eraser || eraser->thickness() != o.obstacle_grow_px) eraser.emplace(o.obstacle_grow_px);
   eraser->erase(&edges, contours);
   contours.clear();
-  cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE, cv::Point(ix0 - x0, iy0 - y0));
   for (const auto& ct : contours) {
     cv::Moments m = cv::moments(ct);
     double cx = 0, cy = 0;

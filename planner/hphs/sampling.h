@@ -57,10 +57,17 @@ struct ImageSamplingOptions {
   int obstacle_grow_px = 5;          // obstacle contours drawn this thick before subtraction
 };
 
+// A box of global cells, inclusive.
+struct CellBox {
+  CellIndex lo, hi;
+};
+
 // Image frontiers of the map within +-half_m of `centre` (Canny edges of the
 // known/unknown image minus grown obstacles; one point per contour, the
 // centroid, or the mean of its points when its area is zero).
+// With `known` (a box outside which every cell is unknown), the image is
+// drawn over its part of the window only; the points are the same.
 std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2 centre, double half_m,
-                                                  const ImageSamplingOptions& o);
+                                                  const ImageSamplingOptions& o, const CellBox* known = nullptr);
 
 }  // namespace hphs

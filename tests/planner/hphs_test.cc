@@ -104,23 +104,26 @@ TEST(ImageSampling, StampedObstacleGrowthGivesOpenCVsPoints) {
   int points = 0;
   for (int trial = 0; trial < 40; ++trial) {
     OccupancyGrid map(0.1);
-    map.ensure_contains({0, 0}, {79, 59}, 0);
+    map.ensure_contains({0, 0}, {119, 89}, 0);
     const int w = map.width(), h = map.height();
-    std::uniform_int_distribution<int> cx(0, w - 1), cy(0, h - 1), len(1, 12);
+    // The known part: 80 x 60 cells somewhere in the window, on its edge
+    // in some trials.
+    const int ox = (trial * 7) % 41, oy = (trial * 11) % 31;
+    std::uniform_int_distribution<int> cx(ox, ox + 79), cy(oy, oy + 59), len(1, 12);
     for (int i = 0; i < w * h; ++i) map.data()[i] = 0.0f;  // unknown
     for (int k = 0; k < 6; ++k) {  // free rooms
       const int x = cx(rng), y = cy(rng), a = 3 * len(rng), b = 3 * len(rng);
-      for (int yy = y; yy < std::min(h, y + b); ++yy)
-        for (int xx = x; xx < std::min(w, x + a); ++xx) map.data()[yy * w + xx] = -3.0f;
+      for (int yy = y; yy < std::min(oy + 60, y + b); ++yy)
+        for (int xx = x; xx < std::min(ox + 80, x + a); ++xx) map.data()[yy * w + xx] = -3.0f;
     }
     for (int k = 0; k < 25; ++k) {  // obstacles, some on the edges
-      const int x = k < 4 ? (k % 2) * (w - 1) : cx(rng), y = cy(rng), a = len(rng), b = len(rng);
-      for (int yy = y; yy < std::min(h, y + b); ++yy)
-        for (int xx = x; xx < std::min(w, x + a); ++xx) map.data()[yy * w + xx] = 3.0f;
+      const int x = k < 4 ? ox + (k % 2) * 79 : cx(rng), y = cy(rng), a = len(rng), b = len(rng);
+      for (int yy = y; yy < std::min(oy + 60, y + b); ++yy)
+        for (int xx = x; xx < std::min(ox + 80, x + a); ++xx) map.data()[yy * w + xx] = 3.0f;
     }
     ImageSamplingOptions o;
     o.obstacle_grow_px = 1 + trial % 7;
-    const std::vector<FrontierPoint> got = sample_image_frontiers(map, {4.0, 3.0}, 50.0, o);
+    const std::vector<FrontierPoint> got = sample_image_frontiers(map, {6.0, 4.5}, 50.0, o);
     // The published pipeline.
     cv::Mat img(h, w, CV_8UC1), obstacles(h, w, CV_8UC1, cv::Scalar(0));
     for (int y = 0; y < h; ++y) {
@@ -146,6 +149,17 @@ TEST(ImageSampling, StampedObstacleGrowthGivesOpenCVsPoints) {
       }
     }
     points += static_cast<int>(got.size());
+    // Drawn over the known cells' box only (what HPHS passes): the same
+    // points, to the bit.
+    CellIndex lo, hi;
+    ASSERT_TRUE(map.known_bounds(&lo, &hi));
+    const CellBox known{lo, hi};
+    const std::vector<FrontierPoint> cropped = sample_image_frontiers(map, {4.0, 3.0}, 50.0, o, &known);
+    ASSERT_EQ(cropped.size(), got.size()) << "trial " << trial;
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(cropped[i].p.x, got[i].p.x) << "trial " << trial;
+      EXPECT_EQ(cropped[i].p.y, got[i].p.y) << "trial " << trial;
+    }
   }
   EXPECT_GT(points, 200);
 }
