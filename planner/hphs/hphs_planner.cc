@@ -170,7 +170,6 @@ int HphsPlanner::select(const std::vector<Vec2>& cand, const OccupancyGrid& map,
 }
 
 std::vector<double> HphsPlanner::path_distances(const PlannerInput& in) {
-  field_.update(*in.costmap, options_.path_cell_factor, in.changes);
   // The expansion is the costly half; between expansions the robot moves
   // at most max speed x period, so the ranking barely changes.
   if (in.time_s - field_time_s_ >= options_.path_period_s - 1e-9 || field_generation_ != in.map->generation()) {
@@ -190,7 +189,6 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   std::vector<int> group_of, sizes;
   group_frontier_cells(flags, w, h, options_.dense_group_radius_cells, &group_of, &sizes);
   if (in.costmap != nullptr) {
-    field_.update(*in.costmap, options_.path_cell_factor, nullptr);
     field_.expand(in.pose.position());
     field_time_s_ = in.time_s;
     field_generation_ = map.generation();
@@ -470,6 +468,7 @@ PlannerDecision HphsPlanner::plan(const PlannerInput& in) {
   take_events(in);
   // Kept from the map's changes, so every cycle, whatever it decides.
   known_.update(in);
+  if (in.costmap != nullptr) field_.update(*in.costmap, options_.path_cell_factor, in.changes);
   if (options_.dense_check_min_cells > 0) {
     // Every cycle, so that no change is missed; the predicate's thresholds
     // are the defaults (the group radius only matters to the grouping).
