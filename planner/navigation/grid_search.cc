@@ -77,6 +77,39 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
       static_cast<float>(max_distance_m / map.resolution()));
 }
 
+void GridSearch::reachable(const Costmap& cm, CellIndex start, const std::function<bool(CellIndex)>& visit) {
+  const OccupancyGrid& map = cm.map();
+  if (!map.contains(start)) return;
+  const int s = map.index(start);
+  const Passable passable(cm, s);
+  if (!passable(s)) return;
+  const int w = map.width(), h = map.height();
+  const size_t n = static_cast<size_t>(w) * h;
+  if (reached_.size() != n) {
+    reached_.assign(n, 0);
+    reach_id_ = 0;
+  }
+  if (++reach_id_ == 0) {  // after 4 billion floods
+    std::fill(reached_.begin(), reached_.end(), 0);
+    reach_id_ = 1;
+  }
+  queue_.assign(1, s);
+  reached_[s] = reach_id_;
+  for (size_t head = 0; head < queue_.size(); ++head) {
+    const int i = queue_[head];
+    if (!visit(map.cell_at(i))) return;
+    const int x = i % w, y = i / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kNeighbourDx[k], ny = y + kNeighbourDy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      const int j = ny * w + nx;
+      if (reached_[j] == reach_id_ || !passable(i, j)) continue;
+      reached_[j] = reach_id_;
+      queue_.push_back(j);
+    }
+  }
+}
+
 double GridSearch::settled_distance(const Costmap& cm, CellIndex c) const {
   const OccupancyGrid& map = cm.map();
   if (!map.contains(c)) return -1.0;

@@ -27,6 +27,12 @@ class GridSearch {
   void dijkstra(const Costmap& costmap, CellIndex start, double max_distance_m,
                 const std::function<bool(CellIndex, double)>& visit, bool known_free_only = false);
 
+  // Every cell a search from start may enter (the same steps as dijkstra()
+  // and astar()), each once, breadth first, without costs: what is
+  // reachable, where its order and distances do not matter. visit returns
+  // false to stop.
+  void reachable(const Costmap& costmap, CellIndex start, const std::function<bool(CellIndex)>& visit);
+
   // After dijkstra(): the path distance (m) of a settled cell, or a
   // negative value if the last expansion did not settle it.
   double settled_distance(const Costmap& costmap, CellIndex c) const;
@@ -45,6 +51,9 @@ class GridSearch {
 
  private:
   BestFirst search_;
+  std::vector<uint32_t> reached_;  // reachable(): stamp per cell
+  uint32_t reach_id_ = 0;
+  std::vector<int> queue_;
 };
 
 }  // namespace hphs

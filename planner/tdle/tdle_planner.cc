@@ -105,23 +105,39 @@ void TdlePlanner::Tree::add(Vec2 p) {
 }
 
 size_t TdlePlanner::Tree::nearest(Vec2 p) const {
-  // Rings of buckets outward until the ring is farther than the best node.
+  // Rings of buckets outward until the ring is farther than the best node;
+  // a ring's buckets are its perimeter's, and a bucket whose every point
+  // lies farther than the best so far is not opened. The least distance,
+  // ties to the lowest index: the same node whatever order buckets come in.
   const int bx = bucket(p.x), by = bucket(p.y);
   size_t best = 0;
   double best_d = 1e18;
+  auto visit = [&](int cx, int cy) {
+    // The bucket's nearest point to p is at least this far (1 m buckets;
+    // a hair less, so that a tie at the bucket's edge is still opened).
+    const double gx = std::max({cx - p.x, p.x - (cx + 1), 0.0}), gy = std::max({cy - p.y, p.y - (cy + 1), 0.0});
+    if (std::max(gx, gy) - 1e-9 > best_d) return;
+    auto it = buckets.find(bucket_key(cx, cy));
+    if (it == buckets.end()) return;
+    for (int i : it->second) {
+      double d = distance(nodes[i], p);
+      if (d < best_d || (d == best_d && static_cast<size_t>(i) < best)) {
+        best_d = d;
+        best = static_cast<size_t>(i);
+      }
+    }
+  };
   for (int ring = 0;; ++ring) {
-    for (int dy = -ring; dy <= ring; ++dy) {
+    if (ring == 0) {
+      visit(bx, by);
+    } else {
       for (int dx = -ring; dx <= ring; ++dx) {
-        if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
-        auto it = buckets.find(bucket_key(bx + dx, by + dy));
-        if (it == buckets.end()) continue;
-        for (int i : it->second) {
-          double d = distance(nodes[i], p);
-          if (d < best_d || (d == best_d && static_cast<size_t>(i) < best)) {
-            best_d = d;
-            best = static_cast<size_t>(i);
-          }
-        }
+        visit(bx + dx, by - ring);
+        visit(bx + dx, by + ring);
+      }
+      for (int dy = -ring + 1; dy <= ring - 1; ++dy) {
+        visit(bx - ring, by + dy);
+        visit(bx + ring, by + dy);
       }
     }
     // Every node in a farther ring is at least `ring` metres away.
@@ -322,7 +338,7 @@ void TdlePlanner::drop_unreachable(const PlannerInput& in) {
     return;  // boxed in by inflation: judge once recovery has freed the robot
   }
   size_t left = pending.size();
-  search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
+  search_.reachable(cm, start, [&](CellIndex c) {
     auto it = pending.find(map.index(c));
     if (it == pending.end()) return true;
     pending.erase(it);

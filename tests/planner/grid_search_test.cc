@@ -135,6 +135,47 @@ TEST(GridSearch, DijkstraVisitsInOrderOfDistance) {
   EXPECT_NEAR(last, 0.1 * (7 + std::sqrt(2.0)), 1e-5);
 }
 
+// The flood takes the searches' steps, the escape from the inflation
+// included: from a start inside the lethal zone it reaches exactly the
+// cells a Dijkstra settles, and none behind the wall's closed gap.
+TEST(GridSearch, ReachableIsWhatADijkstraSettles) {
+  std::vector<std::string> rows(24, std::string(40, '.'));
+  for (int y = 0; y < 24; ++y) rows[y][20] = '#';  // a wall with a gap too narrow for the robot
+  rows[11][20] = rows[12][20] = '.';
+  for (int x = 5; x < 12; ++x) rows[8][x] = '#';   // an obstacle the start stands near
+  const OccupancyGrid g = test::grid_from_ascii(rows);
+  const Costmap cm = test::costmap(g, 0.35, 0.8);
+  // A start the robot stands on deep inside the lethal zone, beside the
+  // obstacle: only the escape rule leads out.
+  CellIndex lethal_start{-1, -1};
+  int deepest = 1 << 30;
+  for (int i = 0; i < g.width() * g.height(); ++i) {
+    if (!cm.traversable_at(i) && cm.clear_at(i) && g.cell_at(i).x < 15 && cm.dist2_at(i) < deepest) {
+      deepest = cm.dist2_at(i);
+      lethal_start = g.cell_at(i);
+    }
+  }
+  ASSERT_GE(lethal_start.x, 0);
+  for (const CellIndex start : {lethal_start, CellIndex{3, 3}, CellIndex{30, 12}}) {
+    GridSearch s;
+    std::vector<int> settled, flooded;
+    s.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
+      settled.push_back(g.index(c));
+      return true;
+    });
+    s.reachable(cm, start, [&](CellIndex c) {
+      flooded.push_back(g.index(c));
+      return true;
+    });
+    std::sort(settled.begin(), settled.end());
+    std::sort(flooded.begin(), flooded.end());
+    EXPECT_GT(flooded.size(), 100u);
+    EXPECT_EQ(flooded, settled) << "from " << start.x << ", " << start.y;
+    const bool left = start.x < 20;
+    for (int i : flooded) EXPECT_EQ(g.cell_at(i).x < 20, left) << "through the closed gap";
+  }
+}
+
 TEST(Navigation, DrivesAStraightPathAndReportsArrival) {
   OccupancyGrid g = test::grid_from_ascii(std::vector<std::string>(20, std::string(60, '.')));
   NavigationOptions o;
