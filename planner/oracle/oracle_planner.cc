@@ -118,11 +118,12 @@ void OraclePlanner::prepare() {
         }
         if (best < 0) continue;
         visible_cells(sight, best % w, best / w, range_cells, options_.rays, &seen, &stamp, &stamp_id);
+        // In the rays' order: every use of a viewpoint's cells counts or
+        // marks them, which no order changes.
         std::vector<int> here;
         for (int i : seen) {
           if (t.in_region({t.lo().x + i % w, t.lo().y + i / w})) here.push_back(i);
         }
-        std::sort(here.begin(), here.end());
         cand_.push_back(best);
         sees_.push_back(std::move(here));
       }
@@ -290,8 +291,22 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
       pop_front();
     }
   }
-  // Done once the map knows finish_completion of the observable region.
-  if (truth_.completion(map) >= options_.finish_completion) {
+  // Done once the map knows finish_completion of the observable region
+  // (counted from the map's changes: a recount every cycle was a fifteenth
+  // of an oracle run).
+  if (in.changes == nullptr || map.generation() != known_generation_) {
+    region_known_ = truth_.known_cells(map);
+    known_generation_ = map.generation();
+  } else {
+    for (const CellChange& c : *in.changes) {
+      if (truth_.in_region(c.cell)) {
+        region_known_ += (c.after != CellState::kUnknown) - (c.before != CellState::kUnknown);
+      }
+    }
+  }
+  const double completion =
+      truth_.region().empty() ? 0.0 : static_cast<double>(region_known_) / truth_.region().size();
+  if (completion >= options_.finish_completion) {
     debug_.has_target = false;
     return PlannerDecision::done();
   }
@@ -306,7 +321,7 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   debug_.frontiers = tour_;
   if (order_.empty()) {
     debug_.has_target = false;
-    if (truth_.completion(map) >= options_.finish_completion) return PlannerDecision::done();
+    if (completion >= options_.finish_completion) return PlannerDecision::done();
     // Not there yet, and no viewpoint adds min_gain_cells: retry with any
     // gain now and then, a few times (what is left is then mostly cells
     // between the LiDAR's columns: chasing them one by one drove hundreds
