@@ -1,4 +1,4 @@
-# The small core every other folder uses: geometry, occupancy grid, scan,
+# The small core every other folder uses: geometry, occupancy grid, ray tree, scan,
 # noise, errors, the strict YAML reader and the atomic file writer.
 hphs_object_library(hphs_core
   yaml_reader.cc
