@@ -98,7 +98,18 @@ def main():
     hphs_rtf = [b["real_time_factor"] for b in loop if "hphs" in b.get("label", "")]
     if hphs_rtf:
         m = statistics.median(hphs_rtf)
-        w(f"| closed loop, median real-time factor of HPHS >= 200 | {m:.0f} | {'yes' if m >= 200 else 'no'} |")
+        w(f"| closed loop, median real-time factor of HPHS >= 500, each scene >= 300 (issue 18) | "
+          f"{m:.0f} ({min(hphs_rtf):.0f} to {max(hphs_rtf):.0f}) | "
+          f"{'yes' if m >= 500 and min(hphs_rtf) >= 300 else 'no'} |")
+    frontier_rtf = [b["real_time_factor"] for b in loop if "frontier" in b.get("label", "")]
+    if frontier_rtf:
+        m = statistics.median(frontier_rtf)
+        w(f"| closed loop, median real-time factor of the frontier baseline >= 500 (issue 18) | {m:.0f} | "
+          f"{'yes' if m >= 500 else 'no'} |")
+    hphs_p99 = [b["planner_ms_p99"] for b in loop if "hphs" in b.get("label", "")]
+    if hphs_p99:
+        w(f"| HPHS planner_ms_p99 <= 2 ms on every paper scene (closed loop; issue 18) | "
+          f"{min(hphs_p99):.2f} to {max(hphs_p99):.2f} ms | {'yes' if max(hphs_p99) <= 2 else 'no'} |")
     scans = [ms(b) for b in by.get("BM_LidarScan", []) if "x360" in b.get("label", "")]
     if scans:
         w(f"| LiDAR scan 16 x 360 <= 0.3 ms | {min(scans):.3f} to {max(scans):.3f} ms | {'yes' if max(scans) <= 0.3 else 'no'} |")
