@@ -61,7 +61,15 @@ using hphs::exit_code;
 
 std::atomic<int> g_signal{0};
 
-void on_signal(int sig) { g_signal = sig; }
+// The first signal asks the run to stop at its next tick and clean up; a
+// second one, when the first was not heeded (a planner that never returns),
+// ends the process at once with the signal's default action.
+void on_signal(int sig) {
+  if (g_signal.exchange(sig) != 0) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
 
 // Installed before main() (and before any other static initialiser of this
 // program), so that a signal during start-up still ends in 130 / 143.

@@ -6,6 +6,18 @@ namespace hphs {
 
 namespace {
 constexpr double kEps = 1e-9;
+
+// What reversing o[i..j] changes inside the run: nothing for a symmetric
+// matrix; for one whose entries differ by direction (distances from
+// separate float searches differ in their last bits), the difference.
+// Every move is taken only if the whole tour gets shorter, so the searches
+// end: a gain that ignored it let a move and its reverse both look like
+// gains, and the oracle's tour was improved for ever.
+double reversal_change(const std::vector<int>& o, int i, int j, const DistanceMatrix& d) {
+  double change = 0.0;
+  for (int m = i; m < j; ++m) change += d[o[m + 1]][o[m]] - d[o[m]][o[m + 1]];
+  return change;
+}
 }
 
 double tour_length(const std::vector<int>& order, const DistanceMatrix& d) {
@@ -26,7 +38,7 @@ void improve_two_opt(std::vector<int>* order, const DistanceMatrix& d, bool fixe
         if (fixed_end && j == n - 1) continue;
         double before = d[o[i - 1]][o[i]] + (j + 1 < n ? d[o[j]][o[j + 1]] : 0.0);
         double after = d[o[i - 1]][o[j]] + (j + 1 < n ? d[o[i]][o[j + 1]] : 0.0);
-        if (after < before - kEps) {
+        if (after < before - kEps && after + reversal_change(o, i, j, d) < before - kEps) {
           std::reverse(o.begin() + i, o.begin() + j + 1);
           improved = true;
         }
@@ -57,7 +69,7 @@ void improve_or_opt(std::vector<int>* order, const DistanceMatrix& d, bool fixed
           for (int flip = 0; flip < 2 && !improved; ++flip) {
             int first = flip ? o[j] : o[i], second = flip ? o[i] : o[j];
             double added = d[a][first] + (b >= 0 ? d[second][b] - d[a][b] : 0.0);
-            if (added < removed - kEps) {
+            if (added < removed - kEps && (!flip || added + reversal_change(o, i, j, d) < removed - kEps)) {
               std::vector<int> run(o.begin() + i, o.begin() + j + 1);
               if (flip) std::reverse(run.begin(), run.end());
               o.erase(o.begin() + i, o.begin() + j + 1);

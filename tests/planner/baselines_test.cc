@@ -62,6 +62,38 @@ TEST(Tour, ImprovementNeverLengthensATourAndKeepsItsEnds) {
   }
 }
 
+// Distances from separate searches differ by direction (the oracle's come
+// from one float Dijkstra per view point). Improvement must still end and
+// never lengthen the tour as it is driven: a move that reverses a run is
+// judged with the run's own edges reversed (the oracle's tour on a Waffle
+// Pi maze was improved for ever before).
+TEST(Tour, ImprovementEndsAndNeverLengthensAnAsymmetricTour) {
+  for (uint64_t seed = 1; seed <= 200; ++seed) {
+    std::vector<Vec2> p = random_points(12, 500 + seed);
+    DistanceMatrix d = euclidean(p);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> stretch(1.0, 1.3);
+    for (auto& row : d) {
+      for (double& x : row) x *= stretch(rng);
+    }
+    std::vector<int> order(12);
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin() + 1, order.end(), rng);
+    for (bool fixed : {false, true}) {
+      std::vector<int> o = order;
+      const double before = tour_length(o, d);
+      improve_two_opt(&o, d, fixed);
+      const double mid = tour_length(o, d);
+      improve_or_opt(&o, d, fixed);
+      const double after = tour_length(o, d);
+      EXPECT_LE(mid, before + 1e-9) << seed;
+      EXPECT_LE(after, mid + 1e-9) << seed;
+    }
+    const std::vector<int> t = plan_tour(d);
+    EXPECT_EQ(t.size(), 12u);
+  }
+}
+
 TEST(Tour, PlannedTourMatchesBruteForceOnSmallInstances) {
   // Open tours from node 0 over 7 points: compare with all 6! orders; and
   // a pinned end stays last.
