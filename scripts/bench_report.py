@@ -66,6 +66,7 @@ def main():
 
     table("BM_LidarScan", "LiDAR scan (16 channels x N columns)")
     table("BM_MapperInsert", "Mapper: insertion of one 16 x 360 scan")
+    table("BM_GroundTruthObservable", "Observable-area reference: the sweep, once per run (sim/truth/ground_truth.h)")
     table("BM_ScanMatch", "Scan matcher: one scan against the map of ten scans (opt-in, scan_matching:)")
     table("BM_GridGrowth", "Grid growth")
     table("BM_AStarIndoor2", "A* across indoor 2 (fully known map)")
