@@ -64,6 +64,7 @@ hphs_test_plugin(test_plugin_nearest nearest_planner ${PROJECT_SOURCE_DIR}/examp
 hphs_test_plugin(test_plugin_bad_version bad_version plugins/bad_version.cc)
 hphs_test_plugin(test_plugin_no_entry no_entry plugins/no_entry.cc)
 hphs_test_plugin(test_plugin_clash clash plugins/clash.cc)
+hphs_test_plugin(test_plugin_never_returns never_returns plugins/never_returns.cc)
 target_compile_definitions(hphs_tests PRIVATE HPHS_TEST_PLUGIN_DIR="${HPHS_TEST_PLUGIN_DIR}"
   HPHS_VIDEO_MODULE_FILE="$<TARGET_FILE:hphs_video>")
 

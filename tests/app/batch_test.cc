@@ -221,6 +221,41 @@ TEST(Run, SigintAndSigtermStopARunCleanly) {
   }
 }
 
+// A planner that never returns cannot heed the first signal (the run
+// stops between ticks); a second one ends the process at once, so a
+// watchdog's SIGTERM, sent again, or a second Ctrl-C always works.
+TEST(Run, ASecondSignalEndsARunWhosePlannerNeverReturns) {
+  const fs::path out = fs::temp_directory_path() / "hphs_run_second_signal";
+  fs::remove_all(out);
+  pid_t pid;
+  ASSERT_EQ(spawn_cli({"run", "--world", "worlds/maze.yaml", "--plugin",
+                       std::string(HPHS_TEST_PLUGIN_DIR) + "/libnever_returns.so", "--planner", "never_returns",
+                       "--no-render", "--out", out.string()},
+                      &pid),
+            0);
+  const fs::path lock = out.string() + ".lock";
+  for (int i = 0; i < 1200 && !fs::exists(lock); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  ASSERT_TRUE(fs::exists(lock));
+  // Two signals sent before the first is handled arrive as one, so keep
+  // sending until the process is gone (a minute at most, however loaded).
+  int status = 0;
+  pid_t done = 0;
+  for (int i = 0; i < 600 && done == 0; ++i) {
+    kill(pid, SIGTERM);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    done = waitpid(pid, &status, WNOHANG);
+  }
+  if (done == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+  }
+  EXPECT_NE(done, 0) << "the run outlived a minute of SIGTERMs";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  EXPECT_FALSE(fs::exists(out));  // the output itself is never half there
+  fs::remove_all(out.string() + ".partial");
+  fs::remove(lock);
+}
+
 TEST(Regression, LimitsAreCheckedPerSceneAndPlanner) {
   std::vector<RunRecord> runs(2);
   runs[0].scene = runs[1].scene = "maze";
