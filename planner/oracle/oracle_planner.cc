@@ -295,17 +295,13 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   // (counted from the map's changes: a recount every cycle was a fifteenth
   // of an oracle run).
   if (in.changes == nullptr || map.generation() != known_generation_) {
-    region_known_ = truth_.known_cells(map);
+    known_.recount(map);
     known_generation_ = map.generation();
   } else {
-    for (const CellChange& c : *in.changes) {
-      if (truth_.in_region(c.cell)) {
-        region_known_ += (c.after != CellState::kUnknown) - (c.before != CellState::kUnknown);
-      }
-    }
+    known_.apply(*in.changes);
   }
   const double completion =
-      truth_.region().empty() ? 0.0 : static_cast<double>(region_known_) / truth_.region().size();
+      truth_.region().empty() ? 0.0 : static_cast<double>(known_.region_cells()) / truth_.region().size();
   if (completion >= options_.finish_completion) {
     debug_.has_target = false;
     return PlannerDecision::done();

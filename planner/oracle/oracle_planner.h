@@ -84,7 +84,7 @@ class OraclePlanner : public Planner {
   // cells), and per candidate a cached coarse distance field.
   std::vector<int> cand_;
   std::vector<std::vector<int>> sees_;
-  int region_known_ = 0;  // the observable region's cells the map knows
+  KnownCount known_{truth_};  // the observable region's cells the map knows
   int known_generation_ = -1;
   std::vector<std::vector<float>> field_;
   std::vector<int> fails_;

@@ -35,7 +35,7 @@ std::vector<RayTreeNode> build_ray_tree(const std::vector<std::vector<CellIndex>
     if (cursor < trie[node].children.size()) {
       const int child = trie[node].children[cursor];
       open.push_back(out.size());
-      out.push_back({trie[child].offset, 0});
+      out.push_back({trie[child].offset, 0, static_cast<int>(open.size()) - 1});
       dfs.push_back({child, 0});
       continue;
     }

@@ -16,6 +16,7 @@ namespace hphs {
 struct RayTreeNode {
   CellIndex offset;  // the cell, from the rays' origin
   int skip = 0;      // the index just past this node's subtree
+  int depth = 0;     // cells before it on its rays (0: next to the origin)
 };
 
 // The rays (each a sequence of cell offsets from the origin, the origin

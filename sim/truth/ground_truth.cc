@@ -306,16 +306,12 @@ void GroundTruth::replay_lattice(const std::vector<RayTreeNode>& tree, int step,
   };
   std::vector<Node> nodes;
   nodes.reserve(tree.size());
-  std::vector<int> open;  // subtree ends of the nodes above
   int max_depth = 0;
-  for (size_t q = 0; q < tree.size(); ++q) {
-    while (!open.empty() && static_cast<int>(q) >= open.back()) open.pop_back();
-    const int dx = tree[q].offset.x, dy = tree[q].offset.y;
+  for (const RayTreeNode& t : tree) {
+    const int dx = t.offset.x, dy = t.offset.y;
     const int r = ((dx % step) + step) % step;
-    nodes.push_back({(static_cast<std::ptrdiff_t>(r) * rows + dy) * words, (dx - r) / step, static_cast<int>(open.size()),
-                     tree[q].skip});
-    max_depth = std::max(max_depth, static_cast<int>(open.size()));
-    open.push_back(tree[q].skip);
+    nodes.push_back({(static_cast<std::ptrdiff_t>(r) * rows + dy) * words, (dx - r) / step, t.depth, t.skip});
+    max_depth = std::max(max_depth, t.depth);
   }
   std::vector<uint64_t> masks(max_depth + 2, 0);
   const int chunks = (lattice_cols + 63) / 64;

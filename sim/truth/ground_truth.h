@@ -153,6 +153,11 @@ class KnownCount {
       if (truth_->in_free_region(c.cell)) free_ += d;
     }
   }
+  // Counts afresh: for a consumer that was not given every change.
+  void recount(const OccupancyGrid& map) {
+    region_ = truth_->known_cells(map);
+    free_ = truth_->known_free_cells(map);
+  }
   int region_cells() const { return region_; }      // == truth.known_cells(map)
   int free_region_cells() const { return free_; }   // == truth.known_free_cells(map)
 

@@ -29,6 +29,13 @@ TEST(RayTree, WalkingItReachesWhatTheRaysReachOneByOne) {
   }
   const std::vector<RayTreeNode> tree = build_ray_tree(rays);
   EXPECT_LT(tree.size(), steps * 3 / 4) << "rays from one cell share their first cells";
+  // A node's first child (the next node, inside its subtree) lies one cell deeper.
+  for (size_t q = 0; q + 1 < tree.size(); ++q) {
+    if (static_cast<size_t>(tree[q].skip) > q + 1) {
+      EXPECT_EQ(tree[q + 1].depth, tree[q].depth + 1);
+    }
+  }
+  EXPECT_EQ(tree[0].depth, 0);
 
   std::mt19937 rng(7);
   for (int trial = 0; trial < 20; ++trial) {
