@@ -29,12 +29,15 @@ struct LidarOptions {
 };
 
 // One revolution. Ranges are along the beam (3-D), in metres; kNoReturn
-// marks a beam that met nothing within range.
+// marks a beam that met nothing between min_range_m and max_range_m.
 struct Scan {
   static constexpr float kNoReturn = -1.0f;
   Pose2 pose;     // sensor pose in the world at the time of the scan
   double mount_height_m = 0.75;
   double max_range_m = 30.0;
+  // A surface nearer than this (along the beam) returns nothing: the beam
+  // reads as kNoReturn. 0: the producer does not say.
+  double min_range_m = 0.0;
   double band_min_m = 0.1;  // the mapping band the LiDAR was set to
   double band_max_m = 0.8;
   std::vector<float> elevation_rad;  // per channel

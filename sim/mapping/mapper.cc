@@ -81,12 +81,49 @@ void Mapper::insert(const Scan& scan) {
     hi = {std::max(hi.x, e.x), std::max(hi.y, e.y)};
   };
   for (const Mark& m : marks_) widen(m.cell);
+  const double min_range = scan.min_range_m;
   for (int k = 0; k < nk; ++k) {
     const double ca = dir_[k].x, sa = dir_[k].y;
+    // A beam without a return is not always open space. Where its column
+    // shows a surface the beam must have met, it ends there (it is traced
+    // free up to it, and no farther):
+    //  - the channels just below and just above it returned from the same
+    //    surface (planar distances within a cell): the beam ran between
+    //    them into it, and its return was lost (read nearer than the
+    //    minimum range through noise, or dropped);
+    //  - the column's nearest surface, whatever its height, lies within a
+    //    cell of the minimum range along this beam: the beam may have met
+    //    it and read nearer than the minimum (range noise) or met it unseen.
+    // Both happen beside a robot whose LiDAR cannot see its first 0.4 m
+    // (a Jackal's VLP-16 in a corridor 0.85 m wide). Traced on to the
+    // mapping range, such beams cleared the cells behind the wall, and
+    // every planner chased frontiers outside the world.
+    double nearest = std::numeric_limits<double>::infinity();
+    bool any_lost = false;
+    for (int c = 0; c < nc; ++c) {
+      const float r = scan.range(c, k);
+      if (r != Scan::kNoReturn) nearest = std::min(nearest, r * chan_[c].cos_e);
+      else any_lost = true;
+    }
+    const bool returned = nearest < std::numeric_limits<double>::infinity();
+    auto lost_end = [&](int c) {
+      double end = range;
+      if (min_range > 0 && nearest < min_range * chan_[c].cos_e + res) end = std::min(end, nearest);
+      int below = c - 1, above = c + 1;
+      while (below >= 0 && scan.range(below, k) == Scan::kNoReturn) --below;
+      while (above < nc && scan.range(above, k) == Scan::kNoReturn) ++above;
+      if (below >= 0 && above < nc) {
+        const double pb = scan.range(below, k) * chan_[below].cos_e;
+        const double pa = scan.range(above, k) * chan_[above].cos_e;
+        if (std::abs(pb - pa) <= res) end = std::min(end, std::min(pb, pa));
+      }
+      return end;
+    };
     for (int c = 0; c < nc; ++c) {
       const double t = chan_[c].tan_e;
       const float r = scan.range(c, k);
       double end = range;
+      if (r == Scan::kNoReturn && returned && any_lost) end = lost_end(c);
       if (r != Scan::kNoReturn) {
         blind_[k] = 0;
         const double planar = r * chan_[c].cos_e;
@@ -118,7 +155,15 @@ void Mapper::insert(const Scan& scan) {
     }
     if (seg_end_[k] > 0) widen(grid_.cell_of({o.x + seg_end_[k] * ca, o.y + seg_end_[k] * sa}));
   }
-  grid_.ensure_contains(lo, hi);
+  // The window keeps a margin of unknown cells around everything a scan
+  // can touch. Without it a free cell could land in the window's last row
+  // or column, with its unknown neighbour outside the window: no planner
+  // sees a frontier there (frontier detection looks at cells inside the
+  // window), and a robot with a short range declared its start room done
+  // with the open door in plain view.
+  constexpr int kUnknownMargin = 2;
+  grid_.ensure_contains({lo.x - kUnknownMargin, lo.y - kUnknownMargin},
+                        {hi.x + kUnknownMargin, hi.y + kUnknownMargin});
   last_lo_ = lo;
   last_hi_ = hi;
   if (stamp_generation_ != grid_.generation()) {
@@ -205,10 +250,15 @@ void Mapper::insert(const Scan& scan) {
       const int i = grid_.index(c);
       // In a column without a return, a beam ends at a surface the map
       // holds at its height, without clearing it.
-      if (blind && hit_lo_[i] <= hit_hi_[i] && grid_.classify(data[i]) == CellState::kOccupied) {
+      // Within a cell of the minimum range, a surface the map holds at any
+      // height may be what kept the whole column silent: the beam ends
+      // there too.
+      if (blind && grid_.classify(data[i]) == CellState::kOccupied) {
         const double d = distance_to(c);
+        const bool ever_hit = hit_lo_[i] <= hit_hi_[i];
         for (int ch = 0; ch < nc; ++ch) {
-          if (!stopped_[ch] && crosses(ch, d, i, true)) stopped_[ch] = 1;
+          if (!stopped_[ch] && (d < min_range * chan_[ch].cos_e + res || (ever_hit && crosses(ch, d, i, true))))
+            stopped_[ch] = 1;
         }
       }
       if (stamp_[i] >= miss_stamp) return true;  // missed or hit already this scan

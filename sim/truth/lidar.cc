@@ -47,6 +47,7 @@ void Lidar::scan(const Physics& physics, const Pose2& pose, Scan* out) {
   out->pose = pose;
   out->mount_height_m = options_.mount_height_m;
   out->max_range_m = options_.max_range_m;
+  out->min_range_m = options_.min_range_m;
   out->band_min_m = options_.band_min_m;
   out->band_max_m = options_.band_max_m;
   out->elevation_rad.resize(nc);

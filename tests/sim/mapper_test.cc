@@ -106,6 +106,71 @@ TEST(Mapper, ADroppedColumnDoesNotClearPastAMappedWall) {
   EXPECT_EQ(planar.grid().state(planar.grid().cell_of({5.0, 0.05})), CellState::kFree);
 }
 
+// Every cell the mapper marks keeps unknown cells around it inside the
+// window, so a frontier is never cut off by the window's edge. A robot
+// driving along x with nothing in sight: each scan is traced free to the
+// mapping range, and one of these scans ends in the window's last column
+// unless the window keeps a margin (a Waffle Pi declared its start room
+// done at 16.9 % this way, the door's frontier outside the window).
+TEST(Mapper, TheWindowKeepsUnknownCellsAroundEverythingItMarks) {
+  Mapper m{MapperOptions{}};
+  const std::vector<float> open(36, Scan::kNoReturn);
+  for (double x = 0.0; x < 30.0; x += 0.05) {
+    for (int i = 0; i < 3; ++i) m.insert(synthetic_scan({x, 0.05, 0.0}, open));
+    CellIndex lo, hi;
+    ASSERT_TRUE(m.grid().known_bounds(&lo, &hi));
+    const OccupancyGrid& g = m.grid();
+    EXPECT_GE(lo.x - g.origin_x(), 2) << "x = " << x;
+    EXPECT_GE(lo.y - g.origin_y(), 2) << "x = " << x;
+    EXPECT_GE(g.origin_x() + g.width() - 1 - hi.x, 2) << "x = " << x;
+    EXPECT_GE(g.origin_y() + g.height() - 1 - hi.y, 2) << "x = " << x;
+    if (HasFailure()) break;
+  }
+}
+
+// A LiDAR that cannot see its first 0.4 m (a VLP-16 on a Jackal) beside a
+// wall 0.38 to 0.45 m away: with range noise, some of its level beams read
+// nearer than the minimum and return nothing, or every beam of a column
+// does. None of them may clear the cells behind the wall: the beam ended
+// at the wall its neighbours saw (or that the map holds). Traced on to the
+// mapping range, such beams made free space outside the world, and every
+// planner chased frontiers there.
+TEST(Mapper, BeamsLostBesideAWallDoNotClearBehindIt) {
+  for (double gap : {0.38, 0.41, 0.45}) {
+    World w;
+    w.name = "wall";
+    w.start = {0.0, 0.0, 0.0};
+    w.primitives = {test::box(-5.0, -gap - 0.15, 5.0, -gap)};
+    Physics physics(w, RobotOptions{}, 0.02);
+    LidarOptions lo;
+    lo.mount_height_m = 0.4;
+    lo.columns = 1800;
+    lo.min_range_m = 0.4;
+    lo.noise_sigma_m = 0.015;
+    Lidar lidar(lo, 7);
+    Mapper m(MapperOptions{});
+    Scan s;
+    // Seen first from 2 m away, then driven along at `gap`.
+    lidar.scan(physics, {0.0, 1.6, 0.0}, &s);
+    m.insert(s);
+    int lost = 0;
+    for (double x = -2.0; x <= 2.0; x += 0.05) {
+      lidar.scan(physics, {x, 0.0, 0.0}, &s);
+      for (float r : s.range_m) lost += r == Scan::kNoReturn;
+      m.insert(s);
+    }
+    ASSERT_GT(lost, 0) << "gap " << gap;
+    int behind = 0;
+    for (double x = -3.0; x <= 3.0; x += 0.1) {
+      for (double y = -gap - 0.4; y > -gap - 3.0; y -= 0.1) {
+        behind += m.grid().state(m.grid().cell_of({x, y})) == CellState::kFree;
+      }
+    }
+    EXPECT_EQ(behind, 0) << "gap " << gap;
+    EXPECT_EQ(m.grid().state(m.grid().cell_of({0.0, 0.5})), CellState::kFree) << "gap " << gap;
+  }
+}
+
 TEST(Mapper, GridGrowsWithTheRobotAndKeepsWhatItKnew) {
   MapperOptions o;
   Mapper m(o);
