@@ -11,6 +11,7 @@ sim:
 robot:
   radius_m: 0.3
   ground_clearance_m: 0.1
+  bumper: false
   height_m: 0.75
   max_speed_mps: 2
   max_yaw_rate_dps: 90
@@ -76,11 +77,16 @@ scan_matching:
   enabled: false
   linear_window_m: 0.3
   angular_window_deg: 6
+  window_sigmas: 3
+  max_linear_window_m: 1
+  max_angular_window_deg: 30
   angular_step_deg: 0.5
   refine_iterations: 8
   min_returns: 40
   min_score: 0.55
   prior_weight: 0.1
+  max_refused_scans: 10
+  refine_resolution_m: 0.05
 sensor_faults:
   angular_noise_deg: 0
   dropout_fraction: 0
@@ -156,6 +162,7 @@ hphs:
     dense_check_min_cells: 10               # derived = max(7, round(E / 1 m))
     dense_group_radius_cells: 3
     done_confirm_cycles: 10
+    give_up_after_s: 60
     look_at_unreachable: true
     look_min_gain_cells: 50
     look_max_strikes: 3
@@ -169,6 +176,7 @@ frontier:
   progress_timeout_s: 30                    # derived = 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)
   goal_check_radius_m: 0.5
   done_confirm_cycles: 10
+  give_up_after_s: 60
   look_min_gain_cells: 50
 tdle:
   stride_m: 0.5
@@ -187,6 +195,7 @@ tdle:
   resend_period_s: 0.7
   blacklist_radius_m: 0.5
   idle_done_s: 20
+  give_up_after_s: 60
   sweep_min_gain_cells: 50
   max_sweep_strikes: 3
   seed: 1
@@ -202,6 +211,7 @@ tare:
   replan_period_s: 1
   blacklist_radius_m: 0.5
   look_at_unreachable: true
+  give_up_after_s: 60
   look_min_gain_cells: 50
   look_max_strikes: 3
   look_max_distance_m: 5                    # derived = 0.5 E

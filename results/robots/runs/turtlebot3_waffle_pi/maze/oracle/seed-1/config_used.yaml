@@ -1,7 +1,7 @@
 # The values this run used (hphs-sim run): every option, those derived from the robot
 # and the sensor marked with their rule (app/derived_params.h). Loads as a --config file.
 # robot: turtlebot3_waffle_pi (/work/main/configs/robots/turtlebot3_waffle_pi.yaml)
-# config: configs/oracle.yaml
+# config: /work/main/configs/oracle.yaml
 sim:
   step_hz: 50
   max_time_s: 13846.153846153846            # derived = 3600 m / robot.max_speed_mps
