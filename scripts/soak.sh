@@ -6,6 +6,8 @@
 # completion distribution and the contacts with mapped obstacles.
 #   scripts/soak.sh N [OUT_DIR]     (N = 300: 100 worlds of each kind)
 #   SOAK_PLANNERS="hphs frontier" scripts/soak.sh N   (a subset)
+#   SOAK_ROBOT=jackal_vlp16 scripts/soak.sh N   (a preset: its worlds are
+#       generated for it, so the hazards corridor and slit fit its body)
 set -euo pipefail
 n="${1:?usage: scripts/soak.sh N [OUT_DIR]}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -13,6 +15,8 @@ out="${2:-$root/build/soak}"
 exe="$root/build/hphs-sim"
 watchdog_s=300
 [ -x "$exe" ] || { echo "soak: build first (scripts/test.sh)"; exit 1; }
+robot_args=()
+[ -n "${SOAK_ROBOT:-}" ] && robot_args=(--robot "$SOAK_ROBOT")
 # Only a folder an earlier soak made (it holds .hphs-soak) is replaced.
 if [ -e "$out" ] && [ ! -f "$out/.hphs-soak" ]; then
   echo "soak: $out exists and was not made by soak.sh; give another OUT_DIR" >&2
@@ -25,16 +29,16 @@ for i in $(seq 1 "$n"); do
   kind=$(case $((i % 3)) in 0) echo hazards ;; 1) echo maze ;; *) echo rooms ;; esac)
   w=$((15 + (i * 7) % 26))
   h=$((12 + (i * 5) % 19))
-  "$exe" generate --kind "$kind" --seed "$i" --size "${w}x${h}" --out "$out/worlds/w$i.yaml" >/dev/null
+  "$exe" generate --kind "$kind" --seed "$i" --size "${w}x${h}" "${robot_args[@]}" --out "$out/worlds/w$i.yaml" >/dev/null
 done
 run_one() {  # world-index planner
   local i="$1" p="$2" rc=0
   timeout "$watchdog_s" "$exe" run --world "$out/worlds/w$i.yaml" --planner "$p" --seed "$i" --max-time 1200 \
-    --quiet --out "$out/runs/$p/w$i" 2>"$out/runs/$p-w$i.err" || rc=$?
+    ${SOAK_ROBOT:+--robot "$SOAK_ROBOT"} --quiet --out "$out/runs/$p/w$i" 2>"$out/runs/$p-w$i.err" || rc=$?
   echo "$i $p $rc" >> "$out/exits.txt"
 }
 export -f run_one
-export exe out watchdog_s
+export exe out watchdog_s SOAK_ROBOT
 mkdir -p "$out/runs"
 : > "$out/exits.txt"
 planners="${SOAK_PLANNERS:-hphs frontier tdle tare oracle}"

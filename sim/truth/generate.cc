@@ -195,8 +195,9 @@ World generate_rooms(const GenerateOptions& o, int cols, int rows, double room) 
 // the outer wall (shadow pockets behind them, some too narrow for the
 // robot) and low obstacles (0.1 to 0.3 m, under the LiDAR's upper beams);
 // a partition with a door onto a corridor 0.2 to 0.4 m wider than the
-// robot (0.6 m) that leads to a room, and a slit narrower than the robot
-// (0.3 to 0.5 m) into a second room the robot can only look into.
+// robot (0.6 m across for the paper's) that leads to a room, and a slit
+// narrower than the robot (0.5 to 0.83 of its width: 0.3 to 0.5 m for the
+// paper's) into a second room the robot can only look into.
 World generate_hazards(const GenerateOptions& o) {
   Rng rng(o.seed);
   const double W = o.width_m, H = o.height_m, t = o.wall_m, hgt = o.wall_height_m;
@@ -216,8 +217,9 @@ World generate_hazards(const GenerateOptions& o) {
   // mouth) and a slit at y_slit; a wall at y = H / 2 on the right splits the
   // corridor's room from the slit's room.
   const double xp = std::round(0.6 * W * 10.0) / 10.0;
-  const double corridor = 0.6 + rng.uniform(0.2, 0.4);
-  const double slit = rng.uniform(0.3, 0.5);
+  const double r = o.robot_radius_m;
+  const double corridor = 2.0 * r + rng.uniform(0.2, 0.4);
+  const double slit = rng.uniform(0.3, 0.5) * (r / 0.3);
   const double y_door = rng.uniform(1.5, 0.5 * H - 1.5);
   const double y_slit = rng.uniform(0.5 * H + 1.0, H - 1.0);
   // wall() lengthens a segment by half the thickness at each end (corners
@@ -325,6 +327,9 @@ World generate_world(const GenerateOptions& o) {
     throw InputError("--kind: unknown world kind '" + o.kind + "' (maze, rooms or hazards)");
   }
   if (o.kind == "hazards") {
+    if (!(o.robot_radius_m > 0.0) || o.robot_radius_m > 1.0) {
+      throw InputError("robot radius " + num(o.robot_radius_m) + " m: a hazards world is sized for a body of 0 to 1 m radius");
+    }
     if (o.width_m < 12.0 || o.height_m < 8.0) {
       throw InputError("--size: " + num(o.width_m) + "x" + num(o.height_m) + " m is smaller than 12x8 m (hazards)");
     }

@@ -7,7 +7,8 @@
 //   hazards: a hall with solid blocks, pillars, thin walls with shadow
 //          pockets behind them and low obstacles (0.1-0.3 m); a corridor
 //          0.2-0.4 m wider than the robot to one room and a slit narrower
-//          than the robot into another (at least 12 x 8 m)
+//          than the robot into another (at least 12 x 8 m); the robot is
+//          robot_radius_m's (the paper's by default)
 // The same options give the same world, on every platform.
 #pragma once
 
@@ -27,6 +28,9 @@ struct GenerateOptions {
   double wall_m = 0.15;
   double wall_height_m = 2.5;
   double door_m = 1.2;        // rooms: door width
+  // hazards: the robot the corridor and the slit are sized for (its body
+  // radius). The paper's, 0.3 m, unless a preset says otherwise.
+  double robot_radius_m = 0.3;
 };
 
 // Throws InputError for an unknown kind or a size too small for one cell.

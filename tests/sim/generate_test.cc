@@ -114,5 +114,54 @@ TEST(Generate, HazardsHoldEveryCaseAndAreClosedAndReproducible) {
   EXPECT_THROW(generate_world(o), InputError);
 }
 
+// A hazards world is made for one robot: its corridor is 0.2 to 0.4 m
+// wider than the body and its slit narrower, so the corridor's room is
+// reachable and the slit's room is not, for a TurtleBot3 Burger as for a
+// Jackal. The paper robot's worlds are those of the default options.
+TEST(Generate, AHazardsWorldIsSizedForTheRobotItIsFor) {
+  GenerateOptions o;
+  o.kind = "hazards";
+  o.width_m = 24;
+  o.height_m = 14;
+  auto named = [](const World& w, const std::string& name) {
+    for (const Primitive& p : w.primitives) {
+      if (p.name == name) return p;
+    }
+    ADD_FAILURE() << "no primitive " << name;
+    return Primitive{};
+  };
+  for (double r : {0.105, 0.22, 0.3, 0.333}) {
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+      o.seed = seed;
+      o.robot_radius_m = r;
+      const World w = generate_world(o);
+      const Primitive a = named(w, "corridor_8"), b = named(w, "corridor_9");
+      const double corridor = std::abs(b.center.y - a.center.y) - o.wall_m;
+      EXPECT_GE(corridor, 2 * r + 0.2 - 1e-9) << r << " " << seed;
+      EXPECT_LE(corridor, 2 * r + 0.4 + 1e-9) << r << " " << seed;
+      const Primitive below = named(w, "partition_5"), above = named(w, "partition_6");
+      const double slit = (above.center.y - 0.5 * above.size.x) - (below.center.y + 0.5 * below.size.x);
+      EXPECT_GT(slit, 0.0) << r << " " << seed;
+      EXPECT_LT(slit, 2 * r) << r << " " << seed;
+      GroundTruthOptions g;
+      g.robot_radius_m = r;
+      GroundTruth gt(w, g);
+      const double xp = std::round(0.6 * 24 * 10.0) / 10.0;
+      auto cell = [](double x, double y) {
+        return CellIndex{static_cast<int>(std::floor(x / 0.1)), static_cast<int>(std::floor(y / 0.1))};
+      };
+      EXPECT_TRUE(gt.reachable(cell(xp + 4.5, 1.0))) << r << " " << seed;   // the corridor's room
+      EXPECT_FALSE(gt.reachable(cell(xp + 3.0, 11.0))) << r << " " << seed;  // the slit's room
+    }
+  }
+  o.robot_radius_m = 0.3;
+  o.seed = 2;
+  const World paper = generate_world(o);
+  o.robot_radius_m = GenerateOptions{}.robot_radius_m;
+  EXPECT_EQ(named(paper, "corridor_8").center.y, named(generate_world(o), "corridor_8").center.y);
+  o.robot_radius_m = 0.0;
+  EXPECT_THROW(generate_world(o), InputError);
+}
+
 }  // namespace
 }  // namespace hphs
