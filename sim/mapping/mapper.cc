@@ -42,6 +42,35 @@ void Mapper::mark_obstacle(Vec2 p, float z_lo, float z_hi) {
   marks_.push_back({grid_.cell_of(p), z_lo, z_hi});
 }
 
+// A beam without a return is not always open space. Where its column shows
+// a surface the beam must have met, it ends there (traced free up to it,
+// and no farther):
+//  - the channels just below and just above it returned from the same
+//    surface (planar distances within a cell): the beam ran between them
+//    into it, and its return was lost (read nearer than the minimum range
+//    through noise, or dropped);
+//  - the column's nearest surface (`nearest`, planar), whatever its height,
+//    lies within a cell of the minimum range along this beam: the beam may
+//    have met it and read nearer than the minimum, or met it unseen.
+// Both happen beside a robot whose LiDAR cannot see its first 0.4 m (a
+// Jackal's VLP-16 in a corridor 0.85 m wide). Traced on to the mapping
+// range, such beams cleared the cells behind the wall, and every planner
+// chased frontiers outside the world.
+double Mapper::lost_beam_end(const Scan& scan, int k, int c, double nearest) const {
+  const double res = options_.resolution_m;
+  double end = options_.mapping_range_m;
+  if (scan.min_range_m > 0 && nearest < scan.min_range_m * chan_[c].cos_e + res) end = std::min(end, nearest);
+  int below = c - 1, above = c + 1;
+  while (below >= 0 && scan.range(below, k) == Scan::kNoReturn) --below;
+  while (above < scan.channels() && scan.range(above, k) == Scan::kNoReturn) ++above;
+  if (below >= 0 && above < scan.channels()) {
+    const double pb = scan.range(below, k) * chan_[below].cos_e;
+    const double pa = scan.range(above, k) * chan_[above].cos_e;
+    if (std::abs(pb - pa) <= res) end = std::min(end, std::min(pb, pa));
+  }
+  return end;
+}
+
 void Mapper::insert(const Scan& scan) {
   const int nk = scan.columns();
   const int nc = scan.channels();
@@ -84,20 +113,8 @@ void Mapper::insert(const Scan& scan) {
   const double min_range = scan.min_range_m;
   for (int k = 0; k < nk; ++k) {
     const double ca = dir_[k].x, sa = dir_[k].y;
-    // A beam without a return is not always open space. Where its column
-    // shows a surface the beam must have met, it ends there (it is traced
-    // free up to it, and no farther):
-    //  - the channels just below and just above it returned from the same
-    //    surface (planar distances within a cell): the beam ran between
-    //    them into it, and its return was lost (read nearer than the
-    //    minimum range through noise, or dropped);
-    //  - the column's nearest surface, whatever its height, lies within a
-    //    cell of the minimum range along this beam: the beam may have met
-    //    it and read nearer than the minimum (range noise) or met it unseen.
-    // Both happen beside a robot whose LiDAR cannot see its first 0.4 m
-    // (a Jackal's VLP-16 in a corridor 0.85 m wide). Traced on to the
-    // mapping range, such beams cleared the cells behind the wall, and
-    // every planner chased frontiers outside the world.
+    // Beams without a return that the column explains end at its surface
+    // (lost_beam_end); the others are traced to the mapping range.
     double nearest = std::numeric_limits<double>::infinity();
     bool any_lost = false;
     for (int c = 0; c < nc; ++c) {
@@ -106,24 +123,11 @@ void Mapper::insert(const Scan& scan) {
       else any_lost = true;
     }
     const bool returned = nearest < std::numeric_limits<double>::infinity();
-    auto lost_end = [&](int c) {
-      double end = range;
-      if (min_range > 0 && nearest < min_range * chan_[c].cos_e + res) end = std::min(end, nearest);
-      int below = c - 1, above = c + 1;
-      while (below >= 0 && scan.range(below, k) == Scan::kNoReturn) --below;
-      while (above < nc && scan.range(above, k) == Scan::kNoReturn) ++above;
-      if (below >= 0 && above < nc) {
-        const double pb = scan.range(below, k) * chan_[below].cos_e;
-        const double pa = scan.range(above, k) * chan_[above].cos_e;
-        if (std::abs(pb - pa) <= res) end = std::min(end, std::min(pb, pa));
-      }
-      return end;
-    };
     for (int c = 0; c < nc; ++c) {
       const double t = chan_[c].tan_e;
       const float r = scan.range(c, k);
       double end = range;
-      if (r == Scan::kNoReturn && returned && any_lost) end = lost_end(c);
+      if (r == Scan::kNoReturn && returned && any_lost) end = lost_beam_end(scan, k, c, nearest);
       if (r != Scan::kNoReturn) {
         blind_[k] = 0;
         const double planar = r * chan_[c].cos_e;

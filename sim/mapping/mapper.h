@@ -31,6 +31,14 @@
 // sensing no such column occurs. A 2-D LiDAR's column is empty wherever
 // nothing lies within range, so there a dropped column cannot be told from
 // open space, and is traced free to the range (as on a real robot).
+//
+// A single beam without a return in a column that did return is traced
+// free to mapping_range_m (open space, as Cartographer's missing-data
+// rays), unless the column shows the surface it met: its neighbouring
+// channels below and above returned from one surface, or a surface lies
+// within a cell of the sensor's minimum range (Scan::min_range_m) along
+// it. Then it ends there. The window keeps two unknown cells around
+// everything a scan marks, so a frontier never lies outside it.
 #pragma once
 
 #include <cstdint>
@@ -108,6 +116,9 @@ class Mapper {
     double tan_e, cos_e, sin_e;
   };
   std::vector<Channel> chan_;      // per channel, this scan's elevation trigonometry
+  // Where beam (column k, channel c), which returned nothing, ends: the
+  // mapping range, or the surface its column shows it met (see the .cc).
+  double lost_beam_end(const Scan& scan, int k, int c, double nearest) const;
   std::vector<Vec2> dir_;          // per column, this scan's world direction (cos, sin)
   void remap_heights();
 };
