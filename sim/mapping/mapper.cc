@@ -113,36 +113,10 @@ void Mapper::insert(const Scan& scan) {
   const double min_range = scan.min_range_m;
   for (int k = 0; k < nk; ++k) {
     const double ca = dir_[k].x, sa = dir_[k].y;
-    // Beams without a return that the column explains end at its surface
-    // (lost_beam_end); the others are traced to the mapping range.
-    double nearest = std::numeric_limits<double>::infinity();
-    bool any_lost = false;
-    for (int c = 0; c < nc; ++c) {
-      const float r = scan.range(c, k);
-      if (r != Scan::kNoReturn) nearest = std::min(nearest, r * chan_[c].cos_e);
-      else any_lost = true;
-    }
-    const bool returned = nearest < std::numeric_limits<double>::infinity();
-    for (int c = 0; c < nc; ++c) {
+    // The part of beam c's planar interval [0, end] where its height
+    // z(d) = h0 + d t lies in [bmin, bmax].
+    auto band_segment = [&](int c, double end) {
       const double t = chan_[c].tan_e;
-      const float r = scan.range(c, k);
-      double end = range;
-      if (r == Scan::kNoReturn && returned && any_lost) end = lost_beam_end(scan, k, c, nearest);
-      if (r != Scan::kNoReturn) {
-        blind_[k] = 0;
-        const double planar = r * chan_[c].cos_e;
-        const double z = h0 + r * chan_[c].sin_e;
-        if (planar <= range) {
-          end = planar;
-          if (z >= bmin && z <= bmax) {
-            end = planar + 0.5 * res;  // the hit lands half a cell behind the surface
-            CellIndex hc = grid_.cell_of({o.x + end * ca, o.y + end * sa});
-            hits_.push_back({hc, static_cast<float>(z)});
-            widen(hc);
-          }
-        }
-      }
-      // Where z(d) = h0 + d t lies in [bmin, bmax].
       double d0 = 0.0, d1 = end;
       if (t > 0) {
         d0 = std::max(d0, (bmin - h0) / t);
@@ -156,7 +130,36 @@ void Mapper::insert(const Scan& scan) {
       Segment& sg = segs_[static_cast<size_t>(k) * nc + c];
       sg = {static_cast<float>(d0), static_cast<float>(d1), static_cast<float>(t)};
       if (d1 > d0 && d1 > seg_end_[k]) seg_end_[k] = static_cast<float>(d1);
+    };
+    // The beams that returned first: after them the column's nearest
+    // surface is known, and a beam without a return that the column
+    // explains ends there (lost_beam_end); the others end at the range.
+    double nearest = std::numeric_limits<double>::infinity();
+    lost_.clear();
+    for (int c = 0; c < nc; ++c) {
+      const float r = scan.range(c, k);
+      if (r == Scan::kNoReturn) {
+        lost_.push_back(c);
+        continue;
+      }
+      blind_[k] = 0;
+      const double planar = r * chan_[c].cos_e;
+      nearest = std::min(nearest, planar);
+      const double z = h0 + r * chan_[c].sin_e;
+      double end = range;
+      if (planar <= range) {
+        end = planar;
+        if (z >= bmin && z <= bmax) {
+          end = planar + 0.5 * res;  // the hit lands half a cell behind the surface
+          CellIndex hc = grid_.cell_of({o.x + end * ca, o.y + end * sa});
+          hits_.push_back({hc, static_cast<float>(z)});
+          widen(hc);
+        }
+      }
+      band_segment(c, end);
     }
+    const bool returned = lost_.size() < static_cast<size_t>(nc);
+    for (int c : lost_) band_segment(c, returned ? lost_beam_end(scan, k, c, nearest) : range);
     if (seg_end_[k] > 0) widen(grid_.cell_of({o.x + seg_end_[k] * ca, o.y + seg_end_[k] * sa}));
   }
   // The window keeps a margin of unknown cells around everything a scan

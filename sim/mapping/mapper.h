@@ -112,6 +112,7 @@ class Mapper {
   std::vector<float> seg_end_;     // per column: the farthest segment end
   std::vector<uint8_t> blind_;     // per column: no beam returned
   std::vector<uint8_t> stopped_;   // per channel, in the column being traced
+  std::vector<int> lost_;          // the channels without a return, in the column being read
   struct Channel {
     double tan_e, cos_e, sin_e;
   };
