@@ -15,8 +15,6 @@ out="${2:-$root/build/soak}"
 exe="$root/build/hphs-sim"
 watchdog_s=300
 [ -x "$exe" ] || { echo "soak: build first (scripts/test.sh)"; exit 1; }
-robot_args=()
-[ -n "${SOAK_ROBOT:-}" ] && robot_args=(--robot "$SOAK_ROBOT")
 # Only a folder an earlier soak made (it holds .hphs-soak) is replaced.
 if [ -e "$out" ] && [ ! -f "$out/.hphs-soak" ]; then
   echo "soak: $out exists and was not made by soak.sh; give another OUT_DIR" >&2
@@ -29,7 +27,7 @@ for i in $(seq 1 "$n"); do
   kind=$(case $((i % 3)) in 0) echo hazards ;; 1) echo maze ;; *) echo rooms ;; esac)
   w=$((15 + (i * 7) % 26))
   h=$((12 + (i * 5) % 19))
-  "$exe" generate --kind "$kind" --seed "$i" --size "${w}x${h}" "${robot_args[@]}" --out "$out/worlds/w$i.yaml" >/dev/null
+  "$exe" generate --kind "$kind" --seed "$i" --size "${w}x${h}" ${SOAK_ROBOT:+--robot "$SOAK_ROBOT"} --out "$out/worlds/w$i.yaml" >/dev/null
 done
 run_one() {  # world-index planner
   local i="$1" p="$2" rc=0

@@ -56,10 +56,14 @@ void Mapper::mark_obstacle(Vec2 p, float z_lo, float z_hi) {
 // Jackal's VLP-16 in a corridor 0.85 m wide). Traced on to the mapping
 // range, such beams cleared the cells behind the wall, and every planner
 // chased frontiers outside the world.
+bool Mapper::near_min_range(const Scan& scan, int c, double planar) const {
+  return scan.min_range_m > 0 && planar < scan.min_range_m * chan_[c].cos_e + options_.resolution_m;
+}
+
 double Mapper::lost_beam_end(const Scan& scan, int k, int c, double nearest) const {
   const double res = options_.resolution_m;
   double end = options_.mapping_range_m;
-  if (scan.min_range_m > 0 && nearest < scan.min_range_m * chan_[c].cos_e + res) end = std::min(end, nearest);
+  if (near_min_range(scan, c, nearest)) end = std::min(end, nearest);
   int below = c - 1, above = c + 1;
   while (below >= 0 && scan.range(below, k) == Scan::kNoReturn) --below;
   while (above < scan.channels() && scan.range(above, k) == Scan::kNoReturn) ++above;
@@ -110,7 +114,6 @@ void Mapper::insert(const Scan& scan) {
     hi = {std::max(hi.x, e.x), std::max(hi.y, e.y)};
   };
   for (const Mark& m : marks_) widen(m.cell);
-  const double min_range = scan.min_range_m;
   for (int k = 0; k < nk; ++k) {
     const double ca = dir_[k].x, sa = dir_[k].y;
     // The part of beam c's planar interval [0, end] where its height
@@ -264,7 +267,7 @@ void Mapper::insert(const Scan& scan) {
         const double d = distance_to(c);
         const bool ever_hit = hit_lo_[i] <= hit_hi_[i];
         for (int ch = 0; ch < nc; ++ch) {
-          if (!stopped_[ch] && (d < min_range * chan_[ch].cos_e + res || (ever_hit && crosses(ch, d, i, true))))
+          if (!stopped_[ch] && (near_min_range(scan, ch, d) || (ever_hit && crosses(ch, d, i, true))))
             stopped_[ch] = 1;
         }
       }

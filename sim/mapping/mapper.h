@@ -120,6 +120,9 @@ class Mapper {
   // Where beam (column k, channel c), which returned nothing, ends: the
   // mapping range, or the surface its column shows it met (see the .cc).
   double lost_beam_end(const Scan& scan, int k, int c, double nearest) const;
+  // A surface at this planar distance lies within a cell of the sensor's
+  // minimum range along channel c: it may be what kept the beam silent.
+  bool near_min_range(const Scan& scan, int c, double planar) const;
   std::vector<Vec2> dir_;          // per column, this scan's world direction (cos, sin)
   void remap_heights();
 };
