@@ -180,3 +180,10 @@ frontier:                   # --planner frontier (Orsulic et al. detection, Yama
   look_min_gain_cells: 50   # a look (a goal no path reaches, seen from a view point) that mapped this many
                             #   cells is not blacklisted while its goal is still a frontier: behind a slit
                             #   each view maps one wedge of the room, the next is taken from elsewhere [ours]
+  open_edge_min_cells: 10   # before done, a group of this many open edge cells also counts: Yamauchi's frontier
+                            #   cells (a free 4-neighbour) with no occupied neighbour, where the unknown reaches
+                            #   the map window's edge (planner/common/frontier_cells.h). A 3.5 m sensor maps a
+                            #   door's far side as a patch whose dense cells break into groups of 3 and 4: a
+                            #   TurtleBot3 Burger was declared done at 22.6 % of generated rooms world 146, with
+                            #   it 99.9 %. Paper scenes, 10 seeds: 1 of 40 runs moves (7: 3, indoor 1 +4.5 m);
+                            #   0 = off [ours]

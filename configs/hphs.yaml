@@ -144,6 +144,14 @@ hphs:
                                 #   TurtleBot3 Burger was declared done at 73 % of a generated hazards
                                 #   world, the room behind two doors unseen (98.3 % with 7; with 5 the
                                 #   paper scenes cost it +50 % distance) [ours]
+    dense_check_open_edges: true # the check also counts a group of dense_check_min_cells open edge cells:
+                                #   Yamauchi's frontier cells (a free 4-neighbour), which keep whole the sparse
+                                #   edge a 3.5 m sensor maps at its range cap, with no occupied neighbour (range
+                                #   noise flips cells inside walls, not in the open), where the unknown reaches
+                                #   the map window's edge (not a pocket the map encloses). TurtleBot3 Burger,
+                                #   generated rooms worlds 110 / 62 / 5 / 38: declared done at 4.3 / 6.8 / 34.1 /
+                                #   50.9 %, with it 99.5 / 99.4 / 99.5 / 99.1 %; paper scenes, 10 seeds: 7 of 80
+                                #   hphs runs move, by +1.6 m at most (planner/common/frontier_cells.h) [ours]
     dense_group_radius_cells: 3 # that check's frontier cells within this many cells (Chebyshev) form one
                                 #   group; the baselines' 2 split the sparse cells of an edge seen only at
                                 #   the range cap (a corridor's far end 10 m away) into groups of 9 and 5,

@@ -39,6 +39,13 @@ World soak_world(int i);
 // padded to `columns` fields (the paper scenes' worlds/source/*.csv).
 std::vector<std::vector<std::string>> read_csv_rows(const std::string& path, size_t columns);
 
+// A room (0.1 m cells, 3.6 x 3 m) and the far side of its 1 m door as a
+// TurtleBot3 Burger (3.5 m range) mapped it from inside, copied from the
+// generated rooms world 110 or 146: a patch whose edge breaks into pieces
+// of 3 to 6 dense frontier cells (in 110, the walls behind the door cut
+// it). The unknown beyond reaches the picture's edge. Row 0 is the top.
+std::vector<std::string> door_patch(int world);
+
 // A closed square room [-half, half]^2 of 0.2 m walls, start at the origin.
 World square_room(double half);
 

@@ -82,4 +82,58 @@ int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int ra
   return static_cast<int>(sizes->size());
 }
 
+void label_unknown_regions(const OccupancyGrid& map, UnknownRegions* out) {
+  const int w = map.width(), h = map.height();
+  out->region_of.assign(static_cast<size_t>(w) * h, -1);
+  out->cells.clear();
+  out->open.clear();
+  std::vector<int> stack;
+  for (int i = 0; i < w * h; ++i) {
+    if (out->region_of[i] >= 0 || map.state_at(i) != CellState::kUnknown) continue;
+    const int r = static_cast<int>(out->cells.size());
+    int n = 0;
+    bool open = false;
+    out->region_of[i] = r;
+    stack.assign(1, i);
+    while (!stack.empty()) {
+      const int j = stack.back();
+      stack.pop_back();
+      ++n;
+      const int x = j % w, y = j / w;
+      open = open || x == 0 || y == 0 || x == w - 1 || y == h - 1;
+      const int next[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+      for (const auto& c : next) {
+        if (c[0] < 0 || c[1] < 0 || c[0] >= w || c[1] >= h) continue;
+        const int k = c[1] * w + c[0];
+        if (out->region_of[k] < 0 && map.state_at(k) == CellState::kUnknown) {
+          out->region_of[k] = r;
+          stack.push_back(k);
+        }
+      }
+    }
+    out->cells.push_back(n);
+    out->open.push_back(open ? 1 : 0);
+  }
+}
+
+void mark_open_edge_cells(const OccupancyGrid& map, std::vector<uint8_t>* open) {
+  const int w = map.width(), h = map.height();
+  UnknownRegions regions;
+  label_unknown_regions(map, &regions);
+  open->assign(static_cast<size_t>(w) * h, 0);
+  for (int y = 1; y < h - 1; ++y) {
+    for (int x = 1; x < w - 1; ++x) {
+      const int i = y * w + x;
+      const int r = regions.region_of[i];
+      if (r < 0 || !regions.open[r]) continue;
+      bool edge = map.state_at(i - 1) == CellState::kFree || map.state_at(i + 1) == CellState::kFree ||
+                  map.state_at(i - w) == CellState::kFree || map.state_at(i + w) == CellState::kFree;
+      for (int dy = -1; dy <= 1 && edge; ++dy) {
+        for (int dx = -1; dx <= 1 && edge; ++dx) edge = map.state_at(i + dy * w + dx) != CellState::kOccupied;
+      }
+      (*open)[i] = edge;
+    }
+  }
+}
+
 }  // namespace hphs

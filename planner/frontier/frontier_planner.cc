@@ -60,7 +60,20 @@ void FrontierPlanner::group(const OccupancyGrid& map) {
 }
 
 bool FrontierPlanner::admissible(const OccupancyGrid& map, int i) const {
-  return live_[i] && sizes_[group_of_[i]] >= options_.min_group_cells && !blacklisted(map.center_of(map.cell_at(i)));
+  return live_[i] && (sizes_[group_of_[i]] >= options_.min_group_cells || (!open_.empty() && open_[i])) &&
+         !blacklisted(map.center_of(map.cell_at(i)));
+}
+
+// The last search before done: live cells whose group of open edge cells
+// is big enough join the candidates.
+void FrontierPlanner::mark_open(const OccupancyGrid& map) {
+  const int w = map.width(), h = map.height();
+  std::vector<uint8_t> edge;
+  mark_open_edge_cells(map, &edge);
+  std::vector<int> group_of, sizes;
+  group_frontier_cells(edge, w, h, options_.group_radius_cells, &group_of, &sizes);
+  open_.assign(edge.size(), 0);
+  for (int i = 0; i < w * h; ++i) open_[i] = live_[i] && edge[i] && sizes[group_of[i]] >= options_.open_edge_min_cells;
 }
 
 // Selection: the admissible frontier cell nearest by path distance (Yamauchi).
@@ -113,8 +126,15 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
     return PlannerDecision::keep();  // boxed in by inflation: let recovery act
   }
   std::optional<Vec2> goal = nearest_by_path(cm, start);
-  const bool look = !goal;
+  bool look = !goal;
   if (!goal) goal = nearest_in_line(map, in.pose.position());
+  if (!goal && options_.open_edge_min_cells > 0) {
+    mark_open(map);
+    goal = nearest_by_path(cm, start);
+    look = !goal;
+    if (!goal) goal = nearest_in_line(map, in.pose.position());
+    open_.clear();
+  }
   if (!goal) {
     // Confirmed over a few cycles: the edge of the mapped area is speckled
     // while its cells collect their second miss, and one scan can leave it

@@ -38,6 +38,11 @@ struct FrontierOptions : FrontierCellOptions {
   // frontier: behind a slit each view maps one wedge of the room, and the
   // next look at the same place is taken from elsewhere [ours].
   int look_min_gain_cells = 50;
+  // Before the exploration is declared done, a group of at least this
+  // many open edge cells (frontier_cells.h) also counts: a 3.5 m sensor
+  // maps a door's far side as a patch whose dense cells break into groups
+  // smaller than min_group_cells. 0 = off [ours].
+  int open_edge_min_cells = 10;
   PhantomOptions phantom;           // the shared rule: no frontier where repeated looks saw nothing
 };
 
@@ -60,6 +65,7 @@ class FrontierPlanner : public Planner {
   PlannerDebug debug_;
   std::vector<int> group_of_;  // each live cell's group
   std::vector<int> sizes_;     // each group's cell count
+  std::vector<uint8_t> open_;  // live cells in a big-enough group of open edge cells; empty but in the last search
   int idle_cycles_ = 0;
   bool looking_ = false;       // the goal is a look
   int known_before_look_ = 0;  // known cells when it was handed over
@@ -70,8 +76,9 @@ class FrontierPlanner : public Planner {
   void group(const OccupancyGrid& map);
   std::optional<Vec2> nearest_by_path(const Costmap& cm, CellIndex start);
   std::optional<Vec2> nearest_in_line(const OccupancyGrid& map, Vec2 robot) const;
+  void mark_open(const OccupancyGrid& map);
 
-  bool admissible(const OccupancyGrid& map, int cell) const;  // live, in a big-enough group, not blacklisted
+  bool admissible(const OccupancyGrid& map, int cell) const;  // live, in a big-enough group (or open_), not blacklisted
   bool blacklisted(Vec2 p) const { return blacklist_.near(p, options_.blacklist_radius_m); }
   bool goal_still_frontier(const OccupancyGrid& map) const;
 };

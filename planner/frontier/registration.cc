@@ -17,6 +17,7 @@ void read_frontier(MapReader& r, FrontierOptions* o) {
   r.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 100000));
   r.get("give_up_after_s", &o->give_up_after_s, Range::closed(0.0, 86400.0));
   r.get("look_min_gain_cells", &o->look_min_gain_cells, Range::closed(0, 1e9));
+  r.get("open_edge_min_cells", &o->open_edge_min_cells, Range::closed(0, 100000));
   r.finish();
 }
 

@@ -188,6 +188,19 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   const std::vector<uint8_t>& flags = dense_flags_;  // up to date (plan())
   std::vector<int> group_of, sizes;
   group_frontier_cells(flags, w, h, options_.dense_group_radius_cells, &group_of, &sizes);
+  // A cell counts when its group is large enough, or when it is an open
+  // edge cell (dense_check_open_edges) whose group of them is.
+  std::vector<uint8_t> counts(flags.size(), 0);
+  for (int i = 0; i < w * h; ++i) counts[i] = flags[i] && sizes[group_of[i]] >= options_.dense_check_min_cells;
+  if (options_.dense_check_open_edges) {
+    std::vector<uint8_t> open;
+    mark_open_edge_cells(map, &open);
+    std::vector<int> open_group_of, open_sizes;
+    group_frontier_cells(open, w, h, options_.dense_group_radius_cells, &open_group_of, &open_sizes);
+    for (int i = 0; i < w * h; ++i) {
+      if (flags[i] && open[i] && open_sizes[open_group_of[i]] >= options_.dense_check_min_cells) counts[i] = 1;
+    }
+  }
   if (in.costmap != nullptr) {
     field_.expand(in.pose.position());
     field_time_s_ = in.time_s;
@@ -200,7 +213,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   double best = std::numeric_limits<double>::infinity(), best_line = best;
   Vec2 pick, pick_line;
   for (int i = 0; i < w * h; ++i) {
-    if (!flags[i] || sizes[group_of[i]] < options_.dense_check_min_cells || phantom_.phantom_at(i)) continue;
+    if (!counts[i] || phantom_.phantom_at(i)) continue;
     Vec2 p = map.center_of(map.cell_at(i));
     bool dead = near_visited(p);
     dead = dead || unreachable_.near(p, options_.unreachable_radius_m);

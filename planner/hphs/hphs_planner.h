@@ -97,6 +97,11 @@ struct HphsOptions {
   // sparse cells of an edge seen only at the range cap, which the
   // baselines' 2 split into groups of 9 and 5 (a maze corridor left at 88 %).
   int dense_group_radius_cells = 3;
+  // Ours: the check also counts a group of at least dense_check_min_cells
+  // open edge cells (planner/common/frontier_cells.h). A 3.5 m sensor maps
+  // a door's far side as a patch whose dense cells, a few per piece of an
+  // edge the walls behind the door cut, fall short of any group minimum.
+  bool dense_check_open_edges = true;
   // Ours: completion is declared only after this many cycles in a row
   // without a frontier (1 = Algorithm 1 at once). As the frontier baseline.
   int done_confirm_cycles = 10;

@@ -153,6 +153,30 @@ TEST(FrontierPlanner, DoneWhenNoFrontierIsLeftAndBlacklistsUnreachableGoals) {
   }
 }
 
+// The far side of a door as a 3.5 m sensor maps it (test::door_patch(146)): its
+// dense cells fall into groups under min_group_cells, and the baseline
+// declared a TurtleBot3 Burger's generated rooms world 146 done at 22.6 %.
+// Its open edge cells, one group, keep the exploration going.
+TEST(FrontierPlanner, ADoorsFarSideSeenAtTheRangeCapIsNotTheEnd) {
+  const OccupancyGrid g = test::grid_from_ascii(test::door_patch(146));
+  const Costmap cm = test::costmap(g, 0.15, 0.3);
+  auto verdict = [&](int open_edge_min_cells) {
+    FrontierOptions o;
+    o.open_edge_min_cells = open_edge_min_cells;
+    FrontierPlanner p{o};
+    PlannerDecision d;
+    for (int k = 0; k < o.done_confirm_cycles + 1; ++k) {
+      d = p.plan(test::whole_map_input(g, cm, {2.75, 1.5, kPi / 2}, 0.1 * (k + 1)));
+      if (d.kind != PlannerDecision::Kind::kKeep) break;
+    }
+    return d;
+  };
+  const PlannerDecision d = verdict(10);
+  ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GT(d.goal.y, 3.1);  // past the door
+  EXPECT_EQ(verdict(0).kind, PlannerDecision::Kind::kDone);
+}
+
 // A room seen through a window the robot cannot pass: its frontier has no
 // path, so the planner looks at it from a view point. A look that mapped a
 // wedge (look_min_gain_cells or more) leaves the place open for the next

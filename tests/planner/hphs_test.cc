@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/runner.h"
+#include "planner/common/frontier_cells.h"
 #include "planner/hphs/sampling.h"
 #include "test_util.h"
 
@@ -281,6 +282,7 @@ TEST(Termination, AnEdgeSeenAtTheRangeCapIsOneFrontierGroup) {
     o.lidar_sampling = false;  // only the termination searches look
     o.image_sampling = false;
     o.dense_group_radius_cells = group_radius;
+    o.dense_check_open_edges = false;  // the grouping alone
     o.look_at_unreachable = false;
     HphsPlanner p{o};
     PlannerDecision d;
@@ -294,6 +296,69 @@ TEST(Termination, AnEdgeSeenAtTheRangeCapIsOneFrontierGroup) {
   ASSERT_EQ(joined.kind, PlannerDecision::Kind::kGoal);
   EXPECT_GT(joined.goal.y, 2.0);  // on the edge, 2.1 to 2.5 m up (the free rows end at 2.0 m)
   EXPECT_EQ(verdict(2).kind, PlannerDecision::Kind::kDone);
+}
+
+// The far side of a 1 m door as a TurtleBot3 Burger mapped it
+// (test::door_patch(110)): its edge's pieces hold 4 to 6 dense cells, under the
+// 7 a group needs. HPHS declared generated rooms world 110 done at 4.3 %.
+
+// The same patch with the unknown beyond its edge walled in two cells out:
+// the same dense cells, now bordering a pocket the map encloses.
+std::vector<std::string> door_pocket() {
+  std::vector<std::string> rows = test::door_patch(110);
+  const std::vector<std::string> patch = rows;
+  for (int y = 0; y <= 21; ++y) {
+    for (int x = 0; x < static_cast<int>(rows[y].size()); ++x) {
+      if (patch[y][x] != '?') continue;
+      bool near = false;
+      for (int dy = -2; dy <= 2 && y < 20; ++dy) {
+        for (int dx = -2; dx <= 2; ++dx) {
+          const int yy = y + dy, xx = x + dx;
+          near = near || (yy >= 0 && yy < 20 && xx >= 0 && xx < static_cast<int>(patch[yy].size()) &&
+                          patch[yy][xx] == '.');
+        }
+      }
+      if (!near) rows[y][x] = '#';
+    }
+  }
+  return rows;
+}
+
+PlannerDecision dense_verdict(const OccupancyGrid& g, bool open_edges) {
+  const Costmap cm = test::costmap(g, 0.15, 0.3);
+  HphsOptions o;
+  o.lidar_sampling = false;  // only the termination searches look
+  o.image_sampling = false;
+  o.dense_check_min_cells = 7;  // the Burger's (max(7, E / 1 m))
+  o.dense_check_open_edges = open_edges;
+  o.look_at_unreachable = false;
+  HphsPlanner p{o};
+  PlannerDecision d;
+  for (int k = 0; k < o.done_confirm_cycles + 1; ++k) {
+    d = p.plan(test::whole_map_input(g, cm, {2.75, 1.5, kPi / 2}, 0.1 * (k + 1)));
+    if (d.kind != PlannerDecision::Kind::kKeep) break;
+  }
+  return d;
+}
+
+TEST(Termination, ADoorsFarSideSeenAtTheRangeCapKeepsTheExplorationGoing) {
+  const OccupancyGrid g = test::grid_from_ascii(test::door_patch(110));
+  const PlannerDecision d = dense_verdict(g, /*open_edges=*/true);
+  ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GT(d.goal.y, 3.1);  // past the door (the room's wall is at 3.0 to 3.1 m)
+  EXPECT_EQ(dense_verdict(g, /*open_edges=*/false).kind, PlannerDecision::Kind::kDone);
+}
+
+TEST(Termination, APocketTheMapEnclosesIsNoOpenEdge) {
+  const OccupancyGrid open = test::grid_from_ascii(test::door_patch(110));
+  const OccupancyGrid pocket = test::grid_from_ascii(door_pocket());
+  auto dense_cells = [](const OccupancyGrid& g) {
+    std::vector<uint8_t> flags(static_cast<size_t>(g.width()) * g.height(), 0);
+    detect_frontier_cells(g, {0, 0}, {g.width() - 1, g.height() - 1}, FrontierCellOptions{}, &flags);
+    return std::count(flags.begin(), flags.end(), 1);
+  };
+  ASSERT_EQ(dense_cells(pocket), dense_cells(open));  // the walls stand clear of the edge
+  EXPECT_EQ(dense_verdict(pocket, /*open_edges=*/true).kind, PlannerDecision::Kind::kDone);
 }
 
 // A small scene: two rooms joined by a door, explored with every ablation.
