@@ -40,7 +40,7 @@ float octile(int dx, int dy) {
 }  // namespace
 
 bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
-                       std::vector<CellIndex>* path) {
+                       std::vector<CellIndex>* path, const std::vector<uint8_t>* trail) {
   path->clear();
   const OccupancyGrid& map = cm.map();
   if (!map.contains(start) || !map.contains(goal)) return false;
@@ -51,7 +51,11 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   const int gx = goal.x - map.origin_x(), gy = goal.y - map.origin_y();
   search_.run(
       map.width(), map.height(), s, octile(goal.x - start.x, goal.y - start.y),
-      [&](int i, int j, int k) { return passable(i, j) ? kNeighbourStep[k] * (1.0f + cm.extra_cost_at(j)) : -1.0f; },
+      [&](int i, int j, int k) {
+        const bool ok = passable(i, j) ||
+                        (trail != nullptr && (*trail)[j] && map.state_at(j) != CellState::kOccupied);
+        return ok ? kNeighbourStep[k] * (1.0f + cm.extra_cost_at(j)) : -1.0f;
+      },
       [&](int x, int y) { return octile(gx - x, gy - y); }, [&](int i, float) { return i != t; });
   if (!search_.settled(t)) return false;
   for (int i = t; i != -1; i = search_.parent(i)) path->push_back(map.cell_at(i));

@@ -18,7 +18,11 @@ class GridSearch {
   // A* from start to goal over traversable cells. Path in global cells,
   // start first. False if the goal cannot be reached or either end is not
   // traversable.
-  bool astar(const Costmap& costmap, CellIndex start, CellIndex goal, std::vector<CellIndex>* path);
+  // `trail` (one per map cell, or null): cells the robot's centre has been
+  // on, passable too unless the map now holds an obstacle there (the body
+  // fitted there once; the map may have closed the passage since).
+  bool astar(const Costmap& costmap, CellIndex start, CellIndex goal, std::vector<CellIndex>* path,
+             const std::vector<uint8_t>* trail = nullptr);
 
   // Dijkstra from start; calls visit(cell, distance_m) for each settled cell
   // in order of distance. visit returns false to stop the expansion. With

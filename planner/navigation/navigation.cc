@@ -137,6 +137,15 @@ bool Navigation::plan(const Pose2& pose) {
     reachable = GridSearch::nearest_traversable(costmap_, goal, options_.goal_snap_radius_m, &goal);
   }
   if (reachable) reachable = search_.astar(costmap_, start, goal, &cells);
+  if (!reachable && map.contains(goal) && costmap_.traversable_at(map.index(goal)) && !trail_.empty()) {
+    // Back the way the robot came (Navigation::trail_), to a goal it may stand at.
+    std::vector<uint8_t> trail(static_cast<size_t>(map.width()) * map.height(), 0);
+    for (const uint64_t key : trail_) {
+      const CellIndex c{static_cast<int32_t>(static_cast<uint32_t>(key >> 32)), static_cast<int32_t>(static_cast<uint32_t>(key))};
+      if (map.contains(c)) trail[map.index(c)] = 1;
+    }
+    reachable = search_.astar(costmap_, start, goal, &cells, &trail);
+  }
   if (!reachable) {
     // No path to the goal: a place to look at it from. The last view point
     // is kept while it still sees something new, so the path does not
@@ -336,6 +345,10 @@ void Navigation::fail(std::vector<NavEvent>* events) {
 }
 
 DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEvent>* events) {
+  if (map_ != nullptr) {
+    const CellIndex c = map_->cell_of(pose.position());
+    trail_.insert(static_cast<uint64_t>(static_cast<uint32_t>(c.x)) << 32 | static_cast<uint32_t>(c.y));
+  }
   DriveCommand cmd = command(pose, t, events);
   // The speed the robot will have: the command within the acceleration
   // limit (the arc check's stopping distance starts from it).

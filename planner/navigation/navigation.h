@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <unordered_set>
 #include <vector>
 
 #include "planner/navigation/costmap.h"
@@ -155,6 +156,11 @@ class Navigation {
   double best_remaining_m_ = 0.0;  // shortest planned path to the goal so far
   double best_since_s_ = 0.0;      // when it last became progress_distance_m shorter
   bool progress_started_ = false;
+  // The cells the robot's centre has been on (global, x << 32 | y): when no
+  // path reaches the goal, one along them is tried, for a robot that came
+  // through a passage its map has since closed (a slit barely wider than
+  // its body, mapped at the cell size).
+  std::unordered_set<uint64_t> trail_;
 
   double last_t_ = -1.0;
   double v_est_ = 0.0;  // the robot's speed, from the commands and its acceleration limit

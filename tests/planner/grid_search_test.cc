@@ -338,6 +338,56 @@ TEST(Navigation, EntersADoorAndCorridorWhoseMappedWidthIsTheRobotPlusOneCell) {
   }
 }
 
+// A TurtleBot3-sized robot (0.105 m body, 0.2 m lethal radius) drives
+// through a 0.5 m gap in a wall. The map then closes the gap to 0.3 m (as
+// the 0.1 m cells drew a 0.34 m slit of generated hazards world 135 two
+// cells wide once its posts were mapped): the body still fits, but no cell
+// of the gap is farther than the lethal radius from a wall. Navigation brings the robot back the way it came instead of
+// reporting every goal on the other side unreachable (the Burger gave up
+// there at 39.4 %).
+TEST(Navigation, LeavesTheWayItCameThroughAPassageItsMapHasSinceClosed) {
+  auto wall = [](int gap_lo, int gap_hi) {
+    std::vector<std::string> rows(60, std::string(90, '.'));
+    for (int y = 0; y < 60; ++y) {
+      for (int x = 40; x < 42; ++x) {
+        if (y < gap_lo || y > gap_hi) rows[59 - y][x] = '#';
+      }
+    }
+    return test::grid_from_ascii(rows);
+  };
+  NavigationOptions o;
+  o.max_speed_mps = 0.22;
+  o.costmap.lethal_radius_m = 0.2;
+  o.costmap.soft_radius_m = 0.6;
+  o.costmap.body_radius_m = 0.105;
+  o.costmap.escape_radius_m = 0.6;
+  const OccupancyGrid open = wall(28, 32), closed = wall(29, 31);
+  Navigation nav(o);
+  nav.map_updated(open, {0, 0}, {89, 59});
+  nav.set_goal({6.0, 3.0});
+  Pose2 pose{2.0, 3.0, 0.0};
+  std::vector<NavEvent> events;
+  drive(&nav, open, &pose, &events, 6000);
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_EQ(events[0].kind, NavEvent::Kind::kReached);
+
+  nav.map_updated(closed, {0, 0}, {89, 59});
+  nav.set_goal({2.0, 3.0});
+  events.clear();
+  drive(&nav, closed, &pose, &events, 6000);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached) << "ended at " << pose.x << ", " << pose.y;
+
+  // A robot that never came through has no way back.
+  Navigation fresh(o);
+  fresh.map_updated(closed, {0, 0}, {89, 59});
+  fresh.set_goal({2.0, 3.0});
+  events.clear();
+  fresh.update({6.0, 3.0, kPi}, 0.0, &events);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, NavEvent::Kind::kUnreachable);
+}
+
 // A wall at x = 4.0-4.2 m with a 0.4 m slit at y = 2.8-3.2 m; behind it
 // an unknown room (9 x 6 m map, 0.1 m cells). rows[59 - y][x] is cell (x, y).
 std::vector<std::string> slit_room_rows() {
