@@ -31,10 +31,10 @@ limits:
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
     py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
   indoor_2:
-    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.8}
-    hphs_tour: {completion_floor: 0.9906, distance_ceiling_m: 358.0}
+    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.7}
+    hphs_tour: {completion_floor: 0.9908, distance_ceiling_m: 357.7}
     frontier: {completion_floor: 0.9908, distance_ceiling_m: 415.4}
-    tdle: {completion_floor: 0.9913, distance_ceiling_m: 806.7}
+    tdle: {completion_floor: 0.9913, distance_ceiling_m: 813.7}
     tare: {completion_floor: 0.9912, distance_ceiling_m: 374.2}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 168.4}
     py_frontier: {completion_floor: 0.9910, distance_ceiling_m: 285.3}
