@@ -160,6 +160,7 @@ hphs:
     min_commit_s: 1                         # derived = 0.2 E / robot.max_speed_mps
     dense_check_min_cells: 10               # derived = max(7, round(E / 1 m))
     dense_group_radius_cells: 3
+    dense_check_open_edges: true
     done_confirm_cycles: 10
     give_up_after_s: 60
     look_at_unreachable: true
@@ -177,6 +178,7 @@ frontier:
   done_confirm_cycles: 10
   give_up_after_s: 60
   look_min_gain_cells: 50
+  open_edge_min_cells: 10
 tdle:
   stride_m: 0.5
   iterations_per_s: 150
