@@ -194,6 +194,15 @@ bool wait_until(const std::function<bool()>& pred, double seconds) {
   return true;
 }
 
+PlannerDecision decide(Planner* planner, const OccupancyGrid& g, const Costmap& cm, Pose2 pose, int cycles) {
+  PlannerDecision d;
+  for (int k = 0; k < cycles; ++k) {
+    d = planner->plan(whole_map_input(g, cm, pose, 0.1 * (k + 1)));
+    if (d.kind != PlannerDecision::Kind::kKeep) break;
+  }
+  return d;
+}
+
 std::vector<std::string> door_patch(int world) {
   std::vector<std::string> rows;
   if (world == 110) {

@@ -24,6 +24,11 @@ Primitive box(double x0, double y0, double x1, double y1, double z0 = 0.0, doubl
 // time t, not navigating, with no scan.
 PlannerInput whole_map_input(const OccupancyGrid& g, const Costmap& cm, Pose2 pose, double t = 0.0);
 
+// Plans on the whole of g from pose, a cycle every 0.1 s, until the planner
+// decides something other than keep, at most `cycles` times; the last
+// decision.
+PlannerDecision decide(Planner* planner, const OccupancyGrid& g, const Costmap& cm, Pose2 pose, int cycles);
+
 // A costmap of g with these lethal and soft radii and no cost for unknown
 // cells.
 Costmap costmap(const OccupancyGrid& g, double lethal_radius_m, double soft_radius_m);

@@ -82,58 +82,64 @@ int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int ra
   return static_cast<int>(sizes->size());
 }
 
-void label_unknown_regions(const OccupancyGrid& map, UnknownRegions* out) {
+namespace {
+
+// Per map cell, whether it lies in a 4-connected region of unknown cells
+// that reaches the window's edge.
+std::vector<uint8_t> open_unknown(const OccupancyGrid& map) {
   const int w = map.width(), h = map.height();
-  out->region_of.assign(static_cast<size_t>(w) * h, -1);
-  out->cells.clear();
-  out->open.clear();
+  std::vector<int> region_of(static_cast<size_t>(w) * h, -1);
+  std::vector<uint8_t> region_open;
   std::vector<int> stack;
   for (int i = 0; i < w * h; ++i) {
-    if (out->region_of[i] >= 0 || map.state_at(i) != CellState::kUnknown) continue;
-    const int r = static_cast<int>(out->cells.size());
-    int n = 0;
+    if (region_of[i] >= 0 || map.state_at(i) != CellState::kUnknown) continue;
+    const int r = static_cast<int>(region_open.size());
     bool open = false;
-    out->region_of[i] = r;
+    region_of[i] = r;
     stack.assign(1, i);
     while (!stack.empty()) {
       const int j = stack.back();
       stack.pop_back();
-      ++n;
       const int x = j % w, y = j / w;
       open = open || x == 0 || y == 0 || x == w - 1 || y == h - 1;
       const int next[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
       for (const auto& c : next) {
         if (c[0] < 0 || c[1] < 0 || c[0] >= w || c[1] >= h) continue;
         const int k = c[1] * w + c[0];
-        if (out->region_of[k] < 0 && map.state_at(k) == CellState::kUnknown) {
-          out->region_of[k] = r;
+        if (region_of[k] < 0 && map.state_at(k) == CellState::kUnknown) {
+          region_of[k] = r;
           stack.push_back(k);
         }
       }
     }
-    out->cells.push_back(n);
-    out->open.push_back(open ? 1 : 0);
+    region_open.push_back(open ? 1 : 0);
   }
+  std::vector<uint8_t> out(region_of.size(), 0);
+  for (size_t i = 0; i < out.size(); ++i) out[i] = region_of[i] >= 0 && region_open[region_of[i]];
+  return out;
 }
 
-void mark_open_edge_cells(const OccupancyGrid& map, std::vector<uint8_t>* open) {
+}  // namespace
+
+void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>& flags, int radius, int min_cells,
+                           std::vector<uint8_t>* out) {
   const int w = map.width(), h = map.height();
-  UnknownRegions regions;
-  label_unknown_regions(map, &regions);
-  open->assign(static_cast<size_t>(w) * h, 0);
+  const std::vector<uint8_t> open = open_unknown(map);
+  std::vector<uint8_t> edge(open.size(), 0);
   for (int y = 1; y < h - 1; ++y) {
     for (int x = 1; x < w - 1; ++x) {
       const int i = y * w + x;
-      const int r = regions.region_of[i];
-      if (r < 0 || !regions.open[r]) continue;
-      bool edge = map.state_at(i - 1) == CellState::kFree || map.state_at(i + 1) == CellState::kFree ||
-                  map.state_at(i - w) == CellState::kFree || map.state_at(i + w) == CellState::kFree;
-      for (int dy = -1; dy <= 1 && edge; ++dy) {
-        for (int dx = -1; dx <= 1 && edge; ++dx) edge = map.state_at(i + dy * w + dx) != CellState::kOccupied;
+      bool e = open[i] && borders_free(map, i);
+      for (int dy = -1; dy <= 1 && e; ++dy) {
+        for (int dx = -1; dx <= 1 && e; ++dx) e = map.state_at(i + dy * w + dx) != CellState::kOccupied;
       }
-      (*open)[i] = edge;
+      edge[i] = e;
     }
   }
+  std::vector<int> group_of, sizes;
+  group_frontier_cells(edge, w, h, radius, &group_of, &sizes);
+  out->assign(edge.size(), 0);
+  for (int i = 0; i < w * h; ++i) (*out)[i] = flags[i] && edge[i] && sizes[group_of[i]] >= min_cells;
 }
 
 }  // namespace hphs

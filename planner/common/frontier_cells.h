@@ -48,24 +48,27 @@ void update_frontier_cells(const PlannerInput& in, const FrontierCellOptions& op
 int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int radius, std::vector<int>* group_of,
                          std::vector<int>* sizes);
 
-// The 4-connected regions of unknown cells over the map window. A region
-// that reaches the window's edge goes on into what the map has not
-// reached yet: it is open, not a pocket the map encloses (the unseen side
-// of a piece of furniture, a closed box). 4-connected, so that unknown
-// cells do not leak through a diagonal wall's corners.
-struct UnknownRegions {
-  std::vector<int> region_of;  // per map cell, -1 where not unknown
-  std::vector<int> cells;      // per region, its area in cells
-  std::vector<uint8_t> open;   // per region, 1 where it reaches the window's edge
-};
-void label_unknown_regions(const OccupancyGrid& map, UnknownRegions* out);
+// Whether map cell i (not on the window's edge) has a free 4-neighbour.
+inline bool borders_free(const OccupancyGrid& map, int i) {
+  const int w = map.width();
+  return map.state_at(i - 1) == CellState::kFree || map.state_at(i + 1) == CellState::kFree ||
+         map.state_at(i - w) == CellState::kFree || map.state_at(i + w) == CellState::kFree;
+}
 
-// Open edge cells, for the checks before an exploration is declared done:
-// Yamauchi's frontier cells (unknown, with a free 4-neighbour), which keep
-// an edge whole where the dense predicate leaves a cell every few (the
-// sparse edge a short-range sensor maps at its range cap), with no occupied
+// For the checks before an exploration is declared done: marks into *out
+// (one per map cell) the cells of `flags` that are open edge cells in a
+// group (grouped as group_frontier_cells, within `radius`) of at least
+// min_cells of them. An open edge cell is one of Yamauchi's frontier
+// cells (unknown, with a free 4-neighbour), which keep an edge whole where
+// the dense predicate leaves a cell every few (the sparse edge a
+// short-range sensor maps at its range cap); it has no occupied
 // 8-neighbour (range noise flips cells inside walls, never in the open),
-// in an open unknown region. Marks them into *open (one per map cell).
-void mark_open_edge_cells(const OccupancyGrid& map, std::vector<uint8_t>* open);
+// and the 4-connected region of unknown cells it lies in reaches the map
+// window's edge: it goes on into what the map has not reached, and is not
+// a pocket the map encloses (the unseen side of a piece of furniture).
+// 4-connected, so that unknown cells do not leak through a diagonal
+// wall's corners.
+void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>& flags, int radius, int min_cells,
+                           std::vector<uint8_t>* out);
 
 }  // namespace hphs

@@ -64,18 +64,6 @@ bool FrontierPlanner::admissible(const OccupancyGrid& map, int i) const {
          !blacklisted(map.center_of(map.cell_at(i)));
 }
 
-// The last search before done: live cells whose group of open edge cells
-// is big enough join the candidates.
-void FrontierPlanner::mark_open(const OccupancyGrid& map) {
-  const int w = map.width(), h = map.height();
-  std::vector<uint8_t> edge;
-  mark_open_edge_cells(map, &edge);
-  std::vector<int> group_of, sizes;
-  group_frontier_cells(edge, w, h, options_.group_radius_cells, &group_of, &sizes);
-  open_.assign(edge.size(), 0);
-  for (int i = 0; i < w * h; ++i) open_[i] = live_[i] && edge[i] && sizes[group_of[i]] >= options_.open_edge_min_cells;
-}
-
 // Selection: the admissible frontier cell nearest by path distance (Yamauchi).
 std::optional<Vec2> FrontierPlanner::nearest_by_path(const Costmap& cm, CellIndex start) {
   const OccupancyGrid& map = cm.map();
@@ -129,7 +117,9 @@ PlannerDecision FrontierPlanner::plan(const PlannerInput& in) {
   bool look = !goal;
   if (!goal) goal = nearest_in_line(map, in.pose.position());
   if (!goal && options_.open_edge_min_cells > 0) {
-    mark_open(map);
+    // The last search before done: live cells in a big-enough group of
+    // open edge cells join the candidates.
+    mark_open_edge_groups(map, live_, options_.group_radius_cells, options_.open_edge_min_cells, &open_);
     goal = nearest_by_path(cm, start);
     look = !goal;
     if (!goal) goal = nearest_in_line(map, in.pose.position());

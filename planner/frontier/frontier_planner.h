@@ -76,7 +76,6 @@ class FrontierPlanner : public Planner {
   void group(const OccupancyGrid& map);
   std::optional<Vec2> nearest_by_path(const Costmap& cm, CellIndex start);
   std::optional<Vec2> nearest_in_line(const OccupancyGrid& map, Vec2 robot) const;
-  void mark_open(const OccupancyGrid& map);
 
   bool admissible(const OccupancyGrid& map, int cell) const;  // live, in a big-enough group (or open_), not blacklisted
   bool blacklisted(Vec2 p) const { return blacklist_.near(p, options_.blacklist_radius_m); }

@@ -69,9 +69,7 @@ std::vector<CellIndex> TarePlanner::targets(const OccupancyGrid& map) const {
       CellIndex c = map.cell_at(i);
       bool t = live_frontier(i);
       if (!t && map.state_at(i) == CellState::kOccupied) {
-        bool borders_free = map.state_at(i - 1) == CellState::kFree || map.state_at(i + 1) == CellState::kFree ||
-                            map.state_at(i - w) == CellState::kFree || map.state_at(i + w) == CellState::kFree;
-        t = borders_free && !covered_.count(key(c));
+        t = borders_free(map, i) && !covered_.count(key(c));
       }
       if (!t || abandoned_.count(key(c))) continue;
       CellIndex b{c.x >> 1, c.y >> 1};

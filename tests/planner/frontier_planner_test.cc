@@ -164,12 +164,7 @@ TEST(FrontierPlanner, ADoorsFarSideSeenAtTheRangeCapIsNotTheEnd) {
     FrontierOptions o;
     o.open_edge_min_cells = open_edge_min_cells;
     FrontierPlanner p{o};
-    PlannerDecision d;
-    for (int k = 0; k < o.done_confirm_cycles + 1; ++k) {
-      d = p.plan(test::whole_map_input(g, cm, {2.75, 1.5, kPi / 2}, 0.1 * (k + 1)));
-      if (d.kind != PlannerDecision::Kind::kKeep) break;
-    }
-    return d;
+    return test::decide(&p, g, cm, {2.75, 1.5, kPi / 2}, o.done_confirm_cycles + 1);
   };
   const PlannerDecision d = verdict(10);
   ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);

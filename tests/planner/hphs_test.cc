@@ -258,6 +258,15 @@ TEST(Filter, ValidityWindowRejectsKnownAndObstructedPoints) {
   EXPECT_FALSE(p.valid_on_map(g, {1.05, 0.05}));   // on an obstacle
 }
 
+// HPHS with only its termination searches looking (no sampling, no looks).
+HphsOptions termination_only() {
+  HphsOptions o;
+  o.lidar_sampling = false;
+  o.image_sampling = false;
+  o.look_at_unreachable = false;
+  return o;
+}
+
 // The far end of a corridor seen only at the range cap: its edge cells are
 // sparse (the 1 deg columns lie 17 cm apart at 10 m), as the end of a maze
 // corridor mapped from 10 m away was (generated maze 151). The dense check
@@ -278,19 +287,11 @@ TEST(Termination, AnEdgeSeenAtTheRangeCapIsOneFrontierGroup) {
   const OccupancyGrid g = test::grid_from_ascii(rows);
   const Costmap cm = test::costmap(g, 0.35, 0.8);
   auto verdict = [&](int group_radius) {
-    HphsOptions o;
-    o.lidar_sampling = false;  // only the termination searches look
-    o.image_sampling = false;
+    HphsOptions o = termination_only();
     o.dense_group_radius_cells = group_radius;
     o.dense_check_open_edges = false;  // the grouping alone
-    o.look_at_unreachable = false;
     HphsPlanner p{o};
-    PlannerDecision d;
-    for (int k = 0; k < o.done_confirm_cycles + 1; ++k) {
-      d = p.plan(test::whole_map_input(g, cm, {1.7, 0.5, kPi / 2}, 0.1 * (k + 1)));
-      if (d.kind != PlannerDecision::Kind::kKeep) break;
-    }
-    return d;
+    return test::decide(&p, g, cm, {1.7, 0.5, kPi / 2}, o.done_confirm_cycles + 1);
   };
   const PlannerDecision joined = verdict(3);
   ASSERT_EQ(joined.kind, PlannerDecision::Kind::kGoal);
@@ -326,19 +327,11 @@ std::vector<std::string> door_pocket() {
 
 PlannerDecision dense_verdict(const OccupancyGrid& g, bool open_edges) {
   const Costmap cm = test::costmap(g, 0.15, 0.3);
-  HphsOptions o;
-  o.lidar_sampling = false;  // only the termination searches look
-  o.image_sampling = false;
+  HphsOptions o = termination_only();
   o.dense_check_min_cells = 7;  // the Burger's (max(7, E / 1 m))
   o.dense_check_open_edges = open_edges;
-  o.look_at_unreachable = false;
   HphsPlanner p{o};
-  PlannerDecision d;
-  for (int k = 0; k < o.done_confirm_cycles + 1; ++k) {
-    d = p.plan(test::whole_map_input(g, cm, {2.75, 1.5, kPi / 2}, 0.1 * (k + 1)));
-    if (d.kind != PlannerDecision::Kind::kKeep) break;
-  }
-  return d;
+  return test::decide(&p, g, cm, {2.75, 1.5, kPi / 2}, o.done_confirm_cycles + 1);
 }
 
 TEST(Termination, ADoorsFarSideSeenAtTheRangeCapKeepsTheExplorationGoing) {
