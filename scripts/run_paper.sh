@@ -30,12 +30,15 @@ if [ "$refresh" -eq 1 ]; then
   aside="$root/results/.paper-before-refresh"
   if [ -e "$aside" ]; then echo "run_paper: $aside exists (an earlier refresh failed?); move it first" >&2; exit 2; fi
   [ -e "$out" ] && mv "$out" "$aside"
+  restore() { rm -rf "$out"; if [ -e "$aside" ]; then mv "$aside" "$out"; fi; }
+  # Stopped (Ctrl-C, kill, a closed terminal) or failed: the old folder comes back.
+  trap 'restore; echo "run_paper: interrupted; results/paper is as it was" >&2; exit 130' INT TERM HUP
   if ! "$root/build/hphs-sim" batch "$root/configs/paper.yaml" --out "$out" "${args[@]}"; then
-    rm -rf "$out"
-    [ -e "$aside" ] && mv "$aside" "$out"
+    restore
     echo "run_paper: the batch failed; results/paper is as it was" >&2
     exit 1
   fi
+  trap - INT TERM HUP
   rm -rf "$aside"
 else
   "$root/build/hphs-sim" batch "$root/configs/paper.yaml" --out "$out" "${args[@]}"
