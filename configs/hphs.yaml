@@ -100,6 +100,16 @@ hphs:
                                 #   the termination searches take no point this close to a goal already
                                 #   removed as visited: the robot stood by it and what is left there
                                 #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m); 0 = off (m) [ours]
+    revisit_failed_searches: false # true: a termination search's find that navigation found unreachable,
+                                #   or reached without clearing it, counts as visited, so the searches take
+                                #   no point within revisit_radius_m of it (the rest of one sliver or pocket)
+                                #   instead of only unreachable_radius_m. Measured, HPHS, seeds 1-20: maze
+                                #   and office unchanged, indoor 1 261.8 -> 259.3 m, indoor 2 322.9 -> 312.8 m
+                                #   (worst seed 430 -> 403 m, the fountain's sliver; HPHS / oracle at most
+                                #   2.94 -> 2.75, above 2.0 on 12 -> 11 seeds), completion unchanged;
+                                #   on soak worlds 1-90 mazes and rooms unchanged, hazards 161.6 -> 138.8 m
+                                #   but 2 of 30 end below 0.99 (w6 98.5 %, w9 96.8 %: the looks into a slit's
+                                #   room need the neighbouring finds it gives up). Off [ours]
 
   subregion:                    # Sec. III-C, Eq. 3-4
     initial_cells: 3            # n_w = n_h at the start [code]

@@ -244,10 +244,14 @@ void HphsPlanner::take_events(const PlannerInput& in) {
     }
     // Reached and still a frontier (the robot stood there and it did not
     // clear), or unreachable: deleted, and the place remembered.
-    bool still_there = std::any_of(frontiers_.begin(), frontiers_.end(),
-                                   [&](const Frontier& f) { return same_point(f.p, goal); });
+    const bool still_there = std::any_of(frontiers_.begin(), frontiers_.end(),
+                                         [&](const Frontier& f) { return same_point(f.p, goal); });
     if (e.kind == NavEvent::Kind::kUnreachable || still_there) {
       unreachable_.add(goal);
+      // A termination search's find that failed: its neighbourhood is what
+      // the searches would offer next (the cells of one sliver or pocket),
+      // so it is given up as a visited place is.
+      if (options_.revisit_failed_searches && goal_from_search_) visited_.push_back(goal);
       if (e.kind == NavEvent::Kind::kUnreachable) looks_.add(goal);
       frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(),
                                       [&](const Frontier& f) {
@@ -416,9 +420,11 @@ PlannerDecision HphsPlanner::select(const PlannerInput& in, const std::vector<in
   const Pose2& pose = in.pose;
   std::vector<Vec2> cand;
   std::vector<double> cand_travel;
+  std::vector<bool> cand_global;
   for (size_t i = 0; i < frontiers_.size(); ++i) {
     if (region_of[i] != selected_) continue;
     cand.push_back(frontiers_[i].p);
+    cand_global.push_back(frontiers_[i].global);
     if (!travel.empty()) cand_travel.push_back(travel[i]);
   }
   std::vector<double> gain = gains(cand, map, pose, cand_travel);
@@ -467,6 +473,7 @@ PlannerDecision HphsPlanner::select(const PlannerInput& in, const std::vector<in
   // leaves the next dense check another cell of what is still unknown;
   // earlier, an unreachable frontier is dropped, as the paper does.
   const bool only_dense = std::all_of(frontiers_.begin(), frontiers_.end(), [](const Frontier& f) { return f.dense; });
+  goal_from_search_ = cand_global[best];
   return none_reachable_ && only_dense ? goal_.look_at(target, in.time_s) : goal_.go(target, in.time_s);
 }
 

@@ -52,6 +52,13 @@ struct HphsOptions {
   // close to a goal already removed as visited; the robot stood by it and
   // what is left there could not be seen. 0 = off.
   double revisit_radius_m = 1.5;
+  // Ours: a termination search's find (global or dense) that navigation
+  // could not reach, or that the robot reached without clearing it, counts
+  // as visited too: the searches then take no point within
+  // revisit_radius_m of it. false (default): only its unreachable_radius_m
+  // is closed. Measured in configs/hphs.yaml: shorter end games, but the
+  // slit rooms of hazards worlds need the nearby finds it gives up.
+  bool revisit_failed_searches = false;
   double recheck_half_m = 0.6;         // each cycle: removed if this window holds
   int recheck_max_occupied = 5;        //   at least this many occupied cells
   int recheck_min_unknown = 1;         //   or at most this many unknown cells
@@ -159,6 +166,7 @@ class HphsPlanner : public Planner {
   bool none_reachable_ = false;
   LookBacklog looks_{options_.look};
   bool looking_ = false;     // the goal is the backlog's, handed over as a look
+  bool goal_from_search_ = false;  // the goal is a termination search's find (Frontier::global)
   int known_before_look_ = 0;
   int idle_cycles_ = 0;  // cycles in a row that found no frontier
   // Goals removed because the robot came within visited_goal_radius_m:

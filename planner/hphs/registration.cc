@@ -49,6 +49,7 @@ void read_filter(MapReader& f, HphsOptions* o) {
   f.get("recheck_min_unknown", &o->recheck_min_unknown, Range::closed(0, 100000));
   f.get("unreachable_radius_m", &o->unreachable_radius_m, Range::closed(0.0, 100.0));
   f.get("revisit_radius_m", &o->revisit_radius_m, Range::closed(0.0, 100.0));
+  f.get("revisit_failed_searches", &o->revisit_failed_searches);
   f.get("fov_sensor_model", &o->fov_sensor_model);
   f.get("fov_min_range_m", &o->fov_min_range_m, Range::closed(0.0, 100.0));
   f.get("drop_unreachable", &o->drop_unreachable);

@@ -354,6 +354,46 @@ TEST(Termination, APocketTheMapEnclosesIsNoOpenEdge) {
   EXPECT_EQ(dense_verdict(pocket, /*open_edges=*/true).kind, PlannerDecision::Kind::kDone);
 }
 
+// A sliver of unknown cells along a wall, 1.2 m long and two cells deep,
+// that no path reaches (the cells between a fountain and the wall behind
+// it, indoor 2): its frontier cells are one dense group. Once navigation
+// reports the termination search's find there unreachable, the rest of
+// the sliver is the same place; with revisit_failed_searches it is given
+// up and the exploration ends, without it the searches offer the next
+// cell 0.5 m along, and the robot drove back across the map for each.
+PlannerDecision after_failed_search(bool revisit_failed) {
+  std::vector<std::string> rows;
+  rows.push_back(std::string(40, '#'));
+  rows.push_back("#" + std::string(14, '.') + std::string(12, '?') + std::string(13, '.') + "#");
+  rows.push_back("#" + std::string(14, '.') + std::string(12, '?') + std::string(13, '.') + "#");
+  for (int y = 0; y < 25; ++y) rows.push_back("#" + std::string(38, '.') + "#");
+  rows.push_back(std::string(40, '#'));
+  const OccupancyGrid g = test::grid_from_ascii(rows);
+  const Costmap cm = test::costmap(g, 0.35, 0.8);
+  HphsOptions o = termination_only();
+  o.revisit_failed_searches = revisit_failed;
+  HphsPlanner p{o};
+  const Pose2 pose{2.0, 0.5, kPi / 2};
+  const PlannerDecision first = test::decide(&p, g, cm, pose, o.done_confirm_cycles + 1);
+  EXPECT_EQ(first.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GT(first.goal.y, 2.4);  // at the sliver (its free side ends at 2.6 m)
+  PlannerDecision d = first;
+  for (int k = 0; k < 2 * o.done_confirm_cycles + 2; ++k) {
+    PlannerInput in = test::whole_map_input(g, cm, pose, 2.0 + 0.1 * k);
+    if (k == 0) in.events.push_back({NavEvent::Kind::kUnreachable, first.goal, first.goal_id});
+    d = p.plan(in);
+    if (d.kind != PlannerDecision::Kind::kKeep) break;
+  }
+  return d;
+}
+
+TEST(Termination, ASliverNoPathReachesIsGivenUpAsOnePlace) {
+  EXPECT_EQ(after_failed_search(/*revisit_failed=*/true).kind, PlannerDecision::Kind::kDone);
+  const PlannerDecision again = after_failed_search(/*revisit_failed=*/false);
+  ASSERT_EQ(again.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GT(again.goal.y, 2.4);  // another cell of the same sliver
+}
+
 // A small scene: two rooms joined by a door, explored with every ablation.
 World two_rooms() {
   World w = test::square_room(4.0);
