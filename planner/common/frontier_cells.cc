@@ -84,56 +84,97 @@ int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int ra
 
 namespace {
 
-// Per map cell, whether it lies in a 4-connected region of unknown cells
-// that reaches the window's edge.
-std::vector<uint8_t> open_unknown(const OccupancyGrid& map) {
-  const int w = map.width(), h = map.height();
-  std::vector<int> region_of(static_cast<size_t>(w) * h, -1);
-  std::vector<uint8_t> region_open;
-  std::vector<int> stack;
-  for (int i = 0; i < w * h; ++i) {
-    if (region_of[i] >= 0 || map.state_at(i) != CellState::kUnknown) continue;
-    const int r = static_cast<int>(region_open.size());
-    bool open = false;
-    region_of[i] = r;
-    stack.assign(1, i);
-    while (!stack.empty()) {
-      const int j = stack.back();
-      stack.pop_back();
-      const int x = j % w, y = j / w;
-      open = open || x == 0 || y == 0 || x == w - 1 || y == h - 1;
+// Whether unknown cells lie in a 4-connected region of unknown cells that
+// reaches the window's edge, decided on demand: a query floods from its
+// cell until the flood meets the edge or a cell already known open (all it
+// visited is then open), or runs out (its whole region is closed). The
+// depth-first flood reaches the edge in a straight line through the
+// unknown margin, so the queries along a map's outline cost a few cells
+// each instead of a flood of the whole window (a tenth of an indoor 2 run
+// while the end game's looks ran the check every cycle).
+class OpenUnknown {
+ public:
+  explicit OpenUnknown(const OccupancyGrid& map)
+      : map_(map), w_(map.width()), h_(map.height()), state_(static_cast<size_t>(w_) * h_, kUnvisited) {}
+
+  // Cell i is unknown and its region reaches the window's edge.
+  bool open(int i) {
+    if (state_[i] == kUnvisited) flood(i);
+    return state_[i] == kOpen;
+  }
+
+ private:
+  enum : uint8_t { kUnvisited, kOpen, kClosed, kVisiting };
+  const OccupancyGrid& map_;
+  const int w_, h_;
+  std::vector<uint8_t> state_;
+  std::vector<int> stack_, visited_;
+
+  bool on_edge(int j) const {
+    const int x = j % w_, y = j / w_;
+    return x == 0 || y == 0 || x == w_ - 1 || y == h_ - 1;
+  }
+
+  void flood(int i) {
+    if (map_.state_at(i) != CellState::kUnknown) {
+      state_[i] = kClosed;
+      return;
+    }
+    visited_.assign(1, i);
+    stack_.assign(1, i);
+    state_[i] = kVisiting;
+    bool open = on_edge(i);
+    while (!stack_.empty() && !open) {
+      const int j = stack_.back();
+      stack_.pop_back();
+      const int x = j % w_, y = j / w_;
       const int next[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
       for (const auto& c : next) {
-        if (c[0] < 0 || c[1] < 0 || c[0] >= w || c[1] >= h) continue;
-        const int k = c[1] * w + c[0];
-        if (region_of[k] < 0 && map.state_at(k) == CellState::kUnknown) {
-          region_of[k] = r;
-          stack.push_back(k);
+        if (c[0] < 0 || c[1] < 0 || c[0] >= w_ || c[1] >= h_) continue;
+        const int k = c[1] * w_ + c[0];
+        if (state_[k] == kOpen) {
+          open = true;
+          break;
+        }
+        if (state_[k] != kUnvisited || map_.state_at(k) != CellState::kUnknown) continue;
+        state_[k] = kVisiting;
+        visited_.push_back(k);
+        stack_.push_back(k);
+        if (on_edge(k)) {
+          open = true;
+          break;
         }
       }
     }
-    region_open.push_back(open ? 1 : 0);
+    for (const int k : visited_) state_[k] = open ? kOpen : kClosed;
   }
-  std::vector<uint8_t> out(region_of.size(), 0);
-  for (size_t i = 0; i < out.size(); ++i) out[i] = region_of[i] >= 0 && region_open[region_of[i]];
-  return out;
-}
+};
 
 }  // namespace
 
 void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>& flags, int radius, int min_cells,
-                           std::vector<uint8_t>* out) {
+                           std::vector<uint8_t>* out, const KnownBounds* known) {
   const int w = map.width(), h = map.height();
-  const std::vector<uint8_t> open = open_unknown(map);
-  std::vector<uint8_t> edge(open.size(), 0);
-  for (int y = 1; y < h - 1; ++y) {
-    for (int x = 1; x < w - 1; ++x) {
+  OpenUnknown open(map);
+  std::vector<uint8_t> edge(static_cast<size_t>(w) * h, 0);
+  // An edge cell borders a free cell: it lies within one cell of the known
+  // cells' box (the window's interior otherwise).
+  int x0 = 1, y0 = 1, x1 = w - 2, y1 = h - 2;
+  if (known != nullptr) {
+    if (!known->valid()) x1 = x0 - 1;
+    x0 = std::max(x0, known->lo().x - map.origin_x() - 1);
+    y0 = std::max(y0, known->lo().y - map.origin_y() - 1);
+    x1 = std::min(x1, known->hi().x - map.origin_x() + 1);
+    y1 = std::min(y1, known->hi().y - map.origin_y() + 1);
+  }
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
       const int i = y * w + x;
-      bool e = open[i] && borders_free(map, i);
+      bool e = map.state_at(i) == CellState::kUnknown && borders_free(map, i);
       for (int dy = -1; dy <= 1 && e; ++dy) {
         for (int dx = -1; dx <= 1 && e; ++dx) e = map.state_at(i + dy * w + dx) != CellState::kOccupied;
       }
-      edge[i] = e;
+      edge[i] = e && open.open(i);
     }
   }
   std::vector<int> group_of, sizes;

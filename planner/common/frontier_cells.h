@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "planner/common/known_bounds.h"
 #include "planner/common/planner.h"
 #include "sim/core/occupancy_grid.h"
 
@@ -67,8 +68,9 @@ inline bool borders_free(const OccupancyGrid& map, int i) {
 // window's edge: it goes on into what the map has not reached, and is not
 // a pocket the map encloses (the unseen side of a piece of furniture).
 // 4-connected, so that unknown cells do not leak through a diagonal
-// wall's corners.
+// wall's corners. `known`, when given, bounds the map's known cells (only
+// cells within one cell of it are looked at).
 void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>& flags, int radius, int min_cells,
-                           std::vector<uint8_t>* out);
+                           std::vector<uint8_t>* out, const KnownBounds* known = nullptr);
 
 }  // namespace hphs

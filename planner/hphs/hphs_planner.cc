@@ -194,7 +194,8 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   for (int i = 0; i < w * h; ++i) counts[i] = flags[i] && sizes[group_of[i]] >= options_.dense_check_min_cells;
   if (options_.dense_check_open_edges) {
     std::vector<uint8_t> open;
-    mark_open_edge_groups(map, flags, options_.dense_group_radius_cells, options_.dense_check_min_cells, &open);
+    mark_open_edge_groups(map, flags, options_.dense_group_radius_cells, options_.dense_check_min_cells, &open,
+                          &known_);
     for (int i = 0; i < w * h; ++i) counts[i] = counts[i] || open[i];
   }
   if (in.costmap != nullptr) {

@@ -6,12 +6,14 @@
 // window grows in steps and changes arrive in every pattern.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 
 #include "planner/navigation/costmap.h"
 #include "planner/frontier/frontier_planner.h"
 #include "planner/hphs/path_field.h"
+#include "planner/common/frontier_cells.h"
 #include "planner/common/known_bounds.h"
 #include "sim/truth/generate.h"
 #include "sim/truth/lidar.h"
@@ -148,6 +150,82 @@ TEST(Incremental, FrontierCellsEqualAFullRecompute) {
       }
     }
     EXPECT_GT(frontier_cells, 0) << "the scans found no frontier: the test compares nothing";
+  }
+}
+
+// mark_open_edge_groups's rule written out the plain way: every unknown
+// region of the window flooded, open when it reaches the window's edge.
+std::vector<uint8_t> open_edge_groups_by_full_flood(const OccupancyGrid& map, const std::vector<uint8_t>& flags,
+                                                    int radius, int min_cells) {
+  const int w = map.width(), h = map.height();
+  std::vector<int> region(static_cast<size_t>(w) * h, -1);
+  std::vector<uint8_t> region_open;
+  for (int i = 0; i < w * h; ++i) {
+    if (region[i] >= 0 || map.state_at(i) != CellState::kUnknown) continue;
+    const int r = static_cast<int>(region_open.size());
+    bool open = false;
+    std::vector<int> stack{i};
+    region[i] = r;
+    while (!stack.empty()) {
+      const int j = stack.back();
+      stack.pop_back();
+      const int x = j % w, y = j / w;
+      open = open || x == 0 || y == 0 || x == w - 1 || y == h - 1;
+      for (const auto& c : {std::pair{x - 1, y}, std::pair{x + 1, y}, std::pair{x, y - 1}, std::pair{x, y + 1}}) {
+        if (c.first < 0 || c.second < 0 || c.first >= w || c.second >= h) continue;
+        const int k = c.second * w + c.first;
+        if (region[k] < 0 && map.state_at(k) == CellState::kUnknown) {
+          region[k] = r;
+          stack.push_back(k);
+        }
+      }
+    }
+    region_open.push_back(open);
+  }
+  std::vector<uint8_t> edge(region.size(), 0);
+  for (int y = 1; y < h - 1; ++y) {
+    for (int x = 1; x < w - 1; ++x) {
+      const int i = y * w + x;
+      bool e = region[i] >= 0 && region_open[region[i]] && borders_free(map, i);
+      for (int dy = -1; dy <= 1 && e; ++dy) {
+        for (int dx = -1; dx <= 1 && e; ++dx) e = map.state_at(i + dy * w + dx) != CellState::kOccupied;
+      }
+      edge[i] = e;
+    }
+  }
+  std::vector<int> group_of, sizes;
+  group_frontier_cells(edge, w, h, radius, &group_of, &sizes);
+  std::vector<uint8_t> out(edge.size(), 0);
+  for (int i = 0; i < w * h; ++i) out[i] = flags[i] && edge[i] && sizes[group_of[i]] >= min_cells;
+  return out;
+}
+
+// The open edge cells (the on-demand flood, with and without the known
+// cells' box) against the whole-window flood, cell for cell.
+TEST(Incremental, OpenEdgeCellsEqualAWholeWindowFlood) {
+  const FrontierOptions o;
+  for (const WorldCase& w : kWorlds) {
+    RandomScans s(w.kind, w.seed);
+    std::vector<uint8_t> flags;
+    int generation = -1;
+    KnownBounds bounds;
+    int open_cells = 0;
+    for (int k = 0; k < kScans; ++k) {
+      SCOPED_TRACE(std::string(w.kind) + " seed " + std::to_string(w.seed) + " scan " + std::to_string(k));
+      s.step();
+      update_frontier_cells(s.input(true), o, &generation, &flags);
+      bounds.update(s.input(true));
+      for (const int min_cells : {1, 10}) {
+        const std::vector<uint8_t> want = open_edge_groups_by_full_flood(s.map(), flags, 3, min_cells);
+        std::vector<uint8_t> whole, boxed;
+        mark_open_edge_groups(s.map(), flags, 3, min_cells, &whole);
+        mark_open_edge_groups(s.map(), flags, 3, min_cells, &boxed, &bounds);
+        ASSERT_EQ(whole, want);
+        ASSERT_EQ(boxed, want);
+        open_cells += static_cast<int>(std::count(want.begin(), want.end(), 1));
+      }
+    }
+    EXPECT_GT(open_cells, 0) << "no open edge cell: the test compares nothing";
   }
 }
 
