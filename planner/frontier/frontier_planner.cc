@@ -1,6 +1,7 @@
 #include "planner/frontier/frontier_planner.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "planner/common/look_backlog.h"
 
@@ -21,11 +22,29 @@ bool FrontierPlanner::goal_still_frontier(const OccupancyGrid& map) const {
 // Detection: the dense frontier cells, kept incrementally around what
 // changed, less the phantoms.
 void FrontierPlanner::detect(const PlannerInput& in) {
+  const OccupancyGrid& map = *in.map;
   update_frontier_cells(in, options_, &generation_, &flags_);
-  phantom_.update(*in.map, in.pose.position());
+  phantom_.update(map, in.pose.position());
   live_ = flags_;
-  for (size_t i = 0; i < live_.size(); ++i) {
-    if (live_[i] && phantom_.phantom_at(static_cast<int>(i))) live_[i] = 0;
+  // A dense cell has free neighbours: only the known box and its rim can
+  // hold one (a pass over the whole window was a tenth of a run).
+  if (!known_.update(in)) return;
+  const int w = map.width(), h = map.height();
+  const int x0 = std::max(0, known_.lo().x - map.origin_x() - 1), x1 = std::min(w - 1, known_.hi().x - map.origin_x() + 1);
+  const int y0 = std::max(0, known_.lo().y - map.origin_y() - 1), y1 = std::min(h - 1, known_.hi().y - map.origin_y() + 1);
+  for (int y = y0; y <= y1; ++y) {
+    const int end = y * w + x1 + 1;
+    for (int i = y * w + x0; i < end;) {
+      // Eight cells at a time while none is flagged (most are not).
+      uint64_t word = 0;
+      if (i + 8 <= end) std::memcpy(&word, &live_[i], sizeof word);
+      if (i + 8 <= end && word == 0) {
+        i += 8;
+        continue;
+      }
+      if (live_[i] && phantom_.phantom_at(i)) live_[i] = 0;
+      ++i;
+    }
   }
 }
 

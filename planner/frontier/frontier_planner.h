@@ -58,6 +58,7 @@ class FrontierPlanner : public Planner {
   std::vector<uint8_t> live_;   // ... without phantoms (PhantomFrontiers), each cycle
   PhantomFrontiers phantom_{options_.phantom};
   int generation_ = -1;  // the map window's, when flags_ was last sized
+  KnownBounds known_;    // the known cells' box: every dense frontier cell lies within one cell of it
   Blacklist blacklist_;
   GoalTracker goal_;
   UnreachableStreak streak_;
