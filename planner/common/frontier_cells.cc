@@ -54,8 +54,8 @@ int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int ra
   group_of->assign(flags.size(), -1);
   sizes->clear();
   std::vector<int> stack;
-  for (int i = 0; i < w * h; ++i) {
-    if (!flags[i] || (*group_of)[i] >= 0) continue;
+  for_each_flagged(flags, 0, w * h, [&](int i) {
+    if ((*group_of)[i] >= 0) return;
     const int g = static_cast<int>(sizes->size());
     int n = 0;
     stack.assign(1, i);
@@ -78,7 +78,7 @@ int group_frontier_cells(const std::vector<uint8_t>& flags, int w, int h, int ra
       }
     }
     sizes->push_back(n);
-  }
+  });
   return static_cast<int>(sizes->size());
 }
 
@@ -167,20 +167,37 @@ void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>&
     x1 = std::min(x1, known->hi().x - map.origin_x() + 1);
     y1 = std::min(y1, known->hi().y - map.origin_y() + 1);
   }
+  out->assign(edge.size(), 0);
+  if (x0 > x1 || y0 > y1) return;
+  // The cells' classes, rows y0 - 1 to y1 + 1 and columns x0 - 1 to x1 + 1
+  // (inside the window: x0, y0 >= 1 and x1 <= w - 2, y1 <= h - 2), one byte
+  // each: the test below reads every cell of the box nine times.
+  const int bw = x1 - x0 + 3;
+  std::vector<uint8_t> st(static_cast<size_t>(bw) * (y1 - y0 + 3));
+  for (int y = y0 - 1; y <= y1 + 1; ++y) map.classify_span(y * w + x0 - 1, bw, &st[(y - y0 + 1) * bw]);
+  constexpr uint8_t kUnknown = static_cast<uint8_t>(CellState::kUnknown);
+  constexpr uint8_t kFree = static_cast<uint8_t>(CellState::kFree);
+  constexpr uint8_t kOccupied = static_cast<uint8_t>(CellState::kOccupied);
   for (int y = y0; y <= y1; ++y) {
+    const uint8_t* row = &st[(y - y0 + 1) * bw + 1];  // row[x - x0] is cell (x, y)
     for (int x = x0; x <= x1; ++x) {
-      const int i = y * w + x;
-      bool e = map.state_at(i) == CellState::kUnknown && borders_free(map, i);
-      for (int dy = -1; dy <= 1 && e; ++dy) {
-        for (int dx = -1; dx <= 1 && e; ++dx) e = map.state_at(i + dy * w + dx) != CellState::kOccupied;
+      const uint8_t* c = row + (x - x0);
+      if (*c != kUnknown) continue;
+      // A free 4-neighbour (borders_free), no occupied 8-neighbour.
+      if (c[-1] != kFree && c[1] != kFree && c[-bw] != kFree && c[bw] != kFree) continue;
+      if (c[-bw - 1] == kOccupied || c[-bw] == kOccupied || c[-bw + 1] == kOccupied || c[-1] == kOccupied ||
+          c[1] == kOccupied || c[bw - 1] == kOccupied || c[bw] == kOccupied || c[bw + 1] == kOccupied) {
+        continue;
       }
-      edge[i] = e && open.open(i);
+      const int i = y * w + x;
+      edge[i] = open.open(i);
     }
   }
   std::vector<int> group_of, sizes;
   group_frontier_cells(edge, w, h, radius, &group_of, &sizes);
-  out->assign(edge.size(), 0);
-  for (int i = 0; i < w * h; ++i) (*out)[i] = flags[i] && edge[i] && sizes[group_of[i]] >= min_cells;
+  for (int y = y0; y <= y1; ++y) {
+    for (int i = y * w + x0; i <= y * w + x1; ++i) (*out)[i] = flags[i] && edge[i] && sizes[group_of[i]] >= min_cells;
+  }
 }
 
 }  // namespace hphs

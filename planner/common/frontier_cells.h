@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "planner/common/known_bounds.h"
@@ -42,6 +43,21 @@ void detect_frontier_cells(const OccupancyGrid& map, CellIndex lo, CellIndex hi,
 // that track dense frontier cells.
 void update_frontier_cells(const PlannerInput& in, const FrontierCellOptions& options, int* generation,
                            std::vector<uint8_t>* flags);
+
+// Calls f(i) for each i in [begin, end) with flags[i] set, in order,
+// skipping eight unset cells at a time (flag rasters are mostly zero).
+template <class F>
+void for_each_flagged(const std::vector<uint8_t>& flags, int begin, int end, const F& f) {
+  for (int i = begin; i < end;) {
+    uint64_t word;
+    if (i + 8 <= end && (std::memcpy(&word, &flags[i], sizeof word), word == 0)) {
+      i += 8;
+      continue;
+    }
+    if (flags[i]) f(i);
+    ++i;
+  }
+}
 
 // Groups flagged cells of a w x h raster: cells within `radius` cells
 // (Chebyshev) join one group. Writes each cell's group (-1: none) and each

@@ -1,7 +1,6 @@
 #include "planner/frontier/frontier_planner.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include "planner/common/look_backlog.h"
 
@@ -33,18 +32,9 @@ void FrontierPlanner::detect(const PlannerInput& in) {
   const int x0 = std::max(0, known_.lo().x - map.origin_x() - 1), x1 = std::min(w - 1, known_.hi().x - map.origin_x() + 1);
   const int y0 = std::max(0, known_.lo().y - map.origin_y() - 1), y1 = std::min(h - 1, known_.hi().y - map.origin_y() + 1);
   for (int y = y0; y <= y1; ++y) {
-    const int end = y * w + x1 + 1;
-    for (int i = y * w + x0; i < end;) {
-      // Eight cells at a time while none is flagged (most are not).
-      uint64_t word = 0;
-      if (i + 8 <= end) std::memcpy(&word, &live_[i], sizeof word);
-      if (i + 8 <= end && word == 0) {
-        i += 8;
-        continue;
-      }
-      if (live_[i] && phantom_.phantom_at(i)) live_[i] = 0;
-      ++i;
-    }
+    for_each_flagged(flags_, y * w + x0, y * w + x1 + 1, [&](int i) {
+      if (phantom_.phantom_at(i)) live_[i] = 0;
+    });
   }
 }
 

@@ -191,12 +191,12 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   // A cell counts when its group is large enough, or when it is an open
   // edge cell (dense_check_open_edges) whose group of them is.
   std::vector<uint8_t> counts(flags.size(), 0);
-  for (int i = 0; i < w * h; ++i) counts[i] = flags[i] && sizes[group_of[i]] >= options_.dense_check_min_cells;
+  for_each_flagged(flags, 0, w * h, [&](int i) { counts[i] = sizes[group_of[i]] >= options_.dense_check_min_cells; });
   if (options_.dense_check_open_edges) {
     std::vector<uint8_t> open;
     mark_open_edge_groups(map, flags, options_.dense_group_radius_cells, options_.dense_check_min_cells, &open,
                           &known_);
-    for (int i = 0; i < w * h; ++i) counts[i] = counts[i] || open[i];
+    for_each_flagged(open, 0, w * h, [&](int i) { counts[i] = 1; });
   }
   if (in.costmap != nullptr) {
     field_.expand(in.pose.position());
@@ -209,12 +209,12 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   // blacklisted and the next check takes another).
   double best = std::numeric_limits<double>::infinity(), best_line = best;
   Vec2 pick, pick_line;
-  for (int i = 0; i < w * h; ++i) {
-    if (!counts[i] || phantom_.phantom_at(i)) continue;
+  for_each_flagged(counts, 0, w * h, [&](int i) {
+    if (phantom_.phantom_at(i)) return;
     Vec2 p = map.center_of(map.cell_at(i));
     bool dead = near_visited(p);
     dead = dead || unreachable_.near(p, options_.unreachable_radius_m);
-    if (dead) continue;
+    if (dead) return;
     double line = distance(p, in.pose.position());
     if (line < best_line) {
       best_line = line;
@@ -225,7 +225,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
       best = d;
       pick = p;
     }
-  }
+  });
   if (!std::isfinite(best_line)) return;  // no group at all
   frontiers_.push_back(
       {std::isfinite(best) ? pick : pick_line, FrontierKind::kImage, /*global=*/true, /*dense=*/true, now_s_});

@@ -78,6 +78,16 @@ class OccupancyGrid {
   // of margin on a side that grows, so growth happens in few large steps.
   void ensure_contains(CellIndex lo, CellIndex hi, int pad = 64);
 
+  // The classes of n cells from `index` on, as CellState values, into out
+  // (branch-free, for passes over many cells).
+  void classify_span(int index, int n, uint8_t* out) const {
+    const float* v = data_.data() + index;
+    for (int k = 0; k < n; ++k) {
+      const uint8_t occupied = v[k] > occupied_lo_, free = v[k] < free_lo_;
+      out[k] = static_cast<uint8_t>(2 * occupied + free);  // kOccupied 2, kFree 1, kUnknown 0
+    }
+  }
+
   float* data() { return data_.data(); }
   const std::vector<float>& data_vector() const { return data_; }
 
