@@ -29,8 +29,6 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(assimp 5 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 add_compile_options(-Wall -Wextra)
 include(GNUInstallDirs)
@@ -82,9 +80,6 @@ add_library(hphs_app STATIC
   app/aggregate.cc)
 target_link_libraries(hphs_app PUBLIC hphs_planner hphs_import PRIVATE nlohmann_json::nlohmann_json
   opencv_core opencv_imgproc stb ${CMAKE_DL_LIBS})
-# OSMesa's headers only: the library is loaded when the first picture is
-# drawn (app/render/canvas.cc), so runs and --help never map it.
-target_include_directories(hphs_app SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_include_directories(hphs_app SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # The video encoder: a module loaded only for --video (app/video_module.h).

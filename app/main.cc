@@ -197,9 +197,6 @@ int cmd_run(const RunArgs& a) {
       if (debug) debug->on_cycle(v);
     };
   }
-  // The renderer gets ready on the other core while the run simulates.
-  std::optional<hphs::RenderWarmUp> warm_up;
-  if (out && !a.no_render) warm_up.emplace();
   hphs::RunResult r = hphs::run_exploration(world, config, planner, seed, progress,
                                             [] { return g_signal.load() != 0; }, on_cycle);
   r.summary.robot = sources.robot;
@@ -216,7 +213,6 @@ int cmd_run(const RunArgs& a) {
                  r.summary.sim_time_s);
     return exit_code(ExitCode::kError);
   }
-  if (warm_up) warm_up->wait();
   if (video) video->finish();
   if (out) {
     hphs::write_run_files(r, world, out->partial(), !a.no_render);

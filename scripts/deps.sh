@@ -5,7 +5,7 @@
 HPHS_PACKAGES=(
   cmake g++ make pkg-config
   libbox2d-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libopencv-dev libosmesa6-dev libgl-dev libtinyxml2-dev libstb-dev libassimp-dev
+  libopencv-dev libtinyxml2-dev libstb-dev libassimp-dev
   libgtest-dev libbenchmark-dev
   python3-dev python3-numpy pybind11-dev python3-pytest
 )

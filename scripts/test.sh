@@ -12,7 +12,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   dir="$root/build-sanitize"
   cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHPHS_SANITIZE=ON -DHPHS_BUILD_TESTS=ON >/dev/null
   cmake --build "$dir" -j"$(nproc)" --target hphs_tests hphs-sim
-  # Leaks inside Mesa's llvmpipe (process-lifetime caches) are not ours.
+  # Leaks inside OpenCV's and Assimp's process-lifetime state are not ours.
   export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   cd "$dir"

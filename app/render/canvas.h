@@ -1,5 +1,5 @@
-// An off-screen drawing surface in world coordinates, rendered with
-// OpenGL through OSMesa (software, no display, no GPU). This header and
+// An off-screen drawing surface in world coordinates, drawn in memory with
+// OpenCV's anti-aliased primitives (no display, no GPU, no GL). This header and
 // canvas.cc are the only places that know how pixels are made; nothing
 // here exposes a GL type.
 #pragma once
@@ -31,8 +31,8 @@ class Canvas {
  public:
   // width x height output pixels showing the world rectangle `view`.
   // Drawing happens at `supersample` times the size and is averaged down,
-  // which anti-aliases lines and discs. Throws std::runtime_error when no
-  // OSMesa context can be made.
+  // which smooths lines and discs further. Throws std::runtime_error for an
+  // image without pixels.
   Canvas(int width, int height, Box2 view, int supersample = 2);
   ~Canvas();
   Canvas(const Canvas&) = delete;

@@ -301,48 +301,4 @@ void write_png(const Image& img, const std::string& path) {
   write_file_atomic(path, png);
 }
 
-RenderWarmUp::RenderWarmUp()
-    : thread_([] {
-        try {
-          World w;
-          w.name = "warm-up";
-          Primitive box;
-          box.center = {1, 1};
-          box.size = {0.5, 0.5};
-          box.z_max = 1;
-          Primitive pillar;
-          pillar.type = PrimitiveType::kCylinder;
-          pillar.center = {-1, -1};
-          pillar.radius = 0.3;
-          pillar.z_max = 1;
-          w.primitives = {box, pillar};
-          OccupancyGrid map(0.1);
-          map.ensure_contains({-20, -20}, {20, 20}, 0);
-          std::vector<TrajectoryRow> tr = {{0, -1, 0, 0}, {1, 0, 0.5, 0}, {2, 1, 0, 0}};
-          PlannerDebug d;
-          d.frontiers = {{0, 1}};
-          d.has_target = true;
-          d.target = {0.5, 0.5};
-          d.regions = {{-2, -2, 0, 0}, {0, 0, 2, 2}};
-          d.region_states = {RegionState::kRemaining, RegionState::kVisiting};
-          FrameContent f;
-          f.world = &w;
-          f.map = &map;
-          f.trajectory = &tr;
-          f.debug = &d;
-          f.title = "warm-up";
-          f.has_robot = true;
-          f.lidar_points = {{1, 0}};
-          render_frame(f);
-          f.has_robot = false;
-          render_frame(f);
-        } catch (const std::exception&) {
-          // The real render reports any failure itself.
-        }
-      }) {}
-
-void RenderWarmUp::wait() {
-  if (thread_.joinable()) thread_.join();
-}
-
 }  // namespace hphs

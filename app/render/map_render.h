@@ -7,7 +7,6 @@
 #pragma once
 
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "app/render/canvas.h"
@@ -57,22 +56,6 @@ FrameContent cycle_frame(const World& world, const CycleView& view, const std::s
 // time, completion). Throws std::runtime_error if it cannot be written.
 void render_map_png(const RunResult& result, const World& world, const std::string& path,
                     const RenderOptions& options = {});
-
-// Renders a small frame of every kind of element on a background thread,
-// so that an OSMesa context with its compiled shaders is waiting in the
-// pool when the run's map.png is drawn (the second core does the set-up
-// while the run simulates). wait() joins; the destructor too.
-class RenderWarmUp {
- public:
-  RenderWarmUp();
-  ~RenderWarmUp() { wait(); }
-  RenderWarmUp(const RenderWarmUp&) = delete;
-  RenderWarmUp& operator=(const RenderWarmUp&) = delete;
-  void wait();
-
- private:
-  std::thread thread_;
-};
 
 // The title line for a run's summary.
 std::string run_title(const RunSummary& s);
