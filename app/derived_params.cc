@@ -36,7 +36,20 @@ namespace {
 struct Rule {
   DerivedRule doc;
   std::function<void(RunConfig&)> apply;
+  // A rule that also reads the scene: its bounding box's area in m^2, 0
+  // when no scene is known.
+  std::function<void(RunConfig&, double)> apply_with_scene = nullptr;
 };
+
+// The run's watchdogs are distances the robot may drive, divided by its top
+// speed. Each has a floor, set for the paper's scenes (all under 2500 m^2),
+// and grows with the scene's box beyond it: a maze of 120 x 96 m needed
+// about 7000 m to see 99.8 % of itself, and its last legs ran longer than
+// 480 m between two frontiers. The budget is a sweep of the box in 1 m
+// strips; the stuck window a tenth of it.
+double watchdog_distance_m(double floor_m, double scene_area_m2, double strip_m) {
+  return std::max(floor_m, std::ceil(scene_area_m2 / strip_m));
+}
 
 const std::vector<Rule>& rules() {
   static const std::vector<Rule> r = {
@@ -95,10 +108,16 @@ const std::vector<Rule>& rules() {
        }},
       {{"frontier.progress_timeout_s", "= 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)"},
        [](RunConfig& c) { c.options<FrontierOptions>("frontier").progress_timeout_s = 60.0 / c.robot.max_speed_mps; }},
-      {{"sim.max_time_s", "= 3600 m / robot.max_speed_mps"},
-       [](RunConfig& c) { c.sim.max_time_s = 3600.0 / c.robot.max_speed_mps; }},
-      {{"sim.stuck_timeout_s", "= 480 m / robot.max_speed_mps"},
-       [](RunConfig& c) { c.sim.stuck_timeout_s = 480.0 / c.robot.max_speed_mps; }},
+      {{"sim.max_time_s", "= max(3600 m, scene box area / 1 m) / robot.max_speed_mps"},
+       nullptr,
+       [](RunConfig& c, double area) {
+         c.sim.max_time_s = watchdog_distance_m(3600.0, area, 1.0) / c.robot.max_speed_mps;
+       }},
+      {{"sim.stuck_timeout_s", "= max(480 m, scene box area / 10 m) / robot.max_speed_mps"},
+       nullptr,
+       [](RunConfig& c, double area) {
+         c.sim.stuck_timeout_s = watchdog_distance_m(480.0, area, 10.0) / c.robot.max_speed_mps;
+       }},
       // HPHS from the sensor and the mapping range E.
       {{"hphs.lidar.max_range_m", "= E (range cap; open-sector points lie here)"},
        [](RunConfig& c) { c.options<HphsOptions>("hphs").lidar.max_range_m = effective_range_m(c); }},
@@ -209,11 +228,16 @@ std::set<std::string> yaml_key_paths(const std::string& file) {
   return out;
 }
 
-std::vector<std::string> derive_parameters(RunConfig* c, const std::set<std::string>& explicit_keys) {
+std::vector<std::string> derive_parameters(RunConfig* c, const std::set<std::string>& explicit_keys,
+                                           double scene_area_m2) {
   std::vector<std::string> derived;
   for (const Rule& r : rules()) {
     if (explicit_keys.count(r.doc.key)) continue;
-    r.apply(*c);
+    if (r.apply) {
+      r.apply(*c);
+    } else {
+      r.apply_with_scene(*c, scene_area_m2);
+    }
     derived.push_back(r.doc.key);
   }
   return derived;

@@ -40,6 +40,7 @@
 #include "app/debug_dump.h"
 #include "app/exit_codes.h"
 #include "app/output_dir.h"
+#include "app/derived_params.h"
 #include "app/robot_profile.h"
 #include "app/outputs.h"
 #include "app/plugins.h"
@@ -155,7 +156,7 @@ int cmd_run(const RunArgs& a) {
   hphs::World world = hphs::load_scene(a.world, scene);
   // The preset, the files, and what follows from the robot (app/robot_profile.h).
   hphs::ConfigSources sources;
-  hphs::RunConfig config = hphs::load_run_config(a.robot, a.configs, &sources);
+  hphs::RunConfig config = hphs::load_run_config(a.robot, a.configs, &sources, hphs::box_area_m2(world.bounds()));
   if (a.max_time_s > 0) {
     config.sim.max_time_s = a.max_time_s;
     sources.set_by_flag("sim.max_time_s");
@@ -433,7 +434,7 @@ CLI::App* add_run(CLI::App& app, RunArgs* a) {
                     ", or a preset file; applied before --config; robot-dependent values follow it unless set");
   c->add_option("--config", a->configs, "config file(s) applied in order over the defaults (and --robot)");
   c->add_option("--seed", a->seed, "seed of the sensor noise")->check(seed_text());
-  c->add_option("--max-time", a->max_time_s, "simulated-time limit in seconds (default: sim.max_time_s, 1800)")
+  c->add_option("--max-time", a->max_time_s, "simulated-time limit in seconds (default: sim.max_time_s, derived: max(3600 m, the scene's box area / 1 m) at the robot's top speed; 1800 for the paper's robot on the paper's scenes)")
       ->check(number_in({0.0, 86400.0, true}))
       ->default_str("1800");
   c->add_option("--out", a->out, "output folder (must not exist, see --overwrite)");

@@ -54,7 +54,8 @@ void ConfigSources::set_by_flag(const std::string& key) {
   derived.erase(std::remove(derived.begin(), derived.end(), key), derived.end());
 }
 
-RunConfig load_run_config(const std::string& robot, const std::vector<std::string>& configs, ConfigSources* s) {
+RunConfig load_run_config(const std::string& robot, const std::vector<std::string>& configs, ConfigSources* s,
+                          double scene_area_m2) {
   RunConfig c;
   std::vector<std::string> files;
   if (!robot.empty()) {
@@ -68,11 +69,11 @@ RunConfig load_run_config(const std::string& robot, const std::vector<std::strin
     apply_config_file(f, &c, false);
     const std::set<std::string> keys = yaml_key_paths(f);
     s->explicit_keys.insert(keys.begin(), keys.end());
-    s->derived = derive_parameters(&c, s->explicit_keys);
+    s->derived = derive_parameters(&c, s->explicit_keys, scene_area_m2);
     validate_config(c, f);
   }
   if (files.empty()) {
-    s->derived = derive_parameters(&c, s->explicit_keys);
+    s->derived = derive_parameters(&c, s->explicit_keys, scene_area_m2);
   }
   if (robot.empty()) {
     for (const std::string& k : s->explicit_keys) {

@@ -39,9 +39,11 @@ struct ConfigSources {
 };
 
 // The configuration of a run (see above). `robot` is a name, a path or
-// empty. Throws InputError naming the file, line and key.
+// empty; `scene_area_m2` the scene's bounding-box area (box_area_m2), which
+// the time limits follow, or 0 before a scene is known. Throws InputError
+// naming the file, line and key.
 RunConfig load_run_config(const std::string& robot, const std::vector<std::string>& configs,
-                          ConfigSources* sources);
+                          ConfigSources* sources, double scene_area_m2 = 0.0);
 
 // The values a run used, as a config file that loads back to the same
 // values (config_used.yaml): every option, one per line, derived values

@@ -14,9 +14,11 @@
 
 sim:
   step_hz: 50               # fixed physics step (Hz); simulated time counts ticks of 1/step_hz
-  # max_time_s: 1800        # derived = 3600 m / robot.max_speed_mps; paper robot: 1800
+  # max_time_s: 1800        # derived = max(3600 m, scene box area / 1 m) / robot.max_speed_mps;
+                            #   paper robot on the paper scenes (boxes under 2500 m^2): 1800
                             #   simulated-time limit (s): the run ends "timeout"
-  # stuck_timeout_s: 240    # derived = 480 m / robot.max_speed_mps; paper robot: 240
+  # stuck_timeout_s: 240    # derived = max(480 m, scene box area / 10 m) / robot.max_speed_mps;
+                            #   paper robot on the paper scenes: 240
                             #   no new explorable area known for this long (s): the run ends "stuck"
   coverage_period_s: 0.5    # completion sampling period for coverage.csv and t90/t95/t99 (s)
   allow_open: false         # a scene whose free space reaches its edge (no enclosing walls) is an error

@@ -177,6 +177,34 @@ TEST(DerivedParams, ThePaperRobotDerivesExactlyTheDefaults) {
   }
 }
 
+// The run's time limits follow the scene's box beyond their floors: a
+// paper-sized scene keeps the paper's 1800 s and 240 s, a 120 x 96 m one
+// gets a sweep of its box in 1 m strips (a tenth of it for the stuck
+// window), and a value the user sets is kept.
+TEST(DerivedParams, TheTimeLimitsGrowWithTheScenesBox) {
+  for (double area : {0.0, 2000.0, 3600.0}) {
+    RunConfig c;
+    derive_parameters(&c, {}, area);
+    EXPECT_DOUBLE_EQ(c.sim.max_time_s, 1800.0) << area;
+    EXPECT_DOUBLE_EQ(c.sim.stuck_timeout_s, 240.0) << area;
+  }
+  ConfigSources s;
+  RunConfig big = load_run_config("paper", {}, &s, 120.0 * 96.0);
+  EXPECT_DOUBLE_EQ(big.sim.max_time_s, 11520.0 / 2.0);
+  EXPECT_DOUBLE_EQ(big.sim.stuck_timeout_s, 1152.0 / 2.0);
+  // A slower robot gets the same distances at its own speed.
+  ConfigSources b;
+  RunConfig burger = load_run_config("turtlebot3_burger", {}, &b, 120.0 * 96.0);
+  EXPECT_DOUBLE_EQ(burger.sim.max_time_s, 11520.0 / burger.robot.max_speed_mps);
+  // Set in a file: kept whatever the scene.
+  const std::string f = test::write_temp_file("hphs_time_limit.yaml", "sim:\n  max_time_s: 600\n");
+  ConfigSources e;
+  RunConfig set = load_run_config("paper", {f}, &e, 120.0 * 96.0);
+  EXPECT_DOUBLE_EQ(set.sim.max_time_s, 600.0);
+  EXPECT_DOUBLE_EQ(set.sim.stuck_timeout_s, 1152.0 / 2.0);
+  EXPECT_DOUBLE_EQ(box_area_m2({-1.0, 2.0, 3.0, 5.0}), 12.0);
+}
+
 TEST(DerivedParams, IsIdempotentAndKeepsWhatAFileSets) {
   const std::string f = test::write_temp_file("hphs_explicit.yaml", "navigation:\n  costmap:\n    lethal_radius_m: 0.5\n");
   ConfigSources s;
