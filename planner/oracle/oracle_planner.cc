@@ -95,6 +95,7 @@ void OraclePlanner::prepare() {
   // the ground truth's sweep sees into shadow pockets (sim/truth/ground_truth.h).
   const double range_cells = std::min(options_.sensor_range_m, options_.free_range_m) / res;
   std::vector<int> seen;
+  std::vector<uint8_t> mark(static_cast<size_t>(w) * h, 0);  // CellRuns' scratch
   std::vector<uint32_t> stamp;
   uint32_t stamp_id = 0;
   auto boundary = [&](int x, int y) {
@@ -118,14 +119,12 @@ void OraclePlanner::prepare() {
         }
         if (best < 0) continue;
         visible_cells(sight, best % w, best / w, range_cells, options_.rays, &seen, &stamp, &stamp_id);
-        // In the rays' order: every use of a viewpoint's cells counts or
-        // marks them, which no order changes.
         std::vector<int> here;
         for (int i : seen) {
           if (t.in_region({t.lo().x + i % w, t.lo().y + i / w})) here.push_back(i);
         }
         cand_.push_back(best);
-        sees_.push_back(std::move(here));
+        sees_.emplace_back(here, w, &mark);
       }
     }
   };
@@ -136,6 +135,35 @@ void OraclePlanner::prepare() {
   prepared_ = true;
 }
 
+OraclePlanner::CellRuns::CellRuns(const std::vector<int>& cells, int width, std::vector<uint8_t>* mark) {
+  if (cells.empty()) return;
+  // The cells are marked on a raster-sized scratch and read back row by row
+  // over their bounding box (a view's cells come in the rays' order; sorting
+  // them was a fifth of an oracle run). The scratch is left clear.
+  std::vector<uint8_t>& m = *mark;
+  int x0 = cells[0] % width, x1 = x0, y0 = cells[0] / width, y1 = y0;
+  for (int i : cells) {
+    const int x = i % width, y = i / width;
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+    m[static_cast<size_t>(i)] = 1;
+  }
+  std::vector<uint32_t> runs;
+  for (int y = y0; y <= y1; ++y) {
+    const size_t row = static_cast<size_t>(y) * width;
+    for (int x = x0; x <= x1; ++x) {
+      if (!m[row + x]) continue;
+      const int start = x;
+      for (; x <= x1 && m[row + x]; ++x) m[row + x] = 0;
+      runs.push_back(static_cast<uint32_t>(row + start));
+      runs.push_back(static_cast<uint32_t>(x - start));
+    }
+  }
+  runs_.assign(runs.begin(), runs.end());
+}
+
 bool OraclePlanner::unknown(const OccupancyGrid& map, int i) const {
   CellIndex g{truth_.lo().x + i % truth_.width(), truth_.lo().y + i / truth_.width()};
   return !map.contains(g) || map.state_at(map.index(g)) == CellState::kUnknown;
@@ -143,7 +171,7 @@ bool OraclePlanner::unknown(const OccupancyGrid& map, int i) const {
 
 bool OraclePlanner::nothing_left(const OccupancyGrid& map, int c) const {
   size_t n = 0;
-  for (int i : sees_[c]) n += unknown(map, i);
+  sees_[c].for_each([&](int i) { n += unknown(map, i); });
   // The same bar as the cover's: a viewpoint the cover would not choose now
   // is skipped, one it would choose is not (else the tour empties and is
   // re-planned every cycle).
@@ -157,30 +185,29 @@ void OraclePlanner::replan(Vec2 robot, const OccupancyGrid& map) {
   // The cover of what is still unknown: lazy greedy (a set's gain only
   // shrinks, so a popped set whose fresh gain still tops the heap is the
   // greedy pick; ties go to the lowest index, as in greedy_cover).
+  // open: 0 not yet looked at, 1 known, 2 unknown (coverable), 3 covered.
+  // A candidate's set is its cells at 2; a cell's state only goes from 2 to
+  // 3, so each set is read off the candidate's own cells when needed.
   std::vector<uint8_t> open(static_cast<size_t>(truth_.width()) * truth_.height(), 0);
-  std::vector<std::vector<int>> sets(cand_.size());
+  std::vector<int> gain(cand_.size(), 0);
   int n_coverable = 0;
   for (size_t c = 0; c < cand_.size(); ++c) {
     if (fails_[c] >= options_.max_unreachable) continue;
-    for (int i : sees_[c]) {
-      if (open[i] == 2) {
-        sets[c].push_back(i);
-      } else if (open[i] == 0) {
+    sees_[c].for_each([&](int i) {
+      if (open[i] == 0) {
         open[i] = unknown(map, i) ? 2 : 1;
-        if (open[i] == 2) {
-          sets[c].push_back(i);
-          ++n_coverable;
-        }
+        n_coverable += open[i] == 2;
       }
-    }
+      gain[c] += open[i] == 2;
+    });
   }
   const int target = static_cast<int>(std::ceil(options_.cover_fraction * n_coverable));
   const int min_gain = std::max(1, options_.min_gain_cells);
   min_gain_now_ = min_gain;
   using Item = std::pair<int, int>;  // (gain, -candidate)
   std::priority_queue<Item> q;
-  for (size_t c = 0; c < sets.size(); ++c) {
-    if (static_cast<int>(sets[c].size()) >= min_gain) q.push({static_cast<int>(sets[c].size()), -static_cast<int>(c)});
+  for (size_t c = 0; c < gain.size(); ++c) {
+    if (gain[c] >= min_gain) q.push({gain[c], -static_cast<int>(c)});
   }
   std::vector<int> chosen;
   int covered = 0;
@@ -189,18 +216,18 @@ void OraclePlanner::replan(Vec2 robot, const OccupancyGrid& map) {
     q.pop();
     const int c = -nc;
     int fresh = 0;
-    for (int i : sets[c]) fresh += open[i] == 2;
+    sees_[c].for_each([&](int i) { fresh += open[i] == 2; });
     if (fresh < g) {
       if (fresh >= min_gain) q.push({fresh, nc});
       continue;
     }
     chosen.push_back(c);
-    for (int i : sets[c]) {
+    sees_[c].for_each([&](int i) {
       if (open[i] == 2) {
         open[i] = 3;
         ++covered;
       }
-    }
+    });
   }
   if (chosen.empty()) return;
 

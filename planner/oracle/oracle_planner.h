@@ -80,10 +80,30 @@ class OraclePlanner : public Planner {
   OracleOptions options_;
   const GroundTruth& truth_;
   bool prepared_ = false;
-  // Candidates (raster cells), what each sees (raster indices of observable
-  // cells), and per candidate a cached coarse distance field.
+  // What a viewpoint sees: raster indices of observable cells, sorted and
+  // kept as runs of consecutive indices (start, length). A view's cells lie
+  // in rows, so the runs take a fraction of the memory of the indices
+  // themselves, which were the oracle's largest data (about 100 MB on
+  // indoor 2). Every use counts or marks the cells, which no order changes.
+  class CellRuns {
+   public:
+    // `cells`: distinct raster indices of a raster `width` cells wide;
+    // `mark`: a zeroed scratch of the raster's size, left zeroed.
+    CellRuns(const std::vector<int>& cells, int width, std::vector<uint8_t>* mark);
+    template <class F>
+    void for_each(F&& f) const {
+      for (size_t r = 0; r + 1 < runs_.size(); r += 2) {
+        for (uint32_t i = runs_[r], end = runs_[r] + runs_[r + 1]; i < end; ++i) f(static_cast<int>(i));
+      }
+    }
+
+   private:
+    std::vector<uint32_t> runs_;
+  };
+  // Candidates (raster cells), what each sees, and per candidate a cached
+  // coarse distance field.
   std::vector<int> cand_;
-  std::vector<std::vector<int>> sees_;
+  std::vector<CellRuns> sees_;
   KnownCount known_{truth_};  // the observable region's cells the map knows
   int known_generation_ = -1;
   std::vector<std::vector<float>> field_;
