@@ -1,7 +1,7 @@
 // An off-screen drawing surface in world coordinates, drawn in memory with
 // OpenCV's anti-aliased primitives (no display, no GPU, no GL). This header and
 // canvas.cc are the only places that know how pixels are made; nothing
-// here exposes a GL type.
+// here exposes an OpenCV type.
 #pragma once
 
 #include <cstdint>
