@@ -12,13 +12,11 @@
 // figures do not move. configs/*.yaml name each derived key's rule.
 #pragma once
 
-#include <algorithm>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "app/config.h"
-#include "sim/core/geometry.h"
 
 namespace hphs {
 
@@ -38,13 +36,10 @@ std::set<std::string> yaml_key_paths(const std::string& file);
 // Applies every rule whose key is not in `explicit_keys` to *config and
 // returns those keys, in rule order. Idempotent: a second call with the
 // same explicit keys changes nothing. `scene_area_m2` is the area of the
-// scene's bounding box (World::bounds()), which the run's time limits
-// grow with; 0 when the scene is not known yet (the floors apply).
+// scene's bounding box (World::bounds().area()), which the run's time
+// limits grow with; 0 when the scene is not known yet (the floors apply).
 std::vector<std::string> derive_parameters(RunConfig* config, const std::set<std::string>& explicit_keys,
                                            double scene_area_m2 = 0.0);
-
-// The area of a box, for derive_parameters' scene_area_m2.
-inline double box_area_m2(const Box2& b) { return std::max(0.0, b.max_x - b.min_x) * std::max(0.0, b.max_y - b.min_y); }
 
 // The range the map is built to: the mapper's range, capped by the sensor's.
 double effective_range_m(const RunConfig& config);

@@ -40,7 +40,6 @@
 #include "app/debug_dump.h"
 #include "app/exit_codes.h"
 #include "app/output_dir.h"
-#include "app/derived_params.h"
 #include "app/robot_profile.h"
 #include "app/outputs.h"
 #include "app/plugins.h"
@@ -156,7 +155,7 @@ int cmd_run(const RunArgs& a) {
   hphs::World world = hphs::load_scene(a.world, scene);
   // The preset, the files, and what follows from the robot (app/robot_profile.h).
   hphs::ConfigSources sources;
-  hphs::RunConfig config = hphs::load_run_config(a.robot, a.configs, &sources, hphs::box_area_m2(world.bounds()));
+  hphs::RunConfig config = hphs::load_run_config(a.robot, a.configs, &sources, world.bounds().area());
   if (a.max_time_s > 0) {
     config.sim.max_time_s = a.max_time_s;
     sources.set_by_flag("sim.max_time_s");

@@ -39,7 +39,7 @@ struct ConfigSources {
 };
 
 // The configuration of a run (see above). `robot` is a name, a path or
-// empty; `scene_area_m2` the scene's bounding-box area (box_area_m2), which
+// empty; `scene_area_m2` the scene's bounding-box area (World::bounds().area()), which
 // the time limits follow, or 0 before a scene is known. Throws InputError
 // naming the file, line and key.
 RunConfig load_run_config(const std::string& robot, const std::vector<std::string>& configs,

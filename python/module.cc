@@ -23,7 +23,6 @@
 #include "app/output_dir.h"
 #include "app/outputs.h"
 #include "app/render/map_render.h"
-#include "app/derived_params.h"
 #include "app/robot_profile.h"
 #include "app/runner.h"
 #include "app/session.h"
@@ -78,7 +77,7 @@ class Simulation {
   Simulation(World world, const std::string& planner, const std::vector<std::string>& configs,
              const std::string& robot, uint64_t seed, std::optional<double> max_time_s, bool allow_open)
       : world_(std::move(world)), planner_(planner), seed_(seed) {
-    config_ = load_run_config(robot, configs, &sources_, box_area_m2(world_.bounds()));
+    config_ = load_run_config(robot, configs, &sources_, world_.bounds().area());
     if (max_time_s) {
       config_.sim.max_time_s = *max_time_s;
       sources_.set_by_flag("sim.max_time_s");

@@ -72,7 +72,7 @@ bool draw_map(Canvas& c, const OccupancyGrid& map, Box2 view, const std::vector<
   // Only the part of the grid inside the view.
   CellIndex lo = map.cell_of({view.min_x, view.min_y}), hi = map.cell_of({view.max_x, view.max_y});
   // At most about two raster cells per output pixel: a large map is
-  // sampled, so the raster (and its texture) stays as small as the image.
+  // sampled, so the raster stays as small as the image.
   const double res = map.resolution();
   const int stride = std::max(1, static_cast<int>(std::floor(0.5 / (c.scale() * res))));
   const int w = (hi.x - lo.x) / stride + 1, h = (hi.y - lo.y) / stride + 1;

@@ -41,6 +41,8 @@ struct Pose2 {
 // An axis-aligned rectangle in metres.
 struct Box2 {
   double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
+  // Square metres; 0 for an empty or inverted box.
+  double area() const { return (max_x > min_x ? max_x - min_x : 0.0) * (max_y > min_y ? max_y - min_y : 0.0); }
 };
 
 }  // namespace hphs

@@ -84,8 +84,10 @@ class OccupancyGrid {
     const float* v = data_.data() + index;
     for (int k = 0; k < n; ++k) {
       const uint8_t occupied = v[k] > occupied_lo_, free = v[k] < free_lo_;
-      out[k] = static_cast<uint8_t>(2 * occupied + free);  // kOccupied 2, kFree 1, kUnknown 0
+      out[k] = static_cast<uint8_t>(2 * occupied + free);
     }
+    static_assert(static_cast<int>(CellState::kUnknown) == 0 && static_cast<int>(CellState::kFree) == 1 &&
+                  static_cast<int>(CellState::kOccupied) == 2);
   }
 
   float* data() { return data_.data(); }

@@ -202,7 +202,7 @@ TEST(DerivedParams, TheTimeLimitsGrowWithTheScenesBox) {
   RunConfig set = load_run_config("paper", {f}, &e, 120.0 * 96.0);
   EXPECT_DOUBLE_EQ(set.sim.max_time_s, 600.0);
   EXPECT_DOUBLE_EQ(set.sim.stuck_timeout_s, 1152.0 / 2.0);
-  EXPECT_DOUBLE_EQ(box_area_m2({-1.0, 2.0, 3.0, 5.0}), 12.0);
+  EXPECT_DOUBLE_EQ((Box2{-1.0, 2.0, 3.0, 5.0}).area(), 12.0);
 }
 
 TEST(DerivedParams, IsIdempotentAndKeepsWhatAFileSets) {
