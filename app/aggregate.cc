@@ -178,6 +178,7 @@ std::vector<RunRecord> collect_runs(const std::string& dir) {
     r.distance_m = json_number(s, summary, "distance_m");
     r.sim_time_s = json_number(s, summary, "sim_time_s");
     r.rate = json_number(s, summary, "exploration_rate_m2_per_m");
+    if (s.contains("d99_m") && !s["d99_m"].is_null()) r.d99_m = json_number(s, summary, "d99_m");
     runs.push_back(r);
   }
   // Planners in the registry's order (hphs and its variant first, the
@@ -311,11 +312,16 @@ std::string one_robot_tables(const std::vector<RunRecord>& runs, const std::stri
      << "Mean over the runs of each scene and method (n runs; std is the sample standard deviation). "
         "Paper: Table 1 and 2 of the HPHS paper. Ratios: distance / HPHS distance and distance / oracle "
         "distance on the same scene (the oracle knows the map: a short viewpoint tour of the ground truth; the "
-        "ratio is marked invalid on a scene where an oracle run did not end complete).\n\n"
+        "ratio is marked invalid on a scene where an oracle run did not end complete). The oracle stops at 99 % "
+        "of the observable area, the other methods at their own end: the last column compares the distance "
+        "each had driven when its completion first reached 99 % (summary.json's d99_m), mean against mean, "
+        "and then the largest ratio of one seed against the oracle's run of the same seed (- where a run "
+        "never reached 99 %).\n\n"
      << "## Table 1\n\n"
      << "| scene | method | n | distance avg (m) | std | exploration rate (m²/m) | time avg (s) | std | "
-        "paper distance | paper rate | paper time | distance / HPHS | distance / oracle |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "paper distance | paper rate | paper time | distance / HPHS | distance / oracle | distance to 99 % / "
+        "oracle's (largest seed) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& sc : scenes) {
     auto mean_distance = [&](const std::string& pl) {
       if (!g[sc].count(pl)) return 0.0;
@@ -329,6 +335,30 @@ std::string one_robot_tables(const std::vector<RunRecord>& runs, const std::stri
     if (oracle_valid) {
       for (const RunRecord* r : g[sc]["oracle"]) oracle_valid = oracle_valid && r->status == "complete";
     }
+    // Distance to 99 %: every run of the method and of the oracle must have
+    // reached it; the largest ratio pairs runs by seed.
+    auto d99_ratio = [&](const std::string& pl) -> std::string {
+      if (!g[sc].count("oracle") || !oracle_valid) return "-";
+      std::map<long, double> oracle_d99;
+      std::vector<double> od, pd;
+      for (const RunRecord* r : g[sc]["oracle"]) {
+        if (r->d99_m <= 0) return "-";
+        oracle_d99[r->seed] = r->d99_m;
+        od.push_back(r->d99_m);
+      }
+      double worst = 0.0;
+      bool paired = false;
+      for (const RunRecord* r : g[sc][pl]) {
+        if (r->d99_m < 0) return "-";
+        pd.push_back(r->d99_m);
+        auto it = oracle_d99.find(r->seed);
+        if (it != oracle_d99.end()) {
+          worst = std::max(worst, r->d99_m / it->second);
+          paired = true;
+        }
+      }
+      return fmt("%.2f", stats(pd).mean / stats(od).mean) + (paired ? " (" + fmt("%.2f", worst) + ")" : "");
+    };
     for (const std::string& pl : planners) {
       if (!g[sc].count(pl)) continue;
       std::vector<double> d, t, rate;
@@ -353,7 +383,7 @@ std::string one_robot_tables(const std::vector<RunRecord>& runs, const std::stri
          << (!g[sc].count("oracle") || oracle_dist <= 0 ? std::string("-")
                                                          : oracle_valid ? fmt("%.2f", sd.mean / oracle_dist)
                                                                         : std::string("invalid (oracle incomplete)"))
-         << " |\n";
+         << " | " << d99_ratio(pl) << " |\n";
     }
   }
   md << "\n## Table 2: average completion\n\n| method |";

@@ -16,6 +16,7 @@ struct RunRecord {
   std::string scene, planner, status;
   long seed = 0;
   double completion = 0, distance_m = 0, sim_time_s = 0, rate = 0;
+  double d99_m = -1;  // -1: the run never reached 0.99, or was made before the field existed
 };
 
 // Sorted by scene (the paper's order first), planner (hphs first), seed.

@@ -53,6 +53,7 @@ nlohmann::ordered_json summary_fields(const RunSummary& s, bool rounded) {
   j["t90_s"] = time_or_null(s.t90_s);
   j["t95_s"] = time_or_null(s.t95_s);
   j["t99_s"] = time_or_null(s.t99_s);
+  j["d99_m"] = s.d99_m < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r(s.d99_m, 3));
   j["collisions"] = s.collisions;
   j["collisions_mapped"] = s.collisions_mapped;
   j["collisions_unmapped"] = s.collisions_unmapped;

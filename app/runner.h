@@ -57,6 +57,10 @@ struct RunSummary {
   double free_area_m2 = 0, completion_free = 0;
   double exploration_rate_m2_per_m = 0;
   double t90_s = -1, t95_s = -1, t99_s = -1;  // -1: never reached
+  // The distance driven when completion first reached 0.99 (-1: never): a
+  // distance at equal completion, whatever a planner does after it (the
+  // oracle stops there; the frontier planners go on to their own end).
+  double d99_m = -1;
   int collisions = 0;           // contact episodes (Physics::collisions())
   int collisions_mapped = 0;    // ... that began where the map held an obstacle already
   int collisions_unmapped = 0;  // ... at an obstacle the map did not show (a blind spot)

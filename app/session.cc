@@ -154,7 +154,10 @@ int Session::append_coverage(int64_t tick, RunResult* r) const {
   r->coverage.push_back({t, distance_m_, known * cell_area_, completion});
   if (s.t90_s < 0 && completion >= 0.90) s.t90_s = t;
   if (s.t95_s < 0 && completion >= 0.95) s.t95_s = t;
-  if (s.t99_s < 0 && completion >= 0.99) s.t99_s = t;
+  if (s.t99_s < 0 && completion >= 0.99) {
+    s.t99_s = t;
+    s.d99_m = distance_m_;
+  }
   return known;
 }
 

@@ -47,6 +47,17 @@ TEST(Run, FrontierExploresTheMazeDeterministically) {
   EXPECT_GT(r1.summary.distance_m, 50.0);
   EXPECT_GT(r1.summary.t90_s, 0.0);
   EXPECT_LE(r1.summary.t90_s, r1.summary.sim_time_s);
+  // d99_m is the distance column of the first coverage row at 0.99.
+  ASSERT_GT(r1.summary.t99_s, 0.0);
+  double d99 = -1.0;
+  for (const auto& row : r1.coverage) {
+    if (row.completion >= 0.99) {
+      d99 = row.distance_m;
+      break;
+    }
+  }
+  EXPECT_EQ(r1.summary.d99_m, d99);
+  EXPECT_LE(r1.summary.d99_m, r1.summary.distance_m);
   for (const char* f : {"summary.json", "trajectory.csv", "coverage.csv", "map.pgm"}) {
     EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
   }
@@ -115,6 +126,9 @@ TEST(Run, TimeLimitEndsWithTimeoutAndPartialFigures) {
   EXPECT_NEAR(r.summary.sim_time_s, 20.0, 1e-9);
   EXPECT_GT(r.summary.completion, 0.05);
   EXPECT_LT(r.summary.completion, 0.9);
+  // Never at 0.99: no distance to it, written as null.
+  EXPECT_EQ(r.summary.d99_m, -1.0);
+  EXPECT_TRUE(nlohmann::json::parse(summary_json(r.summary)).at("d99_m").is_null());
 }
 
 int run_cli(const std::string& args) {

@@ -12,7 +12,7 @@ from conftest import BINARY, data
 
 SUMMARY_KEYS = ["scene", "planner", "robot", "seed", "status", "sim_time_s", "distance_m", "explored_area_m2",
                 "gt_area_m2", "completion", "free_area_m2", "completion_free", "exploration_rate_m2_per_m",
-                "t90_s", "t95_s", "t99_s", "collisions", "collisions_mapped", "collisions_unmapped", "planner_cycles",
+                "t90_s", "t95_s", "t99_s", "d99_m", "collisions", "collisions_mapped", "collisions_unmapped", "planner_cycles",
                 "final_pose_error_m", "final_heading_error_deg", "rms_position_error_m", "map_occupied_accuracy",
                 "map_free_accuracy", "scan_matches", "scans_refused"]
 

@@ -4,8 +4,8 @@
 # config: /work/main/configs/hphs.yaml
 sim:
   step_hz: 50
-  max_time_s: 5142.857142857143             # derived = 3600 m / robot.max_speed_mps
-  stuck_timeout_s: 685.7142857142858        # derived = 480 m / robot.max_speed_mps
+  max_time_s: 5142.857142857143             # derived = max(3600 m, scene box area / 1 m) / robot.max_speed_mps
+  stuck_timeout_s: 685.7142857142858        # derived = max(480 m, scene box area / 10 m) / robot.max_speed_mps
   coverage_period_s: 0.5
   allow_open: false
 robot:
@@ -137,6 +137,7 @@ hphs:
     recheck_min_unknown: 1
     unreachable_radius_m: 0.5
     revisit_radius_m: 1.5                   # derived = 0.15 E
+    revisit_failed_searches: false
     fov_sensor_model: true
     fov_min_range_m: 0
     drop_unreachable: false
