@@ -337,15 +337,19 @@ std::string one_robot_tables(const std::vector<RunRecord>& runs, const std::stri
     }
     // Distance to 99 %: every run of the method and of the oracle must have
     // reached it; the largest ratio pairs runs by seed.
-    auto d99_ratio = [&](const std::string& pl) -> std::string {
-      if (!g[sc].count("oracle") || !oracle_valid) return "-";
-      std::map<long, double> oracle_d99;
-      std::vector<double> od, pd;
+    std::map<long, double> oracle_d99;
+    std::vector<double> od;
+    bool oracle_d99_valid = oracle_valid;
+    if (oracle_valid) {
       for (const RunRecord* r : g[sc]["oracle"]) {
-        if (r->d99_m <= 0) return "-";
+        oracle_d99_valid = oracle_d99_valid && r->d99_m > 0;
         oracle_d99[r->seed] = r->d99_m;
         od.push_back(r->d99_m);
       }
+    }
+    auto d99_ratio = [&](const std::string& pl) -> std::string {
+      if (!oracle_d99_valid) return "-";
+      std::vector<double> pd;
       double worst = 0.0;
       bool paired = false;
       for (const RunRecord* r : g[sc][pl]) {

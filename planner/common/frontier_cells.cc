@@ -160,14 +160,8 @@ void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>&
   // An edge cell borders a free cell: it lies within one cell of the known
   // cells' box (the window's interior otherwise).
   int x0 = 1, y0 = 1, x1 = w - 2, y1 = h - 2;
-  if (known != nullptr) {
-    if (!known->valid()) x1 = x0 - 1;
-    x0 = std::max(x0, known->lo().x - map.origin_x() - 1);
-    y0 = std::max(y0, known->lo().y - map.origin_y() - 1);
-    x1 = std::min(x1, known->hi().x - map.origin_x() + 1);
-    y1 = std::min(y1, known->hi().y - map.origin_y() + 1);
-  }
   out->assign(edge.size(), 0);
+  if (known != nullptr && !known->local_box(map, 1, 1, &x0, &y0, &x1, &y1)) return;
   if (x0 > x1 || y0 > y1) return;
   // The cells' classes, rows y0 - 1 to y1 + 1 and columns x0 - 1 to x1 + 1
   // (inside the window: x0, y0 >= 1 and x1 <= w - 2, y1 <= h - 2), one byte

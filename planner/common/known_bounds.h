@@ -35,6 +35,18 @@ class KnownBounds {
   // Global cells, inclusive.
   CellIndex lo() const { return lo_; }
   CellIndex hi() const { return hi_; }
+  // The box grown by `rim` cells, in the map's local cells (inclusive),
+  // clipped to the window less `inset` cells on each side: where a pass
+  // over the known cells and their neighbours needs to look. False when
+  // nothing is known or the clipped box is empty.
+  bool local_box(const OccupancyGrid& map, int rim, int inset, int* x0, int* y0, int* x1, int* y1) const {
+    if (!valid_) return false;
+    *x0 = std::max(inset, lo_.x - map.origin_x() - rim);
+    *y0 = std::max(inset, lo_.y - map.origin_y() - rim);
+    *x1 = std::min(map.width() - 1 - inset, hi_.x - map.origin_x() + rim);
+    *y1 = std::min(map.height() - 1 - inset, hi_.y - map.origin_y() + rim);
+    return *x0 <= *x1 && *y0 <= *y1;
+  }
 
  private:
   int generation_ = -1;

@@ -27,10 +27,9 @@ void FrontierPlanner::detect(const PlannerInput& in) {
   live_ = flags_;
   // A dense cell has free neighbours: only the known box and its rim can
   // hold one (a pass over the whole window was a tenth of a run).
-  if (!known_.update(in)) return;
-  const int w = map.width(), h = map.height();
-  const int x0 = std::max(0, known_.lo().x - map.origin_x() - 1), x1 = std::min(w - 1, known_.hi().x - map.origin_x() + 1);
-  const int y0 = std::max(0, known_.lo().y - map.origin_y() - 1), y1 = std::min(h - 1, known_.hi().y - map.origin_y() + 1);
+  int x0, y0, x1, y1;
+  if (!known_.update(in) || !known_.local_box(map, 1, 0, &x0, &y0, &x1, &y1)) return;
+  const int w = map.width();
   for (int y = y0; y <= y1; ++y) {
     for_each_flagged(flags_, y * w + x0, y * w + x1 + 1, [&](int i) {
       if (phantom_.phantom_at(i)) live_[i] = 0;
