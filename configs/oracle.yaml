@@ -1,9 +1,11 @@
 # --planner oracle: the omniscient reference tour. It reads the ground truth
 # (no other planner does), chooses viewpoints that together see the
 # observable region (what a robot of this size and sensor could ever map),
-# and drives a short tour of them with the shared navigation, re-planning its
-# cover from the robot's map every time it reaches, skips or loses a
-# viewpoint. Its distance is the yardstick of the tables' "distance /
+# and drives a short tour of them with the shared navigation. A viewpoint
+# whose view the robot's map already knows is skipped; the cover is
+# re-planned from the robot's map when a viewpoint is unreachable or the
+# tour is used up (re-planning at every viewpoint reached or skipped made
+# the tour longer on three of the four scenes). Its distance is the yardstick of the tables' "distance /
 # oracle" column: how far each planner is from knowing the map in advance.
 # All values are ours. Its ranges come from the sensor (derived, see below)
 # and its clearance from navigation's costmap
