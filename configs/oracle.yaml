@@ -5,8 +5,9 @@
 # whose view the robot's map already knows is skipped; the cover is
 # re-planned from the robot's map when a viewpoint is unreachable or the
 # tour is used up (re-planning at every viewpoint reached or skipped made
-# the tour longer on three of the four scenes). Its distance is the yardstick of the tables' "distance /
-# oracle" column: how far each planner is from knowing the map in advance.
+# the tour longer on three of the four scenes). Its distance is the
+# yardstick of the tables' "distance / oracle" column: how far each planner
+# is from knowing the map in advance.
 # All values are ours. Its ranges come from the sensor (derived, see below)
 # and its clearance from navigation's costmap
 # (navigation.costmap.lethal_radius_m). Use with:
