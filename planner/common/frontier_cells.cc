@@ -172,25 +172,33 @@ void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>&
   constexpr uint8_t kUnknown = static_cast<uint8_t>(CellState::kUnknown);
   constexpr uint8_t kFree = static_cast<uint8_t>(CellState::kFree);
   constexpr uint8_t kOccupied = static_cast<uint8_t>(CellState::kOccupied);
+  // The predicate for a row at a time without a branch per cell (the
+  // compiler vectorises it; the box is mostly known cells), then the
+  // region query for the cells that pass.
+  const int n = x1 - x0 + 1;
+  std::vector<uint8_t> pass(static_cast<size_t>(n));
   for (int y = y0; y <= y1; ++y) {
     const uint8_t* row = &st[(y - y0 + 1) * bw + 1];  // row[x - x0] is cell (x, y)
-    for (int x = x0; x <= x1; ++x) {
-      const uint8_t* c = row + (x - x0);
-      if (*c != kUnknown) continue;
-      // A free 4-neighbour (borders_free), no occupied 8-neighbour.
-      if (c[-1] != kFree && c[1] != kFree && c[-bw] != kFree && c[bw] != kFree) continue;
-      if (c[-bw - 1] == kOccupied || c[-bw] == kOccupied || c[-bw + 1] == kOccupied || c[-1] == kOccupied ||
-          c[1] == kOccupied || c[bw - 1] == kOccupied || c[bw] == kOccupied || c[bw + 1] == kOccupied) {
-        continue;
-      }
-      const int i = y * w + x;
-      edge[i] = open.open(i);
+    for (int k = 0; k < n; ++k) {
+      const uint8_t* c = row + k;
+      // Unknown, a free 4-neighbour (borders_free), no occupied 8-neighbour.
+      const uint8_t unknown = c[0] == kUnknown;
+      const uint8_t free4 = (c[-1] == kFree) | (c[1] == kFree) | (c[-bw] == kFree) | (c[bw] == kFree);
+      const uint8_t occupied8 = (c[-bw - 1] == kOccupied) | (c[-bw] == kOccupied) | (c[-bw + 1] == kOccupied) |
+                                (c[-1] == kOccupied) | (c[1] == kOccupied) | (c[bw - 1] == kOccupied) |
+                                (c[bw] == kOccupied) | (c[bw + 1] == kOccupied);
+      pass[k] = unknown & free4 & (occupied8 ^ 1);
     }
+    for_each_flagged(pass, 0, n, [&](int k) {
+      const int i = y * w + x0 + k;
+      edge[i] = open.open(i);
+    });
   }
   std::vector<int> group_of, sizes;
   group_frontier_cells(edge, w, h, radius, &group_of, &sizes);
   for (int y = y0; y <= y1; ++y) {
-    for (int i = y * w + x0; i <= y * w + x1; ++i) (*out)[i] = flags[i] && edge[i] && sizes[group_of[i]] >= min_cells;
+    for_each_flagged(edge, y * w + x0, y * w + x1 + 1,
+                     [&](int i) { (*out)[i] = flags[i] && sizes[group_of[i]] >= min_cells; });
   }
 }
 

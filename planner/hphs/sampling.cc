@@ -123,23 +123,64 @@ class ContourEraser {
         }
       }
     }
+    // Along a contour, step i's stamp sits one step from step i - 1's and
+    // covers most of it: only the pixels the earlier one left need drawing.
+    for (int k0 = 0; k0 < 8; ++k0) {
+      for (int k1 = 0; k1 < 8; ++k1) {
+        for (const cv::Point& o : stamps_[k1]) {
+          // o relative to the new point is o + d(k0) relative to the old one.
+          const cv::Point old(o.x + kDx[k0], o.y + kDy[k0]);
+          if (std::find(stamps_[k0].begin(), stamps_[k0].end(), old) == stamps_[k0].end()) {
+            fresh_[k0][k1].push_back(o);
+          }
+        }
+      }
+    }
   }
   int thickness() const { return thickness_; }
-  void erase(cv::Mat* img, const std::vector<std::vector<cv::Point>>& contours) const {
+  void erase(cv::Mat* img, const std::vector<std::vector<cv::Point>>& contours) {
+    // The stamps as offsets into this image's rows, for the points whose
+    // stamp lies inside the image (nearly all): no per-pixel clip there.
+    const int step = static_cast<int>(img->step[0]);
+    if (step != step_) {
+      step_ = step;
+      const auto linear = [step](const std::vector<cv::Point>& pts, std::vector<int>* out) {
+        out->clear();
+        for (const cv::Point& o : pts) out->push_back(o.y * step + o.x);
+      };
+      for (int k = 0; k < 9; ++k) linear(stamps_[k], &linear_[k]);
+      for (int k0 = 0; k0 < 8; ++k0) {
+        for (int k1 = 0; k1 < 8; ++k1) linear(fresh_[k0][k1], &linear_fresh_[k0][k1]);
+      }
+    }
+    const int r = thickness_ + 2;
+    uchar* base = img->data;
+    const auto put = [&](cv::Point at, const std::vector<cv::Point>& pts, const std::vector<int>& offsets) {
+      if (at.x >= r && at.y >= r && at.x < img->cols - r && at.y < img->rows - r) {
+        uchar* c = base + static_cast<ptrdiff_t>(at.y) * step + at.x;
+        for (const int o : offsets) c[o] = 0;
+      } else {
+        stamp(img, at, pts);
+      }
+    };
     for (const std::vector<cv::Point>& ct : contours) {
       if (ct.size() == 1) {
-        stamp(img, ct[0], stamps_[8]);
+        put(ct[0], stamps_[8], linear_[8]);
         continue;
       }
+      int prev = -1;  // the direction of the stamp drawn last, if it was a step's
       for (size_t i = 0; i < ct.size(); ++i) {
         const cv::Point& a = ct[i == 0 ? ct.size() - 1 : i - 1];
         const cv::Point& b = ct[i];
         const int k = direction(b - a);
-        if (k >= 0) {
-          stamp(img, a, stamps_[k]);
+        if (k >= 0 && prev >= 0) {
+          put(a, fresh_[prev][k], linear_fresh_[prev][k]);  // a is the last stamp's point plus d(prev)
+        } else if (k >= 0) {
+          put(a, stamps_[k], linear_[k]);
         } else {  // not a step between neighbours (not from findContours): OpenCV's line
           cv::line(*img, a, b, cv::Scalar(0), thickness_, cv::LINE_8);
         }
+        prev = k;
       }
     }
   }
@@ -160,7 +201,11 @@ class ContourEraser {
     }
   }
   int thickness_;
-  std::vector<cv::Point> stamps_[9];  // per direction (kDx, kDy), then the disc of a one-point contour
+  std::vector<cv::Point> stamps_[9];   // per direction (kDx, kDy), then the disc of a one-point contour
+  std::vector<cv::Point> fresh_[8][8]; // [k0][k1]: stamp k1's pixels that stamp k0, one step k0 back, left
+  int step_ = -1;                      // the row stride the offsets below were made for
+  std::vector<int> linear_[9];         // stamps_ as offsets from the point's pixel
+  std::vector<int> linear_fresh_[8][8];
 };
 
 }  // namespace
@@ -200,15 +245,18 @@ std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2
     if (ix0 > ix1 || iy0 > iy1) return out;  // nothing known in the window: a uniform image
   }
   cv::Mat img(iy1 - iy0 + 1, ix1 - ix0 + 1, CV_8UC1);
-  cv::Mat obstacles(img.size(), CV_8UC1, cv::Scalar(0));
+  cv::Mat obstacles(img.size(), CV_8UC1);  // every pixel written below
+  // Grey levels of map_server's convention, by CellState (unknown, free, occupied).
+  static constexpr uchar kGrey[3] = {205, 255, 0};
   for (int y = iy0; y <= iy1; ++y) {
     uchar* row = img.ptr<uchar>(y - iy0);
     uchar* orow = obstacles.ptr<uchar>(y - iy0);
-    const int i0 = map.index({ix0, y});
-    for (int x = 0; x <= ix1 - ix0; ++x) {
-      const CellState s = map.state_at(i0 + x);
-      row[x] = s == CellState::kOccupied ? 0 : (s == CellState::kFree ? 255 : 205);
-      orow[x] = s == CellState::kOccupied ? 255 : 0;
+    map.classify_span(map.index({ix0, y}), img.cols, row);
+    for (int x = 0; x < img.cols; ++x) {  // branch-free, so that it vectorises
+      const uchar free = row[x] == static_cast<uchar>(CellState::kFree);
+      const uchar occupied = row[x] == static_cast<uchar>(CellState::kOccupied);
+      orow[x] = static_cast<uchar>(-occupied);  // 255 or 0
+      row[x] = static_cast<uchar>(kGrey[0] + free * (kGrey[1] - kGrey[0]) - occupied * kGrey[0]);
     }
   }
   cv::Mat edges;
@@ -217,7 +265,7 @@ std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2
   // edges: what is left separates free from unknown space.
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(obstacles, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
-  thread_local std::optional<ContourEraser> eraser;
+  thread_local std::optional<ContourEraser> eraser;  // its stamps are made once per thread
   if (!eraser || eraser->thickness() != o.obstacle_grow_px) eraser.emplace(o.obstacle_grow_px);
   eraser->erase(&edges, contours);
   contours.clear();

@@ -32,6 +32,9 @@ struct Passable {
   int w, sx, sy, escape;
 };
 
+// Settled cells of A* per cell of the goal's flood (GridSearch::astar).
+constexpr int kFloodStride = 2;
+
 float octile(int dx, int dy) {
   dx = std::abs(dx);
   dy = std::abs(dy);
@@ -49,14 +52,72 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   if (!passable(s) || !cm.traversable_at(t)) return false;
   // The goal in local cells; the heuristic is the octile distance to it.
   const int gx = goal.x - map.origin_x(), gy = goal.y - map.origin_y();
+  const bool with_trail = trail != nullptr;
+  // A goal the robot cannot reach costs a failed search every cell the robot
+  // can reach (indoor 2: 57k cells, where the pocket round the goal was 500).
+  // So a breadth-first flood runs backwards from the goal beside the search,
+  // one cell for every kFloodStride cells the search settles, through every
+  // cell a step may enter (over-approximated: the escape box whole). If it
+  // runs dry before it meets the start, no path exists and the search stops;
+  // if it meets the start, it stops and the search goes on alone. Either way
+  // the answer, and the path, are the search's own.
+  const int w = map.width(), h = map.height();
+  const size_t n = static_cast<size_t>(w) * h;
+  if (reached_.size() != n) {
+    reached_.assign(n, 0);
+    reach_id_ = 0;
+  }
+  if (++reach_id_ == 0) {
+    std::fill(reached_.begin(), reached_.end(), 0);
+    reach_id_ = 1;
+  }
+  const auto enterable = [&](int i) {
+    if (cm.traversable_at(i)) return true;
+    if (with_trail && (*trail)[i] && map.state_at(i) != CellState::kOccupied) return true;
+    const int x = i % w, y = i / w;
+    return std::abs(x - passable.sx) <= passable.escape && std::abs(y - passable.sy) <= passable.escape &&
+           cm.clear_at(i);
+  };
+  queue_.assign(1, t);
+  reached_[t] = reach_id_;
+  size_t head = 0;
+  bool flooding = true;  // false once the flood met the start
+  int stride = 0;
+  // One cell of the flood; false when it ran dry (the goal is cut off).
+  const auto flood_step = [&]() {
+    if (head == queue_.size()) return false;
+    const int j = queue_[head++];
+    const int x = j % w, y = j / w;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kNeighbourDx[k], ny = y + kNeighbourDy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      const int i = ny * w + nx;
+      if (reached_[i] == reach_id_) continue;
+      if (i == s) {
+        flooding = false;
+        return true;
+      }
+      if (!enterable(i)) continue;
+      reached_[i] = reach_id_;
+      queue_.push_back(i);
+    }
+    return true;
+  };
   search_.run(
-      map.width(), map.height(), s, octile(goal.x - start.x, goal.y - start.y),
+      w, h, s, octile(goal.x - start.x, goal.y - start.y),
       [&](int i, int j, int k) {
-        const bool ok = passable(i, j) ||
-                        (trail != nullptr && (*trail)[j] && map.state_at(j) != CellState::kOccupied);
+        const bool ok = passable(i, j) || (with_trail && (*trail)[j] && map.state_at(j) != CellState::kOccupied);
         return ok ? kNeighbourStep[k] * (1.0f + cm.extra_cost_at(j)) : -1.0f;
       },
-      [&](int x, int y) { return octile(gx - x, gy - y); }, [&](int i, float) { return i != t; });
+      [&](int x, int y) { return octile(gx - x, gy - y); },
+      [&](int i, float) {
+        if (i == t) return false;
+        if (flooding && ++stride == kFloodStride) {
+          stride = 0;
+          return flood_step();
+        }
+        return true;
+      });
   if (!search_.settled(t)) return false;
   for (int i = t; i != -1; i = search_.parent(i)) path->push_back(map.cell_at(i));
   std::reverse(path->begin(), path->end());

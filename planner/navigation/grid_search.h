@@ -55,7 +55,7 @@ class GridSearch {
 
  private:
   BestFirst search_;
-  std::vector<uint32_t> reached_;  // reachable(): stamp per cell
+  std::vector<uint32_t> reached_;  // reachable() and astar()'s flood from the goal: stamp per cell
   uint32_t reach_id_ = 0;
   std::vector<int> queue_;
 };

@@ -229,6 +229,22 @@ void BM_HphsImageSampling(benchmark::State& st) {
 }
 BENCHMARK(BM_HphsImageSampling)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond);
 
+// HPHS's termination search (HphsPlanner::terminate): the global window
+// over a scene's whole map, known as ground truth says, as at the end of a
+// run, when the search runs every cycle of the last looks.
+void BM_HphsGlobalImageSearch(benchmark::State& st) {
+  const World w = scene(static_cast<int>(st.range(0)));
+  const OccupancyGrid map = known_map(w, 0);
+  CellBox known;
+  map.known_bounds(&known.lo, &known.hi);
+  ImageSamplingOptions o;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(sample_image_frontiers(map, w.start.position(), o.global_window_half_m, o, &known));
+  }
+  st.SetLabel(std::string(kScenes[st.range(0)]) + " global window");
+}
+BENCHMARK(BM_HphsGlobalImageSearch)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
 void BM_HphsArrangement(benchmark::State& st) {
   std::vector<Vec2> centres;
   for (int i = 0; i < st.range(0); ++i) centres.push_back({std::cos(i * 1.3) * 20, std::sin(i * 0.7) * 15});

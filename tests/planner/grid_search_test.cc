@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "planner/navigation/navigation.h"
 #include "test_util.h"
@@ -603,6 +606,69 @@ TEST(BestFirst, AStarFindsTheCostDijkstraSettles) {
     ASSERT_TRUE(s.astar(cm, start, c, &path));
     EXPECT_NEAR(path_length(path) * g.resolution(), d, 1e-4) << c.x << "," << c.y;
   }
+}
+
+// A* stops a search early when the flood it runs backwards from the goal
+// runs dry (the goal is cut off). On random rooms with pockets, with the
+// robot's start in the inflation now and then (the escape steps), A*
+// finds a path exactly when Dijkstra from the start settles the goal, and
+// one of Dijkstra's length.
+TEST(GridSearch, AStarFindsAPathExactlyWhenTheGoalIsReachable) {
+  std::mt19937 rng(11);
+  int reached = 0, cut_off = 0, escapes = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<std::string> rows(30, std::string(40, '.'));
+    std::uniform_int_distribution<int> x(0, 39), y(0, 29), len(2, 9);
+    for (int k = 0; k < 12; ++k) {  // walls, some closing a pocket against another
+      const int x0 = x(rng), y0 = y(rng), n = len(rng);
+      const bool across = k % 2 == 0;
+      for (int i = 0; i < n; ++i) {
+        const int xx = across ? std::min(39, x0 + i) : x0, yy = across ? y0 : std::min(29, y0 + i);
+        rows[yy][xx] = '#';
+      }
+    }
+    std::vector<CellIndex> boxes;  // closed boxes: goals inside them are cut off
+    for (int k = 0; k < 3; ++k) {
+      const int x0 = std::min(33, x(rng)), y0 = std::min(23, y(rng));
+      for (int i = 0; i <= 6; ++i) rows[y0][x0 + i] = rows[y0 + 6][x0 + i] = rows[y0 + i][x0] = rows[y0 + i][x0 + 6] = '#';
+      boxes.push_back({x0 + 3, 29 - (y0 + 3)});  // rows run down from y = 29
+    }
+    const OccupancyGrid g = test::grid_from_ascii(rows);
+    // Odd trials: a lethal radius beyond the body's, so that a start may be
+    // lethal yet clear (the escape steps out of the inflation).
+    const Costmap cm = test::costmap(g, trial % 2 ? 0.6 : 0.15, 0.8);
+    GridSearch s;
+    for (int q = 0; q < 30; ++q) {
+      const CellIndex start{x(rng), y(rng)};
+      // Every third goal in a box's middle (another box may have cut it open).
+      const CellIndex goal = q % 3 == 0 ? boxes[q % boxes.size()] : CellIndex{x(rng), y(rng)};
+      const int si = g.index(start), gi = g.index(goal);
+      if (!cm.clear_at(si) || !cm.traversable_at(gi)) continue;
+      double settled = -1.0;
+      s.dijkstra(cm, start, 1e9, [&](CellIndex c, double d) {
+        if (c == goal) settled = d;
+        return c != goal;
+      });
+      std::vector<CellIndex> path;
+      const bool found = s.astar(cm, start, goal, &path);
+      EXPECT_EQ(found, settled >= 0.0) << "trial " << trial << " (" << start.x << "," << start.y << ") -> ("
+                                       << goal.x << "," << goal.y << ")";
+      if (found && settled >= 0.0) {
+        double cost = 0.0;
+        for (size_t i = 1; i < path.size(); ++i) {
+          const int k = std::abs(path[i].x - path[i - 1].x) + std::abs(path[i].y - path[i - 1].y) == 2 ? 4 : 0;
+          cost += kNeighbourStep[k] * (1.0 + cm.extra_cost_at(g.index(path[i])));
+        }
+        EXPECT_NEAR(cost * g.resolution(), settled, 1e-3) << "trial " << trial;
+      }
+      (found ? reached : cut_off)++;
+      escapes += found && !cm.traversable_at(si);
+    }
+  }
+  // Both answers occur often enough to mean something.
+  EXPECT_GT(reached, 100);
+  EXPECT_GT(cut_off, 40);
+  EXPECT_GT(escapes, 10);
 }
 
 }  // namespace
