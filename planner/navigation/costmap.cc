@@ -2,8 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace hphs {
+
+// row[xx] = min(row[xx], dy2 + (xx - x)^2) for xx in [xa, xb]: an obstacle
+// at column x, dy2 away in squared rows, lowers a row's distances. The
+// squares come from a table and the minimum has no branch, so the loop
+// vectorises (it was most of recompute()).
+void Costmap::lower_row(uint16_t* row, int xa, int xb, int x, int dy2) {
+  const int s = soft_cells_;
+  if (static_cast<int>(squares_.size()) != 2 * s + 1) {
+    squares_.resize(2 * s + 1);
+    for (int k = -s; k <= s; ++k) squares_[k + s] = static_cast<uint16_t>(k * k);
+  }
+  const uint16_t* sq = &squares_[xa - x + s];  // xa - x >= -s, xb - x <= s
+  for (int xx = xa; xx <= xb; ++xx) row[xx] = static_cast<uint16_t>(std::min<int>(row[xx], dy2 + sq[xx - xa]));
+}
 
 // Returns true when the whole costmap had to be (and was) recomputed.
 bool Costmap::prepare(const OccupancyGrid& map) {
@@ -33,13 +48,7 @@ void Costmap::update(const OccupancyGrid& map, const std::vector<CellChange>& ch
       recompute(c.cell, c.cell);  // an obstacle vanished: its disc must be rebuilt
     } else if (c.after == CellState::kOccupied) {
       int xa = std::max(0, x - s), xb = std::min(w - 1, x + s), ya = std::max(0, y - s), yb = std::min(h - 1, y + s);
-      for (int yy = ya; yy <= yb; ++yy) {
-        uint16_t* row = &dist2_[yy * w];
-        for (int xx = xa; xx <= xb; ++xx) {
-          int d2 = (yy - y) * (yy - y) + (xx - x) * (xx - x);
-          if (d2 < row[xx]) row[xx] = static_cast<uint16_t>(d2);
-        }
-      }
+      for (int yy = ya; yy <= yb; ++yy) lower_row(&dist2_[yy * w], xa, xb, x, (yy - y) * (yy - y));
       refresh_extra(xa, ya, xb, yb);
     } else {
       refresh_extra(x, y, x, y);  // unknown <-> free: its own step cost only
@@ -60,19 +69,15 @@ void Costmap::recompute(CellIndex glo, CellIndex ghi) {
   for (int y = y0; y <= y1; ++y) std::fill(&dist2_[y * w + x0], &dist2_[y * w + x1] + 1, cap);
   int sx0 = std::max(0, x0 - s), sy0 = std::max(0, y0 - s);
   int sx1 = std::min(w - 1, x1 + s), sy1 = std::min(h - 1, y1 + s);
+  std::vector<uint8_t>& st = row_states_;
+  st.resize(static_cast<size_t>(sx1 - sx0 + 1));
   for (int y = sy0; y <= sy1; ++y) {
+    map.classify_span(y * w + sx0, sx1 - sx0 + 1, st.data());
     for (int x = sx0; x <= sx1; ++x) {
-      if (map.state_at(y * w + x) != CellState::kOccupied) continue;
+      if (st[x - sx0] != static_cast<uint8_t>(CellState::kOccupied)) continue;
       int ya = std::max(y0, y - s), yb = std::min(y1, y + s);
       int xa = std::max(x0, x - s), xb = std::min(x1, x + s);
-      for (int yy = ya; yy <= yb; ++yy) {
-        int dy2 = (yy - y) * (yy - y);
-        uint16_t* row = &dist2_[yy * w];
-        for (int xx = xa; xx <= xb; ++xx) {
-          int d2 = dy2 + (xx - x) * (xx - x);
-          if (d2 < row[xx]) row[xx] = static_cast<uint16_t>(d2);
-        }
-      }
+      for (int yy = ya; yy <= yb; ++yy) lower_row(&dist2_[yy * w], xa, xb, x, (yy - y) * (yy - y));
     }
   }
   refresh_extra(x0, y0, x1, y1);
@@ -81,19 +86,26 @@ void Costmap::recompute(CellIndex glo, CellIndex ghi) {
 void Costmap::refresh_extra(int x0, int y0, int x1, int y1) {
   const OccupancyGrid& map = *map_;
   const int w = map.width(), s = soft_cells_;
-  const double lethal = std::sqrt(static_cast<double>(lethal2_));
-  const double span = std::max(1e-6, s - lethal);
+  // The soft cost by squared distance, once per geometry: linear in the
+  // distance from soft_radius_m inwards, and on through the lethal zone
+  // (the nearer an obstacle, the dearer the step).
+  if (soft_by_d2_.size() != static_cast<size_t>(s * s) || soft_key_ != std::make_pair(lethal2_, options_.soft_cost)) {
+    const double lethal = std::sqrt(static_cast<double>(lethal2_));
+    const double span = std::max(1e-6, s - lethal);
+    soft_by_d2_.resize(static_cast<size_t>(s * s));
+    for (int d2 = 0; d2 < s * s; ++d2) {
+      const double d = std::sqrt(static_cast<double>(d2));
+      soft_by_d2_[d2] = static_cast<float>(options_.soft_cost * (1.0 - (d - lethal) / span));
+    }
+    soft_key_ = {lethal2_, options_.soft_cost};
+  }
+  const float unknown = static_cast<float>(options_.unknown_cost);
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       int i = y * w + x;
-      float e = map.state_at(i) == CellState::kUnknown ? static_cast<float>(options_.unknown_cost) : 0.0f;
+      float e = map.state_at(i) == CellState::kUnknown ? unknown : 0.0f;
       int d2 = dist2_[i];
-      // Linear in the distance from soft_radius_m inwards, and on through
-      // the lethal zone: the nearer an obstacle, the dearer the step.
-      if (d2 < s * s) {
-        double d = std::sqrt(static_cast<double>(d2));
-        e += static_cast<float>(options_.soft_cost * (1.0 - (d - lethal) / span));
-      }
+      if (d2 < s * s) e += soft_by_d2_[d2];
       extra_[i] = e;
     }
   }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sim/core/occupancy_grid.h"
@@ -64,8 +65,13 @@ class Costmap {
   int generation_ = -1;
   int lethal2_ = 0, soft_cells_ = 0, body2_ = 0;
   std::vector<uint16_t> dist2_;  // squared cell distance to nearest occupied, capped
+  std::vector<uint16_t> squares_;    // k^2 for k in [-soft_cells_, soft_cells_] (lower_row)
+  std::vector<uint8_t> row_states_;  // recompute()'s classes of one row of sources
+  std::vector<float> soft_by_d2_;    // refresh_extra()'s soft cost per squared distance < soft_cells_^2
+  std::pair<int, double> soft_key_{-1, 0.0};  // the lethal2_ and soft_cost it was made for
   std::vector<float> extra_;
   void recompute(CellIndex lo, CellIndex hi);
+  void lower_row(uint16_t* row, int xa, int xb, int x, int dy2);
   void refresh_extra(int x0, int y0, int x1, int y1);
   bool prepare(const OccupancyGrid& map);
 };
