@@ -73,14 +73,29 @@ bool FrontierPlanner::admissible(const OccupancyGrid& map, int i) const {
 }
 
 // Selection: the admissible frontier cell nearest by path distance (Yamauchi).
+// After a search that found none, a breadth-first pass over the same steps
+// (GridSearch::reachable) asks first whether any admissible cell is
+// reachable at all: when none is (what is left lies behind gaps narrower
+// than the robot), Dijkstra would settle every cell the robot can reach,
+// the unknown ones included, before saying so; the flood without a heap
+// costs a fraction of that. The answer is the search's either way.
 std::optional<Vec2> FrontierPlanner::nearest_by_path(const Costmap& cm, CellIndex start) {
   const OccupancyGrid& map = cm.map();
   std::optional<Vec2> goal;
+  if (last_search_failed_) {
+    bool any = false;
+    search_.reachable(cm, start, [&](CellIndex c) {
+      any = admissible(map, map.index(c));
+      return !any;
+    });
+    if (!any) return goal;
+  }
   search_.dijkstra(cm, start, 1e9, [&](CellIndex c, double) {
     if (!admissible(map, map.index(c))) return true;
     goal = map.center_of(c);
     return false;
   });
+  last_search_failed_ = !goal;
   return goal;
 }
 

@@ -63,6 +63,7 @@ class FrontierPlanner : public Planner {
   GoalTracker goal_;
   UnreachableStreak streak_;
   GridSearch search_;
+  bool last_search_failed_ = false;  // nearest_by_path found no cell last time
   PlannerDebug debug_;
   std::vector<int> group_of_;  // each live cell's group
   std::vector<int> sizes_;     // each group's cell count

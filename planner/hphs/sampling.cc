@@ -16,6 +16,14 @@ std::vector<double> bin_slice(const Scan& scan, const LidarSamplingOptions& o) {
   // range, and never compare the pair across -180.)
   const double per_bin = 360.0 / o.bins;
   const double z_sensor = scan.mount_height_m;
+  // A column's bin, once per column (every channel of it shares it).
+  std::vector<int> bin_of(static_cast<size_t>(scan.columns()));
+  for (int k = 0; k < scan.columns(); ++k) {
+    const double deg = wrap_angle(scan.azimuth_rad[k]) * 180.0 / kPi;
+    int bin = static_cast<int>(std::lround((deg + 180.0) / per_bin)) % o.bins;
+    if (bin < 0) bin += o.bins;
+    bin_of[k] = bin;
+  }
   for (int c = 0; c < scan.channels(); ++c) {
     const double se = std::sin(scan.elevation_rad[c]), ce = std::cos(scan.elevation_rad[c]);
     for (int k = 0; k < scan.columns(); ++k) {
@@ -25,10 +33,7 @@ std::vector<double> bin_slice(const Scan& scan, const LidarSamplingOptions& o) {
       if (std::fabs(z - z_sensor) > o.slice_half_height_m) continue;
       double planar = range * ce;
       if (planar < o.min_range_m || planar > o.max_range_m) continue;
-      const double deg = wrap_angle(scan.azimuth_rad[k]) * 180.0 / kPi;
-      int bin = static_cast<int>(std::lround((deg + 180.0) / per_bin)) % o.bins;
-      if (bin < 0) bin += o.bins;
-      r[bin] = std::min(r[bin], planar);
+      r[bin_of[k]] = std::min(r[bin_of[k]], planar);
     }
   }
   return r;
