@@ -155,14 +155,13 @@ class OpenUnknown {
 void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>& flags, int radius, int min_cells,
                            std::vector<uint8_t>* out, const KnownBounds* known) {
   const int w = map.width(), h = map.height();
-  OpenUnknown open(map);
-  std::vector<uint8_t> edge(static_cast<size_t>(w) * h, 0);
   // An edge cell borders a free cell: it lies within one cell of the known
   // cells' box (the window's interior otherwise).
   int x0 = 1, y0 = 1, x1 = w - 2, y1 = h - 2;
-  out->assign(edge.size(), 0);
+  out->assign(static_cast<size_t>(w) * h, 0);
   if (known != nullptr && !known->local_box(map, 1, 1, &x0, &y0, &x1, &y1)) return;
   if (x0 > x1 || y0 > y1) return;
+  OpenUnknown open(map);
   // The cells' classes, rows y0 - 1 to y1 + 1 and columns x0 - 1 to x1 + 1
   // (inside the window: x0, y0 >= 1 and x1 <= w - 2, y1 <= h - 2), one byte
   // each: the test below reads every cell of the box nine times.
@@ -172,13 +171,16 @@ void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>&
   constexpr uint8_t kUnknown = static_cast<uint8_t>(CellState::kUnknown);
   constexpr uint8_t kFree = static_cast<uint8_t>(CellState::kFree);
   constexpr uint8_t kOccupied = static_cast<uint8_t>(CellState::kOccupied);
-  // The predicate for a row at a time without a branch per cell (the
-  // compiler vectorises it; the box is mostly known cells), then the
+  // The open edge cells, in the box's own raster (n x m): every edge cell
+  // lies in it, so grouping them there joins the same cells as over the
+  // window. The predicate runs a row at a time without a branch per cell
+  // (the compiler vectorises it; the box is mostly known cells), then the
   // region query for the cells that pass.
-  const int n = x1 - x0 + 1;
-  std::vector<uint8_t> pass(static_cast<size_t>(n));
+  const int n = x1 - x0 + 1, m = y1 - y0 + 1;
+  std::vector<uint8_t> edge(static_cast<size_t>(n) * m, 0);
   for (int y = y0; y <= y1; ++y) {
     const uint8_t* row = &st[(y - y0 + 1) * bw + 1];  // row[x - x0] is cell (x, y)
+    uint8_t* pass = &edge[static_cast<size_t>(y - y0) * n];
     for (int k = 0; k < n; ++k) {
       const uint8_t* c = row + k;
       // Unknown, a free 4-neighbour (borders_free), no occupied 8-neighbour.
@@ -189,17 +191,15 @@ void mark_open_edge_groups(const OccupancyGrid& map, const std::vector<uint8_t>&
                                 (c[bw] == kOccupied) | (c[bw + 1] == kOccupied);
       pass[k] = unknown & free4 & (occupied8 ^ 1);
     }
-    for_each_flagged(pass, 0, n, [&](int k) {
-      const int i = y * w + x0 + k;
-      edge[i] = open.open(i);
-    });
+    const int base = (y - y0) * n;
+    for_each_flagged(edge, base, base + n, [&](int b) { edge[b] = open.open(y * w + x0 + (b - base)); });
   }
   std::vector<int> group_of, sizes;
-  group_frontier_cells(edge, w, h, radius, &group_of, &sizes);
-  for (int y = y0; y <= y1; ++y) {
-    for_each_flagged(edge, y * w + x0, y * w + x1 + 1,
-                     [&](int i) { (*out)[i] = flags[i] && sizes[group_of[i]] >= min_cells; });
-  }
+  group_frontier_cells(edge, n, m, radius, &group_of, &sizes);
+  for_each_flagged(edge, 0, n * m, [&](int b) {
+    const int i = (y0 + b / n) * w + x0 + b % n;
+    (*out)[i] = flags[i] && sizes[group_of[b]] >= min_cells;
+  });
 }
 
 }  // namespace hphs

@@ -184,19 +184,30 @@ std::vector<double> HphsPlanner::path_distances(const PlannerInput& in) {
 
 void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   const OccupancyGrid& map = *in.map;
-  const int w = map.width(), h = map.height();
+  const int w = map.width();
   const std::vector<uint8_t>& flags = dense_flags_;  // up to date (plan())
+  // A flagged cell is unknown with free neighbours: within a cell of the
+  // known cells' box. The grouping and the counts run in that box's own
+  // raster (n x m), row by row in the window's order.
+  int x0, y0, x1, y1;
+  if (!known_.local_box(map, 1, 0, &x0, &y0, &x1, &y1)) return;  // nothing known: no group at all
+  const int n = x1 - x0 + 1, m = y1 - y0 + 1;
+  const auto global = [&](int b) { return (y0 + b / n) * w + x0 + b % n; };
+  std::vector<uint8_t> boxed(static_cast<size_t>(n) * m);
+  for (int y = y0; y <= y1; ++y) std::copy_n(&flags[static_cast<size_t>(y) * w + x0], n, &boxed[(y - y0) * n]);
   std::vector<int> group_of, sizes;
-  group_frontier_cells(flags, w, h, options_.dense_group_radius_cells, &group_of, &sizes);
+  group_frontier_cells(boxed, n, m, options_.dense_group_radius_cells, &group_of, &sizes);
   // A cell counts when its group is large enough, or when it is an open
   // edge cell (dense_check_open_edges) whose group of them is.
-  std::vector<uint8_t> counts(flags.size(), 0);
-  for_each_flagged(flags, 0, w * h, [&](int i) { counts[i] = sizes[group_of[i]] >= options_.dense_check_min_cells; });
+  std::vector<uint8_t> counts(boxed.size(), 0);
+  for_each_flagged(boxed, 0, n * m, [&](int b) { counts[b] = sizes[group_of[b]] >= options_.dense_check_min_cells; });
   if (options_.dense_check_open_edges) {
     std::vector<uint8_t> open;
     mark_open_edge_groups(map, flags, options_.dense_group_radius_cells, options_.dense_check_min_cells, &open,
                           &known_);
-    for_each_flagged(open, 0, w * h, [&](int i) { counts[i] = 1; });
+    for (int y = y0; y <= y1; ++y) {
+      for_each_flagged(open, y * w + x0, y * w + x1 + 1, [&](int i) { counts[(y - y0) * n + (i - y * w - x0)] = 1; });
+    }
   }
   if (in.costmap != nullptr) {
     field_.expand(in.pose.position());
@@ -209,7 +220,8 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   // blacklisted and the next check takes another).
   double best = std::numeric_limits<double>::infinity(), best_line = best;
   Vec2 pick, pick_line;
-  for_each_flagged(counts, 0, w * h, [&](int i) {
+  for_each_flagged(counts, 0, n * m, [&](int b) {
+    const int i = global(b);
     if (phantom_.phantom_at(i)) return;
     Vec2 p = map.center_of(map.cell_at(i));
     bool dead = near_visited(p);
