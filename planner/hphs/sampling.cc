@@ -253,13 +253,16 @@ std::vector<FrontierPoint> sample_image_frontiers(const OccupancyGrid& map, Vec2
   cv::Mat obstacles(img.size(), CV_8UC1);  // every pixel written below
   // Grey levels of map_server's convention, by CellState (unknown, free, occupied).
   static constexpr uchar kGrey[3] = {205, 255, 0};
+  const int cols = img.cols;
+  std::vector<uint8_t> classes(static_cast<size_t>(cols));
   for (int y = iy0; y <= iy1; ++y) {
-    uchar* row = img.ptr<uchar>(y - iy0);
-    uchar* orow = obstacles.ptr<uchar>(y - iy0);
-    map.classify_span(map.index({ix0, y}), img.cols, row);
-    for (int x = 0; x < img.cols; ++x) {  // branch-free, so that it vectorises
-      const uchar free = row[x] == static_cast<uchar>(CellState::kFree);
-      const uchar occupied = row[x] == static_cast<uchar>(CellState::kOccupied);
+    map.classify_span(map.index({ix0, y}), cols, classes.data());
+    const uint8_t* __restrict__ cls = classes.data();
+    uchar* __restrict__ row = img.ptr<uchar>(y - iy0);
+    uchar* __restrict__ orow = obstacles.ptr<uchar>(y - iy0);
+    for (int x = 0; x < cols; ++x) {  // branch-free and unaliased, so that it vectorises
+      const uchar free = cls[x] == static_cast<uchar>(CellState::kFree);
+      const uchar occupied = cls[x] == static_cast<uchar>(CellState::kOccupied);
       orow[x] = static_cast<uchar>(-occupied);  // 255 or 0
       row[x] = static_cast<uchar>(kGrey[0] + free * (kGrey[1] - kGrey[0]) - occupied * kGrey[0]);
     }

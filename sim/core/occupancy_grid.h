@@ -81,10 +81,14 @@ class OccupancyGrid {
   // The classes of n cells from `index` on, as CellState values, into out
   // (branch-free, for passes over many cells).
   void classify_span(int index, int n, uint8_t* out) const {
-    const float* v = data_.data() + index;
+    // Locals and unaliased pointers: a byte store may alias anything, and
+    // the thresholds would be reloaded every cell, the loop not vectorised.
+    const float* __restrict__ v = data_.data() + index;
+    uint8_t* __restrict__ o = out;
+    const float occupied_lo = occupied_lo_, free_lo = free_lo_;
     for (int k = 0; k < n; ++k) {
-      const uint8_t occupied = v[k] > occupied_lo_, free = v[k] < free_lo_;
-      out[k] = static_cast<uint8_t>(2 * occupied + free);
+      const uint8_t occupied = v[k] > occupied_lo, free = v[k] < free_lo;
+      o[k] = static_cast<uint8_t>(2 * occupied + free);
     }
     static_assert(static_cast<int>(CellState::kUnknown) == 0 && static_cast<int>(CellState::kFree) == 1 &&
                   static_cast<int>(CellState::kOccupied) == 2);
