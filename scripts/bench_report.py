@@ -73,6 +73,7 @@ def main():
     table("BM_HphsCycle", "HPHS planner cycle (fixed map and scan)")
     table("BM_HphsLidarSampling", "HPHS LiDAR frontier sampling (Eq. 1-2) on the tiled maze")
     table("BM_HphsImageSampling", "HPHS image frontier sampling, local window")
+    table("BM_HphsGlobalImageSearch", "HPHS termination: the global image search over a whole known scene")
     table("BM_HphsArrangement", "HPHS subregion arrangement (Eq. 3-4)")
     table("BM_FullMapFrontierDetection", "Full-map dense frontier detection on the tiled maze")
     table("BM_FrontierCycle", "Frontier baseline cycle (fixed map)")

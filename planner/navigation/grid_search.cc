@@ -24,16 +24,25 @@ struct Passable {
   // A step from cell i to its neighbour j.
   bool operator()(int i, int j) const {
     if (cm.traversable_at(j)) return true;
+    // The cheap tests first (a step from a traversable cell is most steps),
+    // the cell's coordinates, two divisions, last.
+    if (cm.traversable_at(i) || !cm.clear_at(j) || cm.dist2_at(j) <= cm.dist2_at(i)) return false;
     int x = j % w, y = j / w;
-    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape && cm.clear_at(j) && !cm.traversable_at(i) &&
-           cm.dist2_at(j) > cm.dist2_at(i);
+    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape;
   }
   const Costmap& cm;
   int w, sx, sy, escape;
 };
 
-// Settled cells of A* per cell of the goal's flood (GridSearch::astar).
-constexpr int kFloodStride = 2;
+// GridSearch::astar's flood from the goal: settled cells of the search per
+// cell of the flood, and the flood's size at which it gives up (a goal cut
+// off in a pocket larger than that is found out by the search alone). They
+// bound what the flood adds to a search that succeeds.
+constexpr int kFloodStride = 4;
+constexpr size_t kFloodMaxCells = 8192;
+// The flood starts once the search has settled this many cells: a short
+// search, most of a run's, pays nothing for it.
+constexpr int kFloodAfter = 1024;
 
 float octile(int dx, int dy) {
   dx = std::abs(dx);
@@ -55,12 +64,14 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   const bool with_trail = trail != nullptr;
   // A goal the robot cannot reach costs a failed search every cell the robot
   // can reach (indoor 2: 57k cells, where the pocket round the goal was 500).
-  // So a breadth-first flood runs backwards from the goal beside the search,
-  // one cell for every kFloodStride cells the search settles, through every
+  // So a breadth-first flood runs backwards from the goal beside the search
+  // (from its kFloodAfter-th settled cell on), one cell for every
+  // kFloodStride cells the search settles, through every
   // cell a step may enter (over-approximated: the escape box whole). If it
   // runs dry before it meets the start, no path exists and the search stops;
-  // if it meets the start, it stops and the search goes on alone. Either way
-  // the answer, and the path, are the search's own.
+  // if it meets the start or grows to kFloodMaxCells, it stops and the
+  // search goes on alone. Either way the answer, and the path, are the
+  // search's own.
   const int w = map.width(), h = map.height();
   const size_t n = static_cast<size_t>(w) * h;
   if (reached_.size() != n) {
@@ -74,18 +85,22 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   const auto enterable = [&](int i) {
     if (cm.traversable_at(i)) return true;
     if (with_trail && (*trail)[i] && map.state_at(i) != CellState::kOccupied) return true;
+    if (!cm.clear_at(i)) return false;
     const int x = i % w, y = i / w;
-    return std::abs(x - passable.sx) <= passable.escape && std::abs(y - passable.sy) <= passable.escape &&
-           cm.clear_at(i);
+    return std::abs(x - passable.sx) <= passable.escape && std::abs(y - passable.sy) <= passable.escape;
   };
   queue_.assign(1, t);
   reached_[t] = reach_id_;
   size_t head = 0;
-  bool flooding = true;  // false once the flood met the start
-  int stride = 0;
+  bool flooding = true;  // false once the flood met the start or grew too large
+  int settled = 0, stride = 0;
   // One cell of the flood; false when it ran dry (the goal is cut off).
   const auto flood_step = [&]() {
     if (head == queue_.size()) return false;
+    if (queue_.size() >= kFloodMaxCells) {
+      flooding = false;
+      return true;
+    }
     const int j = queue_[head++];
     const int x = j % w, y = j / w;
     for (int k = 0; k < 8; ++k) {
@@ -112,7 +127,7 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
       [&](int x, int y) { return octile(gx - x, gy - y); },
       [&](int i, float) {
         if (i == t) return false;
-        if (flooding && ++stride == kFloodStride) {
+        if (++settled > kFloodAfter && flooding && ++stride == kFloodStride) {
           stride = 0;
           return flood_step();
         }
