@@ -106,6 +106,20 @@ const std::vector<Rule>& rules() {
        [](RunConfig& c) {
          c.navigation.progress_timeout_s = 15.0 * c.navigation.progress_distance_m / c.navigation.min_speed_mps;
        }},
+      // A frontier across the narrowest passage navigation can pass (one
+      // cell outside the lethal radius of both walls) is floor(2 lethal /
+      // resolution) cells wide; one more leaves the robot a cell to spare.
+      // That is 4 for a TurtleBot3 Burger, whose corridors the default of 5
+      // hid (hazards world 33: done at 74 %). Capped at the default, so a
+      // larger robot keeps it. [floor(2 lethal / resolution), 3 for the
+      // Burger and 4 for the TurtleBot2: the TurtleBot2's frontier runs on
+      // indoor 1 drove 427 -> 620 m, chasing small groups.]
+      {{"frontier.min_group_cells", "= min(5, floor(2 lethal_radius_m / mapper.resolution_m) + 1)"},
+       [](RunConfig& c) {
+         const double cells = 2.0 * c.navigation.costmap.lethal_radius_m / c.mapper.resolution_m;
+         c.options<FrontierOptions>("frontier").min_group_cells =
+             std::clamp(static_cast<int>(std::floor(cells + 1e-9)) + 1, 1, 5);
+       }},
       {{"frontier.progress_timeout_s", "= 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)"},
        [](RunConfig& c) { c.options<FrontierOptions>("frontier").progress_timeout_s = 60.0 / c.robot.max_speed_mps; }},
       {{"sim.max_time_s", "= max(3600 m, scene box area / 1 m) / robot.max_speed_mps"},
@@ -145,6 +159,20 @@ const std::vector<Rule>& rules() {
        [](RunConfig& c) { c.options<HphsOptions>("hphs").visited_goal_radius_m = 0.15 * effective_range_m(c); }},
       {{"hphs.filter.revisit_radius_m", "= 0.15 E"},
        [](RunConfig& c) { c.options<HphsOptions>("hphs").revisit_radius_m = 0.15 * effective_range_m(c); }},
+      // The published re-check drops a frontier point whose +-0.6 m window
+      // holds 5 occupied cells: a point in a tight place, 2 body radii of
+      // the paper's robot. The window follows the body and the count a
+      // wall's line across it (5 of its 12 cells). With 0.6 m and 5, a
+      // TurtleBot3 Burger's frontier in a corridor 0.47 m wide, made for it,
+      // was dropped for the corridor's walls, and HPHS declared hazards
+      // worlds 33, 39 and 57 done at 74 % (99.8, 99.3, 99.5 % with these).
+      {{"hphs.filter.recheck_half_m", "= 2 robot.radius_m"},
+       [](RunConfig& c) { c.options<HphsOptions>("hphs").recheck_half_m = 2.0 * c.robot.radius_m; }},
+      {{"hphs.filter.recheck_max_occupied", "= max(1, round(5 recheck_half_m / 0.6 m))"},
+       [](RunConfig& c) {
+         HphsOptions& o = c.options<HphsOptions>("hphs");
+         o.recheck_max_occupied = std::max(1, static_cast<int>(std::lround(5.0 * o.recheck_half_m / 0.6)));
+       }},
       {{"hphs.filter.dedup_open_sector_m", "= 0.2 E"},
        [](RunConfig& c) { c.options<HphsOptions>("hphs").dedup_radius_m[1] = 0.2 * effective_range_m(c); }},
       {{"hphs.filter.dedup_any_m", "= 0.15 E"},

@@ -84,8 +84,10 @@ hphs:
                                 #   new points closer than this to the robot are not added: taken as goals
                                 #   they were visited at once and sampled again, flipping the target
                                 #   every cycle (m) [ours]
-    recheck_half_m: 0.6         # each cycle, removed if this window (m) holds [code]
-    recheck_max_occupied: 5     #   at least this many occupied cells [code]
+    # recheck_half_m: 0.6       # derived = 2 robot.radius_m; paper robot: 0.6
+                                #   each cycle, removed if this window (m) holds [code]
+    # recheck_max_occupied: 5   # derived = max(1, round(5 recheck_half_m / 0.6 m)); paper robot: 5
+                                #   at least this many occupied cells (a wall's line across it) [code]
     recheck_min_unknown: 1      #   or at most this many unknown cells [code]
     unreachable_radius_m: 0.5   # unreachable (reported by navigation): removed, and nothing is sampled
                                 #   again this close (m) [paper; radius ours]

@@ -84,6 +84,8 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"navigation.recovery_turn_s", {90.0 / 162.72, [](const RunConfig& c) { return c.navigation.recovery_turn_s; }}},
       {"navigation.stuck_window_s", {1.0 / 0.11, [](const RunConfig& c) { return c.navigation.stuck_window_s; }}},
       {"navigation.progress_timeout_s", {7.5 / 0.11, [](const RunConfig& c) { return c.navigation.progress_timeout_s; }}},
+      // 2 x 0.155 / 0.1 = 3.1 cells, and one to spare.
+      {"frontier.min_group_cells", {4, [](const RunConfig& c) { return c.options<FrontierOptions>("frontier").min_group_cells; }}},
       {"frontier.progress_timeout_s", {60.0 / 0.22, [](const RunConfig& c) { return c.options<FrontierOptions>("frontier").progress_timeout_s; }}},
       {"sim.max_time_s", {3600.0 / 0.22, [](const RunConfig& c) { return c.sim.max_time_s; }}},
       {"sim.stuck_timeout_s", {480.0 / 0.22, [](const RunConfig& c) { return c.sim.stuck_timeout_s; }}},
@@ -100,6 +102,9 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"hphs.filter.visited_radius_m", {0.525, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").visited_radius_m; }}},
       {"hphs.filter.visited_goal_radius_m", {0.525, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").visited_goal_radius_m; }}},
       {"hphs.filter.revisit_radius_m", {0.525, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").revisit_radius_m; }}},
+      {"hphs.filter.recheck_half_m", {0.21, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").recheck_half_m; }}},
+      // 5 x 0.21 / 0.6 = 1.75, rounded.
+      {"hphs.filter.recheck_max_occupied", {2, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").recheck_max_occupied; }}},
       {"hphs.filter.dedup_open_sector_m", {0.7, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dedup_radius_m[1]; }}},
       {"hphs.filter.dedup_any_m", {0.525, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dedup_any_m; }}},
       {"hphs.selection.kernel_m", {3.5, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").kernel_m; }}},
