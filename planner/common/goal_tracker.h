@@ -9,6 +9,7 @@
 // every later report about it, even one for a goal at the same place.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,27 @@ namespace hphs {
 // The same point: a candidate that is the goal held (both come from one
 // computation, so they are equal to the last bit, not merely close).
 inline bool same_point(Vec2 a, Vec2 b) { return distance(a, b) < 1e-9; }
+
+// The last three targets a planner handed over, to tell an oscillation:
+// having gone A, B, A, it would now go to B again. Two targets whose
+// order flips with the robot's position (each step toward one makes the
+// other the better) hold the robot in place between them.
+class SwitchHistory {
+ public:
+  // Going to `next` while holding `current` repeats the last switch back.
+  bool repeats(Vec2 current, Vec2 next) const {
+    return count_ >= 3 && same_point(current, last_[2]) && same_point(last_[0], last_[2]) &&
+           same_point(next, last_[1]) && !same_point(next, current);
+  }
+  void record(Vec2 target) {
+    last_ = {last_[1], last_[2], target};
+    if (count_ < 3) ++count_;
+  }
+
+ private:
+  std::array<Vec2, 3> last_{};  // oldest first
+  int count_ = 0;
+};
 
 class GoalTracker {
  public:

@@ -481,6 +481,21 @@ PlannerDecision HphsPlanner::select(const PlannerInput& in, const std::vector<in
       return PlannerDecision::keep();
     }
   }
+  // Oscillation: the robot went A, B, A and would now go to B again. Two
+  // targets whose order flips with the robot's position (it stands on the
+  // boundary of two subregions and each step toward one makes the other
+  // first) hold it in place: a TurtleBot3 Burger switched 536 times between
+  // two points 6 m apart on generated rooms world 143 and ended `stuck`.
+  // The current goal is kept until it is reached, removed or unreachable.
+  if (goal_.active() && in.navigating && switches_.repeats(goal_.goal(), target)) {
+    for (size_t i = 0; i < frontiers_.size(); ++i) {
+      if (goal_.holds(frontiers_[i].p) && region_of[i] >= 0) {
+        debug_.target = goal_.goal();
+        return PlannerDecision::keep();
+      }
+    }
+  }
+  switches_.record(target);
   // When all that is left is the dense check's find and no path reaches
   // it, it is looked at from a view point (behind a slit), and each look
   // leaves the next dense check another cell of what is still unknown;

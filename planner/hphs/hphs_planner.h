@@ -167,6 +167,7 @@ class HphsPlanner : public Planner {
   LookBacklog looks_{options_.look};
   bool looking_ = false;     // the goal is the backlog's, handed over as a look
   bool goal_from_search_ = false;  // the goal is a termination search's find (Frontier::global)
+  SwitchHistory switches_;  // the targets handed over, to tell an oscillation (select())
   int known_before_look_ = 0;
   int idle_cycles_ = 0;  // cycles in a row that found no frontier
   // Goals removed because the robot came within visited_goal_radius_m:

@@ -64,5 +64,24 @@ TEST(Blacklist, NearMeansStrictlyWithinTheRadius) {
   EXPECT_FALSE(b.near({1.0, 0.0}, 1.0));
 }
 
+// A planner that went A, B, A and would go to B again is oscillating;
+// any other sequence is not.
+TEST(SwitchHistory, TellsARepeatedSwitchBackFromAnyOther) {
+  const Vec2 a{1.0, 2.0}, b{5.0, 2.0}, c{3.0, 7.0};
+  SwitchHistory h;
+  h.record(a);
+  h.record(b);
+  EXPECT_FALSE(h.repeats(b, a));  // B, then back to A once: a change of mind, allowed
+  h.record(a);
+  EXPECT_TRUE(h.repeats(a, b));   // A, B, A, then B again
+  EXPECT_FALSE(h.repeats(a, c));  // a third place is no oscillation
+  EXPECT_FALSE(h.repeats(b, b));  // holding something else than the last target
+  h.record(c);                    // B, A, C: the pattern is gone
+  EXPECT_FALSE(h.repeats(c, a));
+  h.record(a);
+  h.record(c);                    // C, A, C
+  EXPECT_TRUE(h.repeats(c, a));
+}
+
 }  // namespace
 }  // namespace hphs
