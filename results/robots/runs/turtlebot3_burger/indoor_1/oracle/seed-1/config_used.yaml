@@ -132,8 +132,8 @@ hphs:
     visited_radius_m: 0.525                 # derived = 0.15 E
     visited_goal_radius_m: 0.525            # derived = 0.15 E
     min_sample_distance_m: 0.7000000000000001 # derived = 0.2 E
-    recheck_half_m: 0.6
-    recheck_max_occupied: 5
+    recheck_half_m: 0.21                    # derived = 2 robot.radius_m
+    recheck_max_occupied: 2                 # derived = max(1, round(5 recheck_half_m / 0.6 m))
     recheck_min_unknown: 1
     unreachable_radius_m: 0.5
     revisit_radius_m: 0.525                 # derived = 0.15 E
@@ -172,7 +172,7 @@ hphs:
 frontier:
   min_unknown_neighbours: 3
   min_free_neighbours: 3
-  min_group_cells: 5
+  min_group_cells: 4                        # derived = min(5, floor(2 lethal_radius_m / mapper.resolution_m) + 1)
   group_radius_cells: 2
   blacklist_radius_m: 1
   progress_timeout_s: 272.72727272727275    # derived = 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)
