@@ -162,7 +162,7 @@ const std::vector<Rule>& rules() {
       // The published re-check drops a frontier point whose +-0.6 m window
       // holds 5 occupied cells: a point in a tight place, 2 body radii of
       // the paper's robot. The window follows the body and the count a
-      // wall's line across it (5 of its 12 cells). With 0.6 m and 5, a
+      // wall's line across it (5 of its 13 cells). With 0.6 m and 5, a
       // TurtleBot3 Burger's frontier in a corridor 0.47 m wide, made for it,
       // was dropped for the corridor's walls, and HPHS declared hazards
       // worlds 33, 39 and 57 done at 74 % (99.8, 99.3, 99.5 % with these).

@@ -10,7 +10,7 @@
 #       generated for it, so the hazards corridor and slit fit its body,
 #       and its runs keep the time limit derived from its speed)
 #   SOAK_MAX_TIME=S scripts/soak.sh N   (the simulated time limit; default
-#       1200 s for the paper robot, the preset's derived limit with a preset)
+#       1200 s without SOAK_ROBOT, the preset's derived limit with one)
 set -euo pipefail
 n="${1:?usage: scripts/soak.sh N [OUT_DIR]}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -19,8 +19,10 @@ exe="${SOAK_EXE:-$root/build/hphs-sim}"   # SOAK_EXE: another build, to compare
 watchdog_s=300
 # A slow preset needs its own limit: 1200 s lets a 0.22 m/s TurtleBot3
 # drive 264 m, and most of its runs would end `timeout` for that alone.
-max_time="${SOAK_MAX_TIME:-${SOAK_ROBOT:+derived}}"
-max_time="${max_time:-1200}"
+# Empty: no --max-time, the run derives its own.
+if [ -n "${SOAK_MAX_TIME:-}" ]; then max_time="$SOAK_MAX_TIME"
+elif [ -n "${SOAK_ROBOT:-}" ]; then max_time=""
+else max_time=1200; fi
 [ -x "$exe" ] || { echo "soak: build first (scripts/test.sh)"; exit 1; }
 # Only a folder an earlier soak made (it holds .hphs-soak) is replaced.
 if [ -e "$out" ] && [ ! -f "$out/.hphs-soak" ]; then
@@ -39,7 +41,7 @@ done
 run_one() {  # world-index planner
   local i="$1" p="$2" rc=0
   timeout "$watchdog_s" "$exe" run --world "$out/worlds/w$i.yaml" --planner "$p" --seed "$i" \
-    $([ "$max_time" = derived ] || echo --max-time "$max_time") \
+    ${max_time:+--max-time "$max_time"} \
     ${SOAK_ROBOT:+--robot "$SOAK_ROBOT"} --quiet --out "$out/runs/$p/w$i" 2>"$out/runs/$p-w$i.err" || rc=$?
   echo "$i $p $rc" >> "$out/exits.txt"
 }

@@ -164,6 +164,19 @@ TEST(DerivedParams, EveryRuleHasAnExpectationAndNamesAKeyTheLoaderKnows) {
   for (const DerivedRule& r : derived_rules()) EXPECT_TRUE(keys.count(r.key)) << r.key;
 }
 
+// A rule that reads another derived value reads the user's where the
+// user set it: the re-check's count follows an explicit window.
+TEST(DerivedParams, TheRecheckCountFollowsAWindowSetExplicitly) {
+  RunConfig c = small_robot();
+  c.options<HphsOptions>("hphs").recheck_half_m = 0.6;
+  derive_parameters(&c, {"hphs.filter.recheck_half_m"});
+  EXPECT_EQ(c.options<HphsOptions>("hphs").recheck_half_m, 0.6);
+  EXPECT_EQ(c.options<HphsOptions>("hphs").recheck_max_occupied, 5);
+  c.options<HphsOptions>("hphs").recheck_half_m = 1.2;
+  derive_parameters(&c, {"hphs.filter.recheck_half_m"});
+  EXPECT_EQ(c.options<HphsOptions>("hphs").recheck_max_occupied, 10);
+}
+
 TEST(DerivedParams, ThePaperRobotDerivesExactlyTheDefaults) {
   RunConfig derived;
   std::vector<std::string> set = derive_parameters(&derived, {});
