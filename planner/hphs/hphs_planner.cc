@@ -469,32 +469,29 @@ PlannerDecision HphsPlanner::select(const PlannerInput& in, const std::vector<in
   }
   for (int k : order) debug_.order.push_back(active[k]);
   if (goal_.holds(target) && in.navigating) return PlannerDecision::keep();
+  // The goal held still stands: it is a frontier some subregion holds.
+  const auto goal_stands = [&] {
+    if (!goal_.active() || !in.navigating) return false;
+    for (size_t i = 0; i < frontiers_.size(); ++i) {
+      if (goal_.holds(frontiers_[i].p) && region_of[i] >= 0) return true;
+    }
+    return false;
+  };
+  const auto keep_goal = [&] {
+    debug_.target = goal_.goal();
+    return PlannerDecision::keep();
+  };
   // Commitment: a goal that still stands is kept for min_commit_s, so the
   // target cannot flip between subregions faster than the robot can act.
-  if (goal_.active() && in.navigating && in.time_s - goal_.since_s() < options_.min_commit_s) {
-    bool alive = false;
-    for (size_t i = 0; i < frontiers_.size(); ++i) {
-      if (goal_.holds(frontiers_[i].p) && region_of[i] >= 0) alive = true;
-    }
-    if (alive) {
-      debug_.target = goal_.goal();
-      return PlannerDecision::keep();
-    }
-  }
+  if (in.time_s - goal_.since_s() < options_.min_commit_s && goal_stands()) return keep_goal();
   // Oscillation: the robot went A, B, A and would now go to B again. Two
   // targets whose order flips with the robot's position (it stands on the
   // boundary of two subregions and each step toward one makes the other
   // first) hold it in place: a TurtleBot3 Burger switched 536 times between
   // two points 6 m apart on generated rooms world 143 and ended `stuck`.
-  // The current goal is kept until it is reached, removed or unreachable.
-  if (goal_.active() && in.navigating && switches_.repeats(goal_.goal(), target)) {
-    for (size_t i = 0; i < frontiers_.size(); ++i) {
-      if (goal_.holds(frontiers_[i].p) && region_of[i] >= 0) {
-        debug_.target = goal_.goal();
-        return PlannerDecision::keep();
-      }
-    }
-  }
+  // The current goal is kept until it is reached, removed or unreachable,
+  // or the choice moves to a third target.
+  if (goal_.active() && switches_.repeats(goal_.goal(), target) && goal_stands()) return keep_goal();
   switches_.record(target);
   // When all that is left is the dense check's find and no path reaches
   // it, it is looked at from a view point (behind a slit), and each look

@@ -27,9 +27,10 @@ struct Passable {
     // The cheap tests first (a step from a traversable cell is most steps),
     // the cell's coordinates, two divisions, last.
     if (cm.traversable_at(i) || !cm.clear_at(j) || cm.dist2_at(j) <= cm.dist2_at(i)) return false;
-    int x = j % w, y = j / w;
-    return std::abs(x - sx) <= escape && std::abs(y - sy) <= escape;
+    return in_escape_box(j);
   }
+  // Cell j lies within the escape radius of the start (Chebyshev, cells).
+  bool in_escape_box(int j) const { return std::abs(j % w - sx) <= escape && std::abs(j / w - sy) <= escape; }
   const Costmap& cm;
   int w, sx, sy, escape;
 };
@@ -73,21 +74,11 @@ bool GridSearch::astar(const Costmap& cm, CellIndex start, CellIndex goal,
   // search goes on alone. Either way the answer, and the path, are the
   // search's own.
   const int w = map.width(), h = map.height();
-  const size_t n = static_cast<size_t>(w) * h;
-  if (reached_.size() != n) {
-    reached_.assign(n, 0);
-    reach_id_ = 0;
-  }
-  if (++reach_id_ == 0) {
-    std::fill(reached_.begin(), reached_.end(), 0);
-    reach_id_ = 1;
-  }
+  new_flood(static_cast<size_t>(w) * h);
   const auto enterable = [&](int i) {
     if (cm.traversable_at(i)) return true;
     if (with_trail && (*trail)[i] && map.state_at(i) != CellState::kOccupied) return true;
-    if (!cm.clear_at(i)) return false;
-    const int x = i % w, y = i / w;
-    return std::abs(x - passable.sx) <= passable.escape && std::abs(y - passable.sy) <= passable.escape;
+    return cm.clear_at(i) && passable.in_escape_box(i);
   };
   queue_.assign(1, t);
   reached_[t] = reach_id_;
@@ -157,6 +148,17 @@ void GridSearch::dijkstra(const Costmap& cm, CellIndex start, double max_distanc
       static_cast<float>(max_distance_m / map.resolution()));
 }
 
+void GridSearch::new_flood(size_t cells) {
+  if (reached_.size() != cells) {
+    reached_.assign(cells, 0);
+    reach_id_ = 0;
+  }
+  if (++reach_id_ == 0) {  // after 4 billion floods
+    std::fill(reached_.begin(), reached_.end(), 0);
+    reach_id_ = 1;
+  }
+}
+
 void GridSearch::reachable(const Costmap& cm, CellIndex start, const std::function<bool(CellIndex)>& visit) {
   const OccupancyGrid& map = cm.map();
   if (!map.contains(start)) return;
@@ -164,15 +166,7 @@ void GridSearch::reachable(const Costmap& cm, CellIndex start, const std::functi
   const Passable passable(cm, s);
   if (!passable(s)) return;
   const int w = map.width(), h = map.height();
-  const size_t n = static_cast<size_t>(w) * h;
-  if (reached_.size() != n) {
-    reached_.assign(n, 0);
-    reach_id_ = 0;
-  }
-  if (++reach_id_ == 0) {  // after 4 billion floods
-    std::fill(reached_.begin(), reached_.end(), 0);
-    reach_id_ = 1;
-  }
+  new_flood(static_cast<size_t>(w) * h);
   queue_.assign(1, s);
   reached_[s] = reach_id_;
   for (size_t head = 0; head < queue_.size(); ++head) {

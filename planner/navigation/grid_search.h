@@ -58,6 +58,9 @@ class GridSearch {
   std::vector<uint32_t> reached_;  // reachable() and astar()'s flood from the goal: stamp per cell
   uint32_t reach_id_ = 0;
   std::vector<int> queue_;
+  // A new stamp for a flood over a window of `cells` cells: reached_[i] ==
+  // reach_id_ afterwards means this flood reached cell i.
+  void new_flood(size_t cells);
 };
 
 }  // namespace hphs
