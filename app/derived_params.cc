@@ -196,6 +196,16 @@ const std::vector<Rule>& rules() {
          c.options<HphsOptions>("hphs").dense_check_min_cells =
              std::max(7, static_cast<int>(std::lround(effective_range_m(c))));
        }},
+      // A corridor's mapped end shows a frontier about as wide as the
+      // corridor, fewer cells where the mapped end is rounded: a Waffle
+      // Pi's 0.675 m corridor showed 4. Half the narrowest passage
+      // navigation passes, floor(lethal / resolution) + 1 cells. Such a group
+      // counts only beside a standable free cell (hphs_planner.h).
+      {{"hphs.selection.dense_passage_min_cells", "= floor(lethal_radius_m / mapper.resolution_m) + 1"},
+       [](RunConfig& c) {
+         const double cells = c.navigation.costmap.lethal_radius_m / c.mapper.resolution_m;
+         c.options<HphsOptions>("hphs").dense_passage_min_cells = static_cast<int>(std::floor(cells + 1e-9)) + 1;
+       }},
       {{"hphs.selection.min_commit_s", "= 0.2 E / robot.max_speed_mps"},
        [](RunConfig& c) { c.options<HphsOptions>("hphs").min_commit_s = 0.2 * effective_range_m(c) / c.robot.max_speed_mps; }},
       // Not derived: hphs.selection.look_max_distance_m (no limit). Bounded

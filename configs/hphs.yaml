@@ -164,6 +164,21 @@ hphs:
                                 #   generated rooms worlds 110 / 62 / 5 / 38: declared done at 4.3 / 6.8 / 34.1 /
                                 #   50.9 %, with it 99.5 / 99.4 / 99.5 / 99.1 %; paper scenes, 10 seeds: 7 of 80
                                 #   hphs runs move, by +1.6 m at most (planner/common/frontier_cells.h) [ours]
+    # dense_passage_min_cells: 4 # derived = floor(lethal_radius_m / mapper.resolution_m) + 1; paper robot: 4
+                                #   the check also counts a smaller group, of at least this many cells,
+                                #   that closes a passage made for the robot: a standable free cell near
+                                #   it, walled on both sides (at most 2 lethal + 0.4 m apart) along the
+                                #   2 lethal / cell cells behind it, unknown cells past it, and an unknown
+                                #   side of at least a disc of radius E / 2 (a solid obstacle's inside is
+                                #   smaller). A corridor's mapped end shows fewer cells than the corridor
+                                #   is wide: TurtleBot3 Burger, generated hazards world 135, a 0.45 m
+                                #   corridor's 4 cells, done at 74.9 % (99.8 % with it); Waffle Pi world
+                                #   93, 4 cells of a 0.675 m one, done at 72.8 % (97.0 %). Paper scenes,
+                                #   10 seeds: no run moves. Rejected: any group beside a standable cell
+                                #   (28 of 40 paper hphs runs longer, indoor 2 seed 1 295 -> 513 m: the
+                                #   holes in pillars' and walls' outlines); walls beside the standable
+                                #   cell alone, not behind it (6 moved, indoor 1 seed 9 237 -> 354 m, a
+                                #   hole in the building's corner); 0 = off [ours]
     dense_group_radius_cells: 3 # that check's frontier cells within this many cells (Chebyshev) form one
                                 #   group; the baselines' 2 split the sparse cells of an edge seen only at
                                 #   the range cap (a corridor's far end 10 m away) into groups of 9 and 5,

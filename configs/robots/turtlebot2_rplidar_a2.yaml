@@ -5,6 +5,7 @@
 #   [kobuki] Yujin Robot, Kobuki specifications: http://kobuki.yujinrobot.com/about2/
 #   [tb2]    TurtleBot2 specifications: https://www.turtlebot.com/turtlebot2/
 #   [a2]     Slamtec RPLIDAR A2 datasheet (LD208): https://www.slamtec.com/en/Lidar/A2Spec
+#   [gmap]   ROS gmapping (slam_gmapping), parameter ~delta: http://wiki.ros.org/gmapping
 
 robot:
   radius_m: 0.176           # [kobuki] diameter 351.5 mm
@@ -28,3 +29,9 @@ lidar:                      # a 2-D LiDAR: one channel, its plane at the mount h
   noise_sigma_m: 0.01       # [a2] accuracy 1 % of the range at up to 3 m, taken at 1 m
   band_min_m: 0.1           # the mapping band holds the plane
   band_max_m: 0.8
+
+mapper:
+  resolution_m: 0.05        # [gmap] gmapping's map resolution (delta), 0.05 m by default. At 0.1 m a corridor made
+                            #   for the robot (2 R + 0.2 to 0.4 m) kept one free row too few outside the
+                            #   lethal zone once its walls' cells were quantised: generated hazards worlds
+                            #   ended at 67 to 98 % with the corridor's far room unseen

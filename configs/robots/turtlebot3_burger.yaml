@@ -32,3 +32,9 @@ lidar:                      # a 2-D LiDAR: one channel, its plane at the mount h
                             #   the noise model is one sigma at every range)
   band_min_m: 0.1           # the mapping band holds the plane (a 2-D LiDAR sees nothing else)
   band_max_m: 0.8
+
+mapper:
+  resolution_m: 0.05        # [nav2] global and local costmap resolution 0.05 m. At 0.1 m a corridor made
+                            #   for the robot (2 R + 0.2 to 0.4 m) kept one free row too few outside the
+                            #   lethal zone once its walls' cells were quantised: generated hazards worlds
+                            #   ended at 67 to 98 % with the corridor's far room unseen

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <unordered_set>
 
 #include "planner/common/frontier_cells.h"
 
@@ -41,6 +42,70 @@ bool HphsPlanner::valid_on_map(const OccupancyGrid& map, Vec2 p) const {
   if (occupied >= options_.max_occupied_fraction) return false;
   return count_window(map, p, options_.obstacle_clearance_m).occupied == 0;
 }
+
+namespace {
+
+// Whether the unknown cells 4-connected to cell `seed` (unknown) number at
+// least `need`, or reach the map window's edge (unknown beyond it).
+bool opens_into_unknown(const OccupancyGrid& map, int seed, int need) {
+  std::unordered_set<int> seen{seed};
+  std::vector<int> todo{seed};
+  while (!todo.empty() && static_cast<int>(seen.size()) < need) {
+    const CellIndex c = map.cell_at(todo.back());
+    todo.pop_back();
+    const CellIndex next[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
+    for (const CellIndex& q : next) {
+      if (!map.contains(q)) return true;
+      const int i = map.index(q);
+      if (map.state_at(i) == CellState::kUnknown && seen.insert(i).second) todo.push_back(i);
+    }
+  }
+  return static_cast<int>(seen.size()) >= need;
+}
+
+// Whether free cell p is walled in along (ax, ay): walking both ways
+// through free cells, each walk ends within span_max in all, one at least at
+// a mapped wall, the other at a wall or at unknown cells (a wall seen at a
+// grazing angle maps as free cells with unknown ones beyond).
+bool walled_across(const OccupancyGrid& map, CellIndex p, int ax, int ay, double span_max) {
+  const int reach = static_cast<int>(span_max / (map.resolution() * std::hypot(ax, ay)));
+  int ends = 0, walls = 0, width = 0;
+  for (int sign : {1, -1}) {
+    for (int k = 1; k <= reach - width; ++k) {
+      const CellIndex w{p.x + sign * k * ax, p.y + sign * k * ay};
+      const CellState st = map.contains(w) ? map.state(w) : CellState::kUnknown;
+      if (st == CellState::kFree) continue;
+      ++ends;
+      walls += st == CellState::kOccupied;
+      width += k;
+      break;
+    }
+  }
+  return ends == 2 && walls >= 1;
+}
+
+// Whether the frontier cell c, seen from the free cell q near it, closes a
+// passage: along the way q -> c, the `depth` cells past c are unknown, and
+// q and the `depth` cells behind it are free and walled on both sides
+// (walled_across, square to that way). A corridor's mapped end is; a hole
+// in a wall, whose ends are the only walls in sight, is not.
+bool closes_passage(const OccupancyGrid& map, CellIndex q, CellIndex c, double span_max, int depth) {
+  const int dx = (c.x > q.x) - (c.x < q.x), dy = (c.y > q.y) - (c.y < q.y);
+  for (int k = 1; k <= depth; ++k) {
+    const CellIndex a{c.x + k * dx, c.y + k * dy};
+    if (!map.contains(a)) break;
+    if (map.state(a) != CellState::kUnknown) return false;
+  }
+  for (int k = 0; k <= depth; ++k) {
+    const CellIndex b{q.x - k * dx, q.y - k * dy};
+    if (!map.contains(b) || map.state(b) != CellState::kFree || !walled_across(map, b, -dy, dx, span_max)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 bool HphsPlanner::near_visited(Vec2 p) const {
   return std::any_of(visited_.begin(), visited_.end(),
@@ -119,7 +184,13 @@ void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
     }
     if (phantom_.phantom_point(map, f.p, options_.window_half_m)) return true;
     if (f.dense) return count_window(map, f.p, options_.recheck_half_m).unknown <= options_.recheck_min_unknown;
-    return settled(map, f.p);
+    if (!settled(map, f.p)) return false;
+    // A termination search's find that settled while the robot went for
+    // it: its place was seen to, and a later search that finds it open
+    // again (a wall's cells that grazing rays clear from afar and steep ones
+    // mark again from near) does not send the robot back.
+    if (f.global && is_goal) visited_.push_back(f.p);
+    return true;
   };
   frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(), gone), frontiers_.end());
 }
@@ -201,6 +272,48 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   // edge cell (dense_check_open_edges) whose group of them is.
   std::vector<uint8_t> counts(boxed.size(), 0);
   for_each_flagged(boxed, 0, n * m, [&](int b) { counts[b] = sizes[group_of[b]] >= options_.dense_check_min_cells; });
+  const int passage = options_.dense_passage_min_cells;
+  if (passage > 0 && in.costmap != nullptr) {
+    // A smaller group counts when it lies in a passage and opens into
+    // unknown space of some size:
+    // - a free cell within the lethal radius of it (and 2 cells) lies outside
+    //   the lethal zone (the robot's centre may stand there), and has mapped
+    //   walls on its two sides square to the way to the group, at most
+    //   2 lethal + 0.4 m apart (a corridor made for the robot), and so do the
+    //   2 lethal / cell cells behind it (closes_passage);
+    // - the 2 lethal / cell cells past the group, that way, are unknown;
+    // - its unknown cells join at least a disc of radius E / 2 of unknown
+    //   (or the map's edge): a place worth a look. A solid obstacle's unseen
+    //   inside, behind the holes of its outline, is smaller (a pillar's
+    //   beside a wall on indoor 2 held about 50 cells).
+    const double lethal = in.costmap->options().lethal_radius_m;
+    const double span_max = 2.0 * lethal + 0.4;
+    const int depth = static_cast<int>(2.0 * lethal / map.resolution());
+    const int near = std::max(2, static_cast<int>(std::ceil(lethal / map.resolution() - 1e-9)));
+    const double half_range_cells = 0.5 * options_.lidar.max_range_m / map.resolution();
+    const int pocket = static_cast<int>(std::ceil(kPi * half_range_cells * half_range_cells));
+    std::vector<uint8_t> in_passage(sizes.size(), 0);
+    for_each_flagged(boxed, 0, n * m, [&](int b) {
+      const int g = group_of[b];
+      if (in_passage[g] || sizes[g] < passage) return;
+      const CellIndex c = map.cell_at(global(b));
+      bool walled = false;
+      for (int dy = -near; dy <= near && !walled; ++dy) {
+        for (int dx = -near; dx <= near && !walled; ++dx) {
+          const CellIndex q{c.x + dx, c.y + dy};
+          walled = (dx != 0 || dy != 0) && map.contains(q) && map.state(q) == CellState::kFree &&
+                   !in.costmap->lethal_at(map.index(q)) && closes_passage(map, q, c, span_max, depth);
+        }
+      }
+      in_passage[g] = walled && opens_into_unknown(map, global(b), pocket);
+    });
+    // Marked 2: exempt from the revisit rule below. The robot may have come
+    // within the visited radius of a corridor's mouth without a view down
+    // it (TurtleBot2, generated hazards world 69: done at 67 %).
+    for_each_flagged(boxed, 0, n * m, [&](int b) {
+      if (in_passage[group_of[b]]) counts[b] = 2;
+    });
+  }
   if (options_.dense_check_open_edges) {
     std::vector<uint8_t> open;
     mark_open_edge_groups(map, flags, options_.dense_group_radius_cells, options_.dense_check_min_cells, &open,
@@ -224,7 +337,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
     const int i = global(b);
     if (phantom_.phantom_at(i)) return;
     Vec2 p = map.center_of(map.cell_at(i));
-    bool dead = near_visited(p);
+    bool dead = counts[b] != 2 && near_visited(p);
     dead = dead || unreachable_.near(p, options_.unreachable_radius_m);
     if (dead) return;
     double line = distance(p, in.pose.position());

@@ -109,6 +109,15 @@ struct HphsOptions {
   // a door's far side as a patch whose dense cells, a few per piece of an
   // edge the walls behind the door cut, fall short of any group minimum.
   bool dense_check_open_edges = true;
+  // Ours: the check also counts a smaller group, of at least this many
+  // cells, that closes a passage made for the robot: the mapped end of a
+  // corridor (a TurtleBot3 Burger's 0.45 m corridor showed a frontier of
+  // 4 cells, under the 7 a group needs). Beside it the robot can stand,
+  // walled in on both sides for a body's length behind; past it lies
+  // unknown space larger than a solid obstacle's inside (add_dense_frontier).
+  // A hole in a wall seen at a grazing angle has no walls behind it. 0 =
+  // off; 4 is the paper robot's (floor(0.35 m / 0.1 m) + 1).
+  int dense_passage_min_cells = 4;
   // Ours: completion is declared only after this many cycles in a row
   // without a frontier (1 = Algorithm 1 at once). As the frontier baseline.
   int done_confirm_cycles = 10;

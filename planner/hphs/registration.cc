@@ -89,6 +89,7 @@ void read_selection(MapReader& g, HphsOptions* o) {
   g.get("dense_check_min_cells", &o->dense_check_min_cells, Range::closed(0, 1e6));
   g.get("dense_group_radius_cells", &o->dense_group_radius_cells, Range::closed(1, 10));
   g.get("dense_check_open_edges", &o->dense_check_open_edges);
+  g.get("dense_passage_min_cells", &o->dense_passage_min_cells, Range::closed(0, 1e6));
   g.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 1e6));
   g.get("give_up_after_s", &o->give_up_after_s, Range::closed(0.0, 86400.0));
   g.get("look_at_unreachable", &o->look_at_unreachable);

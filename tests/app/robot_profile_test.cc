@@ -110,6 +110,8 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"hphs.selection.kernel_m", {3.5, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").kernel_m; }}},
       // E = 3.5 m, rounded 4, below the floor of 7.
       {"hphs.selection.dense_check_min_cells", {7, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dense_check_min_cells; }}},
+      // floor(0.155 / 0.1) + 1.
+      {"hphs.selection.dense_passage_min_cells", {2, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dense_passage_min_cells; }}},
       {"hphs.selection.min_commit_s", {0.7 / 0.22, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").min_commit_s; }}},
       // 0.7 x 0.1 x 180 / 2 pi = 2.005 m, above 0.4 E = 1.4 m.
       {"frontier_rules.view_range_m", {1.4, [](const RunConfig& c) { return c.phantom.view_range_m; }}},

@@ -354,6 +354,52 @@ TEST(Termination, APocketTheMapEnclosesIsNoOpenEdge) {
   EXPECT_EQ(dense_verdict(pocket, /*open_edges=*/true).kind, PlannerDecision::Kind::kDone);
 }
 
+// A room (0.1 m cells) with what its east wall shows a TurtleBot3 Burger
+// (lethal radius 0.155 m): `opening` is "corridor" (a corridor 0.4 m wide
+// whose mapped end, 1 m out, is a frontier 4 cells across, as on
+// generated hazards world 135) or "slit" (a gap of 2 cells with the
+// unknown beyond, narrower than the robot can pass).
+std::vector<std::string> burger_room(const std::string& opening) {
+  std::vector<std::string> rows(22, std::string(40, '?'));
+  auto at = [&](int x, int y) -> char& { return rows[21 - y][x]; };  // y up
+  for (int y = 0; y <= 21; ++y) {
+    for (int x = 0; x <= 21; ++x) at(x, y) = (x == 0 || x == 21 || y == 0 || y == 21) ? '#' : '.';
+  }
+  if (opening == "corridor") {
+    for (int x = 21; x <= 30; ++x) {
+      at(x, 8) = at(x, 13) = '#';
+      for (int y = 9; y <= 12; ++y) at(x, y) = '.';
+    }
+  } else {
+    at(21, 10) = at(21, 11) = '?';
+  }
+  return rows;
+}
+
+PlannerDecision passage_verdict(const std::string& opening, int passage_cells) {
+  const OccupancyGrid g = test::grid_from_ascii(burger_room(opening));
+  const Costmap cm = test::costmap(g, 0.155, 0.3);
+  HphsOptions o = termination_only();
+  o.dense_check_min_cells = 7;            // the Burger's (max(7, E / 1 m))
+  o.dense_passage_min_cells = passage_cells;  // the Burger's is 2 (floor(lethal / cell) + 1)
+  HphsPlanner p{o};
+  return test::decide(&p, g, cm, {1.0, 1.0, 0.0}, o.done_confirm_cycles + 1);
+}
+
+TEST(Termination, ACorridorsMappedEndKeepsTheExplorationGoing) {
+  const PlannerDecision d = passage_verdict("corridor", 2);
+  ASSERT_EQ(d.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GT(d.goal.x, 3.0);  // at the corridor's end (its free cells end at 3.1 m)
+  EXPECT_NEAR(d.goal.y, 1.1, 0.25);
+  // Without the passage rule the 4 cells are under the group minimum, and
+  // the exploration ends with the corridor unseen.
+  EXPECT_EQ(passage_verdict("corridor", 0).kind, PlannerDecision::Kind::kDone);
+}
+
+TEST(Termination, ASlitTheRobotCannotPassIsNoPassage) {
+  EXPECT_EQ(passage_verdict("slit", 2).kind, PlannerDecision::Kind::kDone);  // the cells beside it are lethal
+}
+
 // A sliver of unknown cells along a wall, 1.2 m long and two cells deep,
 // that no path reaches (the cells between a fountain and the wall behind
 // it, indoor 2): its frontier cells are one dense group. Once navigation
