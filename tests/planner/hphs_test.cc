@@ -440,6 +440,45 @@ TEST(Termination, ASliverNoPathReachesIsGivenUpAsOnePlace) {
   EXPECT_GT(again.goal.y, 2.4);  // another cell of the same sliver
 }
 
+// A room whose north wall shows a 2 m hole with unknown beyond (`open`), as
+// grazing rays leave a wall seen from afar, or is whole (steep rays from near
+// mark it again). HPHS's termination search sends the robot to the hole; the
+// wall closes while it goes; then the hole opens again. The place was seen
+// to: the exploration ends instead of sending the robot back (TurtleBot2,
+// generated hazards world 111: stuck after 677 m between a corridor's ends).
+TEST(Termination, AFindThatSettledOnTheWayIsNotVisitedAgain) {
+  auto room = [](bool open) {
+    std::vector<std::string> rows(3, std::string(40, '?'));
+    rows.push_back(std::string(10, '#') + std::string(20, open ? '.' : '#') + std::string(10, '#'));
+    for (int y = 0; y < 29; ++y) rows.push_back("#" + std::string(38, '.') + "#");
+    rows.push_back(std::string(40, '#'));
+    return test::grid_from_ascii(rows);
+  };
+  const OccupancyGrid open = room(true), closed = room(false);
+  const Costmap cm_open = test::costmap(open, 0.35, 0.8), cm_closed = test::costmap(closed, 0.35, 0.8);
+  HphsOptions o = termination_only();
+  HphsPlanner p{o};
+  const Pose2 pose{2.0, 1.0, kPi / 2};
+  const PlannerDecision first = test::decide(&p, open, cm_open, pose, o.done_confirm_cycles + 1);
+  ASSERT_EQ(first.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GT(first.goal.y, 2.9);  // at the hole (the wall's row is 2.9 to 3.0 m)
+  double t = 2.0;
+  auto run = [&](const OccupancyGrid& g, const Costmap& cm, int cycles) {
+    PlannerDecision d;
+    for (int k = 0; k < cycles; ++k) {
+      PlannerInput in = test::whole_map_input(g, cm, pose, t);
+      in.navigating = true;
+      t += 0.1;
+      d = p.plan(in);
+      if (d.kind != PlannerDecision::Kind::kKeep) break;
+    }
+    return d;
+  };
+  run(closed, cm_closed, 2);  // the wall closes on the way: the goal settles
+  const PlannerDecision again = run(open, cm_open, 2 * o.done_confirm_cycles + 2);
+  EXPECT_EQ(again.kind, PlannerDecision::Kind::kDone) << again.goal.x << " " << again.goal.y;
+}
+
 // A small scene: two rooms joined by a door, explored with every ablation.
 World two_rooms() {
   World w = test::square_room(4.0);
