@@ -63,11 +63,11 @@ bool opens_into_unknown(const OccupancyGrid& map, int seed, int need) {
   return static_cast<int>(seen.size()) >= need;
 }
 
-// Whether free cell p is walled in along (ax, ay): walking both ways
-// through free cells, each walk ends within span_max in all, one at least at
-// a mapped wall, the other at a wall or at unknown cells (a wall seen at a
-// grazing angle maps as free cells with unknown ones beyond).
-bool walled_across(const OccupancyGrid& map, CellIndex p, int ax, int ay, double span_max) {
+// How free cell p is walled in along (ax, ay), walking both ways through
+// free cells, each walk ending within span_max in all: 2 when both end at a
+// mapped wall, 1 when one does and the other at unknown cells (a wall seen
+// at a grazing angle maps as free cells with unknown ones beyond), else 0.
+int walled_across(const OccupancyGrid& map, CellIndex p, int ax, int ay, double span_max) {
   const int reach = static_cast<int>(span_max / (map.resolution() * std::hypot(ax, ay)));
   int ends = 0, walls = 0, width = 0;
   for (int sign : {1, -1}) {
@@ -81,28 +81,51 @@ bool walled_across(const OccupancyGrid& map, CellIndex p, int ax, int ay, double
       break;
     }
   }
-  return ends == 2 && walls >= 1;
+  return ends == 2 ? walls : 0;
 }
 
 // Whether the frontier cell c, seen from the free cell q near it, closes a
 // passage: along the way q -> c, the `depth` cells past c are unknown, and
-// q and the `depth` cells behind it are free and walled on both sides
-// (walled_across, square to that way). A corridor's mapped end is; a hole
-// in a wall, whose ends are the only walls in sight, is not.
-bool closes_passage(const OccupancyGrid& map, CellIndex q, CellIndex c, double span_max, int depth) {
+// q and the `depth` cells behind it are free and walled in (walled_across,
+// square to that way), half of them at least by two mapped walls (one wall
+// and unknown cells is also the edge of a room whose far side is unseen);
+// and walls mapped across c itself
+// leave the robot's centre room to pass. A corridor's mapped end is; a hole
+// in a wall, whose ends are the only walls in sight, is not, nor is the
+// tip of a narrowing corner.
+bool closes_passage(const OccupancyGrid& map, CellIndex q, CellIndex c, double span_max, int depth, double lethal_m) {
   const int dx = (c.x > q.x) - (c.x < q.x), dy = (c.y > q.y) - (c.y < q.y);
   for (int k = 1; k <= depth; ++k) {
     const CellIndex a{c.x + k * dx, c.y + k * dy};
     if (!map.contains(a)) break;
     if (map.state(a) != CellState::kUnknown) return false;
   }
+  // The mouth itself, across c: mapped walls on both sides closer than
+  // the robot's centre can pass between (a corner narrowing to its tip,
+  // not a corridor) rule it out.
+  {
+    const double step = map.resolution() * std::hypot(dx, dy);
+    const int reach = static_cast<int>(span_max / step);
+    int walls = 0, width = 0;
+    for (int sign : {1, -1}) {
+      for (int k = 1; k <= reach; ++k) {
+        const CellIndex w{c.x - sign * k * dy, c.y + sign * k * dx};
+        if (!map.contains(w) || map.state(w) != CellState::kOccupied) continue;
+        ++walls;
+        width += k;
+        break;
+      }
+    }
+    if (walls == 2 && width * step <= 2.0 * lethal_m) return false;
+  }
+  int both = 0;
   for (int k = 0; k <= depth; ++k) {
     const CellIndex b{q.x - k * dx, q.y - k * dy};
-    if (!map.contains(b) || map.state(b) != CellState::kFree || !walled_across(map, b, -dy, dx, span_max)) {
-      return false;
-    }
+    const int walls = map.contains(b) && map.state(b) == CellState::kFree ? walled_across(map, b, -dy, dx, span_max) : 0;
+    if (walls == 0) return false;
+    both += walls == 2;
   }
-  return true;
+  return 2 * both >= depth + 1;
 }
 
 }  // namespace
@@ -302,7 +325,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
         for (int dx = -near; dx <= near && !walled; ++dx) {
           const CellIndex q{c.x + dx, c.y + dy};
           walled = (dx != 0 || dy != 0) && map.contains(q) && map.state(q) == CellState::kFree &&
-                   !in.costmap->lethal_at(map.index(q)) && closes_passage(map, q, c, span_max, depth);
+                   !in.costmap->lethal_at(map.index(q)) && closes_passage(map, q, c, span_max, depth, lethal);
         }
       }
       in_passage[g] = walled && opens_into_unknown(map, global(b), pocket);
