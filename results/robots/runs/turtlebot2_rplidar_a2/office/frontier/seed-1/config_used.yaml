@@ -29,7 +29,7 @@ lidar:
   band_min_m: 0.1
   band_max_m: 0.8
 mapper:
-  resolution_m: 0.1
+  resolution_m: 0.05
   hit_prob: 0.75
   miss_prob: 0.4
   min_prob: 0.12
@@ -93,7 +93,7 @@ sensor_faults:
   spurious_min_m: 0.1
 frontier_rules:
   phantom: true
-  view_range_m: 4                           # derived = min(0.4 E, 0.7 mapper.resolution_m x lidar.columns / 2 pi)
+  view_range_m: 2.2281692032865346          # derived = min(0.4 E, 0.7 mapper.resolution_m x lidar.columns / 2 pi)
   rays: 720
   epoch_move_m: 0.25
   views: 4
@@ -162,6 +162,7 @@ hphs:
     dense_check_min_cells: 10               # derived = max(7, round(E / 1 m))
     dense_group_radius_cells: 3
     dense_check_open_edges: true
+    dense_passage_min_cells: 5              # derived = floor(lethal_radius_m / mapper.resolution_m) + 1
     done_confirm_cycles: 10
     give_up_after_s: 60
     look_at_unreachable: true

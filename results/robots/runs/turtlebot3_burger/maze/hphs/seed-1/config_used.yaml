@@ -30,7 +30,7 @@ lidar:
   band_min_m: 0.1
   band_max_m: 0.8
 mapper:
-  resolution_m: 0.1
+  resolution_m: 0.05
   hit_prob: 0.75
   miss_prob: 0.4
   min_prob: 0.12
@@ -163,6 +163,7 @@ hphs:
     dense_check_min_cells: 7                # derived = max(7, round(E / 1 m))
     dense_group_radius_cells: 3
     dense_check_open_edges: true
+    dense_passage_min_cells: 4              # derived = floor(lethal_radius_m / mapper.resolution_m) + 1
     done_confirm_cycles: 10
     give_up_after_s: 60
     look_at_unreachable: true
@@ -172,7 +173,7 @@ hphs:
 frontier:
   min_unknown_neighbours: 3
   min_free_neighbours: 3
-  min_group_cells: 4                        # derived = min(5, floor(2 lethal_radius_m / mapper.resolution_m) + 1)
+  min_group_cells: 5                        # derived = min(5, floor(2 lethal_radius_m / mapper.resolution_m) + 1)
   group_radius_cells: 2
   blacklist_radius_m: 1
   progress_timeout_s: 272.72727272727275    # derived = 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)

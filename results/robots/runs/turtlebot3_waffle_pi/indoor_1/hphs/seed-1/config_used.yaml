@@ -30,7 +30,7 @@ lidar:
   band_min_m: 0.1
   band_max_m: 0.8
 mapper:
-  resolution_m: 0.1
+  resolution_m: 0.05
   hit_prob: 0.75
   miss_prob: 0.4
   min_prob: 0.12
@@ -163,6 +163,7 @@ hphs:
     dense_check_min_cells: 7                # derived = max(7, round(E / 1 m))
     dense_group_radius_cells: 3
     dense_check_open_edges: true
+    dense_passage_min_cells: 6              # derived = floor(lethal_radius_m / mapper.resolution_m) + 1
     done_confirm_cycles: 10
     give_up_after_s: 60
     look_at_unreachable: true
