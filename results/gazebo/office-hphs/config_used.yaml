@@ -162,6 +162,7 @@ hphs:
     dense_check_min_cells: 10               # derived = max(7, round(E / 1 m))
     dense_group_radius_cells: 3
     dense_check_open_edges: true
+    dense_passage_min_cells: 4              # derived = floor(lethal_radius_m / mapper.resolution_m) + 1
     done_confirm_cycles: 10
     give_up_after_s: 60
     look_at_unreachable: true
