@@ -101,7 +101,12 @@ hphs:
     # revisit_radius_m: 1.5     # derived = 0.15 E; paper robot: 1.5
                                 #   the termination searches take no point this close to a goal already
                                 #   removed as visited: the robot stood by it and what is left there
-                                #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m); 0 = off (m) [ours]
+                                #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m); also to a
+                                #   termination search's goal that settled while the robot went for it (a
+                                #   wall seen at a grazing angle, open again from afar: a TurtleBot2 shuttled
+                                #   677 m between a corridor's ends, generated hazards world 111, and ended
+                                #   stuck; paper scenes, 10 seeds: 7 of 80 HPHS runs move, by under 8 m);
+                                #   0 = off (m) [ours]
     revisit_failed_searches: false # true: a termination search's find that navigation found unreachable,
                                 #   or reached without clearing it, counts as visited, so the searches take
                                 #   no point within revisit_radius_m of it (the rest of one sliver or pocket)
@@ -165,20 +170,23 @@ hphs:
                                 #   50.9 %, with it 99.5 / 99.4 / 99.5 / 99.1 %; paper scenes, 10 seeds: 7 of 80
                                 #   hphs runs move, by +1.6 m at most (planner/common/frontier_cells.h) [ours]
     # dense_passage_min_cells: 4 # derived = floor(lethal_radius_m / mapper.resolution_m) + 1; paper robot: 4
-                                #   the check also counts a smaller group, of at least this many cells,
-                                #   that closes a passage made for the robot: a standable free cell near
-                                #   it, walled on both sides (at most 2 lethal + 0.4 m apart) along the
-                                #   2 lethal / cell cells behind it, unknown cells past it, and an unknown
-                                #   side of at least a disc of radius E / 2 (a solid obstacle's inside is
-                                #   smaller). A corridor's mapped end shows fewer cells than the corridor
-                                #   is wide: TurtleBot3 Burger, generated hazards world 135, a 0.45 m
-                                #   corridor's 4 cells, done at 74.9 % (99.8 % with it); Waffle Pi world
-                                #   93, 4 cells of a 0.675 m one, done at 72.8 % (97.0 %). Paper scenes,
-                                #   10 seeds: no run moves. Rejected: any group beside a standable cell
-                                #   (28 of 40 paper hphs runs longer, indoor 2 seed 1 295 -> 513 m: the
-                                #   holes in pillars' and walls' outlines); walls beside the standable
-                                #   cell alone, not behind it (6 moved, indoor 1 seed 9 237 -> 354 m, a
-                                #   hole in the building's corner); 0 = off [ours]
+                                #   the check also counts a group of at least this many cells that closes a
+                                #   passage made for the robot, and exempts it from the revisit rule: a
+                                #   standable free cell near it, walled in square to the way to it (walls at
+                                #   most 2 lethal + 0.4 m apart) along 2 lethal / cell cells behind, half of
+                                #   them by two mapped walls; unknown cells past it; a mouth the robot's
+                                #   centre passes; an unknown side of at least a disc of radius E / 2 (a
+                                #   solid obstacle's inside is smaller). A corridor's mapped end is round
+                                #   and shows fewer cells than the corridor is wide: TurtleBot3 Burger,
+                                #   generated hazards world 135, 4 cells of a 0.45 m corridor, done at
+                                #   74.9 % (99.8 % with it); a TurtleBot2 came within the visited radius of
+                                #   a corridor's mouth on world 69 (67.3 -> 99.4 %). Paper scenes, 10 seeds:
+                                #   no HPHS run moves. Rejected: any group beside a standable cell (28 of
+                                #   40 paper HPHS runs longer, indoor 2 seed 1 295 -> 513 m: holes in
+                                #   pillars' and walls' outlines); walls beside the standable cell only (6
+                                #   moved, indoor 1 seed 9 237 -> 354 m, a hole in the building's corner);
+                                #   one wall and unknown on every cross-section (hphs_tour indoor 1 seed 7
+                                #   258 -> 414 m, a corner's narrowing tip); 0 = off [ours]
     dense_group_radius_cells: 3 # that check's frontier cells within this many cells (Chebyshev) form one
                                 #   group; the baselines' 2 split the sparse cells of an edge seen only at
                                 #   the range cap (a corridor's far end 10 m away) into groups of 9 and 5,
