@@ -105,8 +105,11 @@ hphs:
                                 #   termination search's goal that settled while the robot went for it (a
                                 #   wall seen at a grazing angle, open again from afar: a TurtleBot2 shuttled
                                 #   677 m between a corridor's ends, generated hazards world 111, and ended
-                                #   stuck; paper scenes, 10 seeds: 7 of 80 HPHS runs move, by under 8 m);
-                                #   0 = off (m) [ours]
+                                #   stuck; paper scenes, 10 seeds: 7 of 80 HPHS runs move, by under 8 m).
+                                #   That mark also hides real frontiers: soak worlds rooms 140 and hazards 36
+                                #   (paper robot) end at 80.2 / 89.0 %, the TurtleBot2's maze 148 at 58.0 %
+                                #   (99.9 / 99.9 / 99.8 % without it); to be removed (README, Known
+                                #   limitations); 0 = off (m) [ours]
     revisit_failed_searches: false # true: a termination search's find that navigation found unreachable,
                                 #   or reached without clearing it, counts as visited, so the searches take
                                 #   no point within revisit_radius_m of it (the rest of one sliver or pocket)
