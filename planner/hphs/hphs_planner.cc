@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 #include <unordered_set>
+#include <utility>
 
 #include "planner/common/frontier_cells.h"
 
@@ -63,23 +64,37 @@ bool opens_into_unknown(const OccupancyGrid& map, int seed, int need) {
   return static_cast<int>(seen.size()) >= need;
 }
 
+// The state of cell w, unknown outside the map's window.
+CellState state_or_unknown(const OccupancyGrid& map, CellIndex w) {
+  return map.contains(w) ? map.state(w) : CellState::kUnknown;
+}
+
+// Steps from p along (ax, ay), at most `limit` steps, to the first cell whose
+// state `stops` accepts: the step count (0 when none within the limit) and
+// that cell's state.
+template <class Stops>
+std::pair<int, CellState> walk_until(const OccupancyGrid& map, CellIndex p, int ax, int ay, int limit, Stops stops) {
+  for (int k = 1; k <= limit; ++k) {
+    const CellState st = state_or_unknown(map, {p.x + k * ax, p.y + k * ay});
+    if (stops(st)) return {k, st};
+  }
+  return {0, CellState::kUnknown};
+}
+
 // How free cell p is walled in along (ax, ay), walking both ways through
 // free cells, each walk ending within span_max in all: 2 when both end at a
 // mapped wall, 1 when one does and the other at unknown cells (a wall seen
 // at a grazing angle maps as free cells with unknown ones beyond), else 0.
 int walled_across(const OccupancyGrid& map, CellIndex p, int ax, int ay, double span_max) {
   const int reach = static_cast<int>(span_max / (map.resolution() * std::hypot(ax, ay)));
+  const auto not_free = [](CellState st) { return st != CellState::kFree; };
   int ends = 0, walls = 0, width = 0;
   for (int sign : {1, -1}) {
-    for (int k = 1; k <= reach - width; ++k) {
-      const CellIndex w{p.x + sign * k * ax, p.y + sign * k * ay};
-      const CellState st = map.contains(w) ? map.state(w) : CellState::kUnknown;
-      if (st == CellState::kFree) continue;
-      ++ends;
-      walls += st == CellState::kOccupied;
-      width += k;
-      break;
-    }
+    const auto [k, st] = walk_until(map, p, sign * ax, sign * ay, reach - width, not_free);
+    if (k == 0) continue;
+    ++ends;
+    walls += st == CellState::kOccupied;
+    width += k;
   }
   return ends == 2 ? walls : 0;
 }
@@ -89,8 +104,8 @@ int walled_across(const OccupancyGrid& map, CellIndex p, int ax, int ay, double 
 // q and the `depth` cells behind it are free and walled in (walled_across,
 // square to that way), half of them at least by two mapped walls (one wall
 // and unknown cells is also the edge of a room whose far side is unseen);
-// and walls mapped across c itself
-// leave the robot's centre room to pass. A corridor's mapped end is; a hole
+// and walls mapped across c itself leave the robot's centre room to pass.
+// A corridor's mapped end is; a hole
 // in a wall, whose ends are the only walls in sight, is not, nor is the
 // tip of a narrowing corner.
 bool closes_passage(const OccupancyGrid& map, CellIndex q, CellIndex c, double span_max, int depth, double lethal_m) {
@@ -106,17 +121,10 @@ bool closes_passage(const OccupancyGrid& map, CellIndex q, CellIndex c, double s
   {
     const double step = map.resolution() * std::hypot(dx, dy);
     const int reach = static_cast<int>(span_max / step);
-    int walls = 0, width = 0;
-    for (int sign : {1, -1}) {
-      for (int k = 1; k <= reach; ++k) {
-        const CellIndex w{c.x - sign * k * dy, c.y + sign * k * dx};
-        if (!map.contains(w) || map.state(w) != CellState::kOccupied) continue;
-        ++walls;
-        width += k;
-        break;
-      }
-    }
-    if (walls == 2 && width * step <= 2.0 * lethal_m) return false;
+    const auto occupied = [](CellState st) { return st == CellState::kOccupied; };
+    const int left = walk_until(map, c, -dy, dx, reach, occupied).first;
+    const int right = walk_until(map, c, dy, -dx, reach, occupied).first;
+    if (left > 0 && right > 0 && (left + right) * step <= 2.0 * lethal_m) return false;
   }
   int both = 0;
   for (int k = 0; k <= depth; ++k) {
@@ -293,12 +301,16 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
   group_frontier_cells(boxed, n, m, options_.dense_group_radius_cells, &group_of, &sizes);
   // A cell counts when its group is large enough, or when it is an open
   // edge cell (dense_check_open_edges) whose group of them is.
+  // 1: counts; kPassage: counts, and closes a passage (exempt from the
+  // revisit rule below).
+  constexpr uint8_t kPassage = 2;
   std::vector<uint8_t> counts(boxed.size(), 0);
   for_each_flagged(boxed, 0, n * m, [&](int b) { counts[b] = sizes[group_of[b]] >= options_.dense_check_min_cells; });
   const int passage = options_.dense_passage_min_cells;
   if (passage > 0 && in.costmap != nullptr) {
-    // A smaller group counts when it lies in a passage and opens into
-    // unknown space of some size:
+    // A group of at least `passage` cells, however far under the group
+    // minimum, counts when it lies in a passage and opens into unknown space
+    // of some size:
     // - a free cell within the lethal radius of it (and 2 cells) lies outside
     //   the lethal zone (the robot's centre may stand there), and has mapped
     //   walls on its two sides square to the way to the group, at most
@@ -330,11 +342,11 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
       }
       in_passage[g] = walled && opens_into_unknown(map, global(b), pocket);
     });
-    // Marked 2: exempt from the revisit rule below. The robot may have come
-    // within the visited radius of a corridor's mouth without a view down
-    // it (TurtleBot2, generated hazards world 69: done at 67 %).
+    // Exempt from the revisit rule: the robot may have come within the
+    // visited radius of a corridor's mouth without a view down it
+    // (TurtleBot2, generated hazards world 69: done at 67 %).
     for_each_flagged(boxed, 0, n * m, [&](int b) {
-      if (in_passage[group_of[b]]) counts[b] = 2;
+      if (in_passage[group_of[b]]) counts[b] = kPassage;
     });
   }
   if (options_.dense_check_open_edges) {
@@ -360,7 +372,7 @@ void HphsPlanner::add_dense_frontier(const PlannerInput& in) {
     const int i = global(b);
     if (phantom_.phantom_at(i)) return;
     Vec2 p = map.center_of(map.cell_at(i));
-    bool dead = counts[b] != 2 && near_visited(p);
+    bool dead = counts[b] != kPassage && near_visited(p);
     dead = dead || unreachable_.near(p, options_.unreachable_radius_m);
     if (dead) return;
     double line = distance(p, in.pose.position());
