@@ -28,6 +28,7 @@ void read_robot(MapReader r, RobotOptions* o) {
   r.get("radius_m", &o->radius_m, Range::closed(0.05, 2.0));
   r.get("ground_clearance_m", &o->ground_clearance_m, Range::closed(0.0, 2.0));
   r.get("bumper", &o->bumper);
+  r.get("stall_window_s", &o->stall_window_s, Range::closed(0.0, 60.0));
   r.get("height_m", &o->height_m, Range{0.0, 5.0, true});
   r.get("max_speed_mps", &o->max_speed_mps, Range{0.0, 10.0, true});
   r.get("max_yaw_rate_dps", &o->max_yaw_rate_dps, Range{0.0, 1800.0, true});

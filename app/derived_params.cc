@@ -191,10 +191,23 @@ const std::vector<Rule>& rules() {
       // 473 m; at 5, 99.7 % / 98.8 % / 576 m (379 m at 10). By the body
       // instead (round(2 R / 0.06 m)), the TurtleBot2 got 6 and drove
       // 530 -> 812 m on indoor 1, ending stuck.
-      {{"hphs.selection.dense_check_min_cells", "= max(7, round(E / 1 m))"},
+      // A group is a length of frontier, so the rule is in metres: 0.1 m of
+      // frontier per metre of E, no less than 0.7 m (7 cells at 0.1 m, the
+      // figures above). At 0.05 m a TurtleBot3 Waffle Pi's 7 cells (0.35 m)
+      // kept every crumb of a wall's outline: indoor 2 seeds 1-3 drove
+      // 769.8 / 929.7 / 947.9 m, 618.7 / 530.3 / 673.7 m at 14 cells with
+      // the grouping radius below also in metres.
+      {{"hphs.selection.dense_check_min_cells", "= round(max(0.7 m, 0.1 E) / mapper.resolution_m)"},
        [](RunConfig& c) {
-         c.options<HphsOptions>("hphs").dense_check_min_cells =
-             std::max(7, static_cast<int>(std::lround(effective_range_m(c))));
+         c.options<HphsOptions>("hphs").dense_check_min_cells = static_cast<int>(
+             std::lround(std::max(0.7, 0.1 * effective_range_m(c)) / c.mapper.resolution_m));
+       }},
+      // The same check's grouping radius: 0.3 m (3 cells at 0.1 m, which
+      // joined the sparse cells of an edge seen at the range cap).
+      {{"hphs.selection.dense_group_radius_cells", "= max(1, round(0.3 m / mapper.resolution_m))"},
+       [](RunConfig& c) {
+         c.options<HphsOptions>("hphs").dense_group_radius_cells =
+             std::max(1, static_cast<int>(std::lround(0.3 / c.mapper.resolution_m)));
        }},
       // A corridor's mapped end shows a frontier about as wide as the
       // corridor, fewer cells where the mapped end is rounded: a Waffle

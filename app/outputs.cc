@@ -65,6 +65,7 @@ nlohmann::ordered_json summary_fields(const RunSummary& s, bool rounded) {
   j["map_free_accuracy"] = r(s.map_free_accuracy, 5);
   j["scan_matches"] = s.scan_matches;
   j["scans_refused"] = s.scans_refused;
+  j["stalls"] = s.stalls;
   return j;
 }
 

@@ -74,6 +74,7 @@ struct RunSummary {
   double map_occupied_accuracy = 1, map_free_accuracy = 1;
   int scan_matches = 0;  // scans the scan matcher corrected
   int scans_refused = 0;  // scans it refused, left out of the map
+  int stalls = 0;  // stalls the drive felt, each marked in the map (robot.stall_window_s)
 };
 
 // Wall-clock figures: vary between runs.

@@ -329,6 +329,7 @@ void Session::act(const std::optional<DriveCommand>& command) {
   Pose2 after = physics_.pose();
   if (localised_) odometry_.step(before, after);
   if (config_.robot.bumper) feel_contacts(after);
+  if (config_.robot.stall_window_s > 0.0) feel_stall(cmd.v_mps, localised_ ? odometry_.estimate() : after);
   distance_m_ += distance(before.position(), after.position());
   ++tick_;
   sensed_ = false;
@@ -352,6 +353,37 @@ void Session::feel_contacts(const Pose2& truth) {
     const double a = belief.yaw + bearing, d = r + reach;
     mapper_.mark_obstacle({belief.x + d * std::cos(a), belief.y + d * std::sin(a)}, z_lo, z_hi);
     if (trace_) std::fprintf(stderr, "bumper: contact at %.0f deg marked\n", rad_to_deg(bearing));
+  }
+}
+
+// Stall detection: a window of steps that all asked the robot forward, over
+// which the estimate moved less than a fifth of what was asked, ends in a
+// mark at the point half a cell past the body's front, along the heading.
+// A step that does not ask forward (a turn on the spot, a back-off) closes
+// the window without a verdict.
+void Session::feel_stall(double v, const Pose2& belief) {
+  const double t = (tick_ + 1) * dt_;
+  if (v <= 1e-3) {
+    stall_start_s_ = -1.0;
+    return;
+  }
+  if (stall_start_s_ < 0.0) {
+    stall_start_s_ = t;
+    stall_asked_m_ = 0.0;
+    stall_from_ = belief.position();
+  }
+  stall_asked_m_ += v * dt_;
+  if (t - stall_start_s_ < config_.robot.stall_window_s) return;
+  const double moved = distance(belief.position(), stall_from_);
+  stall_start_s_ = -1.0;
+  if (moved >= 0.2 * stall_asked_m_) return;
+  const double d = config_.robot.radius_m + 0.5 * config_.mapper.resolution_m;
+  const auto z_lo = static_cast<float>(config_.robot.ground_clearance_m);
+  const auto z_hi = static_cast<float>(config_.robot.ground_clearance_m + 0.05);
+  mapper_.mark_obstacle({belief.x + d * std::cos(belief.yaw), belief.y + d * std::sin(belief.yaw)}, z_lo, z_hi);
+  ++stalls_;
+  if (trace_) {
+    std::fprintf(stderr, "t=%.2f stall: asked %.2f m, moved %.2f m; marked ahead\n", t, stall_asked_m_, moved);
   }
 }
 
@@ -395,6 +427,7 @@ RunResult Session::result() const {
   s.map_free_accuracy = acc.free;
   s.scan_matches = scan_matches_;
   s.scans_refused = scans_refused_;
+  s.stalls = stalls_;
   r.map = mapper_.grid();
   for (const CellIndex& c : truth_.free_region()) {
     if (!truth_.occupied(c) && !truth_.in_region(c)) r.never_observable.push_back(c);

@@ -131,6 +131,9 @@ class Session {
   void plan_cycle(double t);
   // The bumper (robot.bumper): marks this step's front contacts in the map.
   void feel_contacts(const Pose2& truth);
+  // Stall detection (robot.stall_window_s): `v` the forward speed this
+  // step asked for, `belief` the estimated pose after it.
+  void feel_stall(double v, const Pose2& belief);
 
   const World world_;
   const RunConfig config_;
@@ -172,6 +175,11 @@ class Session {
   int scans_refused_ = 0;  // scans the matcher refused and the mapper never saw
   int refused_in_row_ = 0;
   int known_ = 0, best_known_ = 0;
+  // The stall window: since stall_start_s_ every command asked the robot
+  // forward, stall_asked_m_ in all, from stall_from_ (the estimate).
+  double stall_start_s_ = -1.0, stall_asked_m_ = 0.0;
+  Vec2 stall_from_;
+  int stalls_ = 0;
   int64_t best_known_tick_ = 0;
   int64_t tick_ = 0;
   bool sensed_ = false;  // the sense stage of tick_ has run

@@ -101,15 +101,10 @@ hphs:
     # revisit_radius_m: 1.5     # derived = 0.15 E; paper robot: 1.5
                                 #   the termination searches take no point this close to a goal already
                                 #   removed as visited: the robot stood by it and what is left there
-                                #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m); also to a
-                                #   termination search's goal that settled while the robot went for it (a
-                                #   wall seen at a grazing angle, open again from afar: a TurtleBot2 shuttled
-                                #   677 m between a corridor's ends, generated hazards world 111, and ended
-                                #   stuck; paper scenes, 10 seeds: 7 of 80 HPHS runs move, by under 8 m).
-                                #   That mark also hides real frontiers: soak worlds rooms 140 and hazards 36
-                                #   (paper robot) end at 80.2 / 89.0 %, the TurtleBot2's maze 148 at 58.0 %
-                                #   (99.9 / 99.9 / 99.8 % without it); to be removed (README, Known
-                                #   limitations); 0 = off (m) [ours]
+                                #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m). Only goals the
+                                #   robot stood by are marked: marking a goal that settled while the robot
+                                #   went for it hid real frontiers (soak rooms 140 and hazards 36 ended at
+                                #   80.2 / 89.0 %, the TurtleBot2's maze 148 at 58.0 %); 0 = off (m) [ours]
     revisit_failed_searches: false # true: a termination search's find that navigation found unreachable,
                                 #   or reached without clearing it, counts as visited, so the searches take
                                 #   no point within revisit_radius_m of it (the rest of one sliver or pocket)
@@ -152,7 +147,7 @@ hphs:
                                 #   it, so the target cannot flip between subregions every cycle; 10 seeds:
                                 #   indoor 1 297.5 m mean (0 s: 309.5 m with a 571 m livelock run;
                                 #   3 s: 291 m, but maze and office 8 to 26 % longer) (s) [ours]
-    # dense_check_min_cells: 10 # derived = max(7, round(E / 1 m)); paper robot: 10
+    # dense_check_min_cells: 10 # derived = round(max(0.7 m, 0.1 E) / mapper.resolution_m); paper robot: 10
                                 #   before declaring completion, a dense frontier detection over the map:
                                 #   a group of at least this many cells reachable through the known free
                                 #   space keeps the exploration going (the published filter drops
@@ -190,7 +185,8 @@ hphs:
                                 #   moved, indoor 1 seed 9 237 -> 354 m, a hole in the building's corner);
                                 #   one wall and unknown on every cross-section (hphs_tour indoor 1 seed 7
                                 #   258 -> 414 m, a corner's narrowing tip); 0 = off [ours]
-    dense_group_radius_cells: 3 # that check's frontier cells within this many cells (Chebyshev) form one
+    # dense_group_radius_cells: 3 # derived = max(1, round(0.3 m / mapper.resolution_m)); paper robot: 3
+                                #   that check's frontier cells within this many cells (Chebyshev) form one
                                 #   group; the baselines' 2 split the sparse cells of an edge seen only at
                                 #   the range cap (a corridor's far end 10 m away) into groups of 9 and 5,
                                 #   and a generated maze was declared done at 88 % (99.8 % with 3). Paper

@@ -215,13 +215,7 @@ void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
     }
     if (phantom_.phantom_point(map, f.p, options_.window_half_m)) return true;
     if (f.dense) return count_window(map, f.p, options_.recheck_half_m).unknown <= options_.recheck_min_unknown;
-    if (!settled(map, f.p)) return false;
-    // A termination search's find that settled while the robot went for
-    // it: its place was seen to, and a later search that finds it open
-    // again (a wall's cells that grazing rays clear from afar and steep ones
-    // mark again from near) does not send the robot back.
-    if (f.global && is_goal) visited_.push_back(f.p);
-    return true;
+    return settled(map, f.p);
   };
   frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(), gone), frontiers_.end());
 }

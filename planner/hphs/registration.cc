@@ -87,7 +87,7 @@ void read_selection(MapReader& g, HphsOptions* o) {
   g.get("switch_margin", &o->switch_margin, Range::closed(0.0, 1000.0));
   g.get("min_commit_s", &o->min_commit_s, Range::closed(0.0, 3600.0));
   g.get("dense_check_min_cells", &o->dense_check_min_cells, Range::closed(0, 1e6));
-  g.get("dense_group_radius_cells", &o->dense_group_radius_cells, Range::closed(1, 10));
+  g.get("dense_group_radius_cells", &o->dense_group_radius_cells, Range::closed(1, 100));
   g.get("dense_check_open_edges", &o->dense_check_open_edges);
   g.get("dense_passage_min_cells", &o->dense_passage_min_cells, Range::closed(0, 1e6));
   g.get("done_confirm_cycles", &o->done_confirm_cycles, Range::closed(1, 1e6));

@@ -108,8 +108,10 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"hphs.filter.dedup_open_sector_m", {0.7, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dedup_radius_m[1]; }}},
       {"hphs.filter.dedup_any_m", {0.525, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dedup_any_m; }}},
       {"hphs.selection.kernel_m", {3.5, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").kernel_m; }}},
-      // E = 3.5 m, rounded 4, below the floor of 7.
+      // 0.1 E = 0.35 m, below the floor of 0.7 m: 7 cells of 0.1 m.
       {"hphs.selection.dense_check_min_cells", {7, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dense_check_min_cells; }}},
+      // 0.3 m / 0.1 m (DerivedCellCounts below: at 0.05 m).
+      {"hphs.selection.dense_group_radius_cells", {3, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dense_group_radius_cells; }}},
       // floor(0.155 / 0.1) + 1.
       {"hphs.selection.dense_passage_min_cells", {2, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").dense_passage_min_cells; }}},
       {"hphs.selection.min_commit_s", {0.7 / 0.22, [](const RunConfig& c) { return c.options<HphsOptions>("hphs").min_commit_s; }}},
@@ -123,6 +125,23 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"tare.look_max_distance_m", {1.75, [](const RunConfig& c) { return c.options<TareOptions>("tare").look.max_distance_m; }}},
   };
   return e;
+}
+
+// The termination check's cell counts are lengths: on a map twice as fine
+// they are twice as many cells, for the paper's robot as for a small one.
+TEST(DerivedCellCounts, FollowTheMapsResolution) {
+  for (double res : {0.1, 0.05}) {
+    RunConfig small = small_robot();
+    small.mapper.resolution_m = res;
+    derive_parameters(&small, {});
+    const HphsOptions& s = small.options<HphsOptions>("hphs");
+    EXPECT_EQ(s.dense_check_min_cells, res == 0.1 ? 7 : 14);  // 0.7 m
+    EXPECT_EQ(s.dense_group_radius_cells, res == 0.1 ? 3 : 6);  // 0.3 m
+    RunConfig paper;
+    paper.mapper.resolution_m = res;
+    derive_parameters(&paper, {});
+    EXPECT_EQ(paper.options<HphsOptions>("hphs").dense_check_min_cells, res == 0.1 ? 10 : 20);  // 0.1 E, E = 10 m
+  }
 }
 
 // One test per derived rule: its value for a small 2-D-LiDAR robot, and a
@@ -258,7 +277,7 @@ TEST(DerivedParams, ThePaperRobotsCommittedFiguresDoNotMove) {
     // Fields newer than the committed files (issue 19's pose-error and
     // map-accuracy figures) are not compared until results/ is remade.
     for (const char* k : {"final_pose_error_m", "final_heading_error_deg", "rms_position_error_m",
-                          "map_occupied_accuracy", "map_free_accuracy", "scan_matches", "scans_refused"}) {
+                          "map_occupied_accuracy", "map_free_accuracy", "scan_matches", "scans_refused", "stalls"}) {
       if (!committed.contains(k)) got.erase(k);
     }
     EXPECT_EQ(got.dump(), committed.dump()) << planner;

@@ -76,6 +76,7 @@ TEST(Session, ABumperMarksWhatTheLidarPassesOver) {
     config.robot.ground_clearance_m = 0.015;
     config.robot.height_m = 0.42;
     config.robot.bumper = bumper;
+    config.robot.stall_window_s = 0.0;  // the bumper alone
     config.lidar.channels = 1;
     config.lidar.min_elevation_deg = config.lidar.max_elevation_deg = 0.0;
     config.lidar.mount_height_m = 0.3;
@@ -91,6 +92,39 @@ TEST(Session, ABumperMarksWhatTheLidarPassesOver) {
     const RunResult r = s.finish();
     EXPECT_GT(r.summary.collisions_unmapped, 0) << bumper;
   }
+}
+
+// The same robot without a bumper: driven into the box, its wheels stall,
+// and the point ahead of its body is marked in its map (the beams over it
+// do not clear it). Driven across the open room, or turned on the spot
+// against the box, nothing is marked.
+TEST(Session, AStallMarksWhatTheLidarPassesOver) {
+  World world = test::square_room(4.0);
+  world.primitives.push_back(test::box(1.0, -0.6, 1.4, 0.6, 0.0, 0.1));
+  auto run = [&](const World& w, DriveCommand cmd, double stall_window_s) {
+    RunConfig config = short_run(8);
+    config.robot.radius_m = 0.176;
+    config.robot.ground_clearance_m = 0.015;
+    config.robot.height_m = 0.42;
+    config.robot.stall_window_s = stall_window_s;
+    config.lidar.channels = 1;
+    config.lidar.min_elevation_deg = config.lidar.max_elevation_deg = 0.0;
+    config.lidar.mount_height_m = 0.3;
+    Session s(w, config, "", 1);
+    while (!s.finished()) s.run_scan_cycle(cmd);
+    const CellState at_box = s.map().state(s.map().cell_of({1.05, w.start.y}));
+    return std::make_pair(at_box, s.finish().summary.stalls);
+  };
+  const auto pushed = run(world, DriveCommand{0.3, 0.0}, 1.0);
+  EXPECT_EQ(pushed.first, CellState::kOccupied);
+  EXPECT_GE(pushed.second, 1);
+  const auto off = run(world, DriveCommand{0.3, 0.0}, 0.0);
+  EXPECT_EQ(off.first, CellState::kFree);
+  EXPECT_EQ(off.second, 0);
+  World open_room = test::square_room(4.0);
+  open_room.start = {-3.0, 0.0, 0.0};  // 6 m of free floor ahead: 8 s at 0.3 m/s stops short of the wall
+  EXPECT_EQ(run(open_room, DriveCommand{0.3, 0.0}, 1.0).second, 0);
+  EXPECT_EQ(run(world, DriveCommand{0.0, 0.8}, 1.0).second, 0);
 }
 
 // A goal handed to navigation is driven to and reported reached.

@@ -440,13 +440,13 @@ TEST(Termination, ASliverNoPathReachesIsGivenUpAsOnePlace) {
   EXPECT_GT(again.goal.y, 2.4);  // another cell of the same sliver
 }
 
-// A room whose north wall shows a 2 m hole with unknown beyond (`open`), as
-// grazing rays leave a wall seen from afar, or is whole (steep rays from near
-// mark it again). HPHS's termination search sends the robot to the hole; the
-// wall closes while it goes; then the hole opens again. The place was seen
-// to: the exploration ends instead of sending the robot back (TurtleBot2,
-// generated hazards world 111: stuck after 677 m between a corridor's ends).
-TEST(Termination, AFindThatSettledOnTheWayIsNotVisitedAgain) {
+// A room whose north wall shows a 2 m hole with unknown beyond (`open`), or
+// is whole (`closed`). HPHS's termination search sends the robot to the
+// hole; the wall closes while it goes; then the hole opens again. A hole
+// seen open again is a frontier like any other: marking the place visited
+// once it settled hid real frontiers (generated rooms world 140 ended at
+// 80.2 %, the TurtleBot2's maze world 148 at 58.0 %).
+TEST(Termination, AFrontierThatClosesAndOpensAgainIsSoughtAgain) {
   auto room = [](bool open) {
     std::vector<std::string> rows(3, std::string(40, '?'));
     rows.push_back(std::string(10, '#') + std::string(20, open ? '.' : '#') + std::string(10, '#'));
@@ -475,8 +475,11 @@ TEST(Termination, AFindThatSettledOnTheWayIsNotVisitedAgain) {
     return d;
   };
   run(closed, cm_closed, 2);  // the wall closes on the way: the goal settles
-  const PlannerDecision again = run(open, cm_open, 2 * o.done_confirm_cycles + 2);
-  EXPECT_EQ(again.kind, PlannerDecision::Kind::kDone) << again.goal.x << " " << again.goal.y;
+  // The robot stops short (navigation gave up on the settled goal); the
+  // hole opens again: it is sought again, not declared explored.
+  const PlannerDecision again = test::decide(&p, open, cm_open, pose, o.done_confirm_cycles + 1);
+  ASSERT_EQ(again.kind, PlannerDecision::Kind::kGoal);
+  EXPECT_GT(again.goal.y, 2.9);
 }
 
 // A small scene: two rooms joined by a door, explored with every ablation.

@@ -14,7 +14,7 @@ SUMMARY_KEYS = ["scene", "planner", "robot", "seed", "status", "sim_time_s", "di
                 "gt_area_m2", "completion", "free_area_m2", "completion_free", "exploration_rate_m2_per_m",
                 "t90_s", "t95_s", "t99_s", "d99_m", "collisions", "collisions_mapped", "collisions_unmapped", "planner_cycles",
                 "final_pose_error_m", "final_heading_error_deg", "rms_position_error_m", "map_occupied_accuracy",
-                "map_free_accuracy", "scan_matches", "scans_refused"]
+                "map_free_accuracy", "scan_matches", "scans_refused", "stalls"]
 
 
 def test_observation_shapes_and_dtypes(two_rooms):
