@@ -101,10 +101,14 @@ hphs:
     # revisit_radius_m: 1.5     # derived = 0.15 E; paper robot: 1.5
                                 #   the termination searches take no point this close to a goal already
                                 #   removed as visited: the robot stood by it and what is left there
-                                #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m). Only goals the
-                                #   robot stood by are marked: marking a goal that settled while the robot
-                                #   went for it hid real frontiers (soak rooms 140 and hazards 36 ended at
-                                #   80.2 / 89.0 %, the TurtleBot2's maze 148 at 58.0 %); 0 = off (m) [ours]
+                                #   cannot be seen (indoor 2, 10 seeds: 287.6 -> 278.0 m); also to a
+                                #   termination search's goal that settled with the robot within twice
+                                #   visited_goal_radius_m of it (a wall that steep rays mark and grazing
+                                #   ones from afar clear: a TurtleBot3 Burger shuttled 950 m after 99 % on
+                                #   indoor 2 seed 3, 725 m in all with the mark). Marking every settled
+                                #   goal, the robot still far off, hid real frontiers (soak rooms 140 and
+                                #   hazards 36 ended at 80.2 / 89.0 %, the TurtleBot2's maze 148 at
+                                #   58.0 %); 0 = off (m) [ours]
     revisit_failed_searches: false # true: a termination search's find that navigation found unreachable,
                                 #   or reached without clearing it, counts as visited, so the searches take
                                 #   no point within revisit_radius_m of it (the rest of one sliver or pocket)

@@ -215,7 +215,16 @@ void HphsPlanner::prune(const OccupancyGrid& map, const Pose2& pose) {
     }
     if (phantom_.phantom_point(map, f.p, options_.window_half_m)) return true;
     if (f.dense) return count_window(map, f.p, options_.recheck_half_m).unknown <= options_.recheck_min_unknown;
-    return settled(map, f.p);
+    if (!settled(map, f.p)) return false;
+    // A termination search's goal that settled with the robot already near
+    // it (within twice the goal's visited radius) was seen to from there: a
+    // later search that finds it open again (a wall's cells that steep rays
+    // mark and grazing rays from afar clear) does not send the robot back.
+    // One that settled while the robot was still far off is not marked: the
+    // mark would hide what lies around it (soak worlds that ended at 58 to
+    // 89 % with the rule for any settled goal).
+    if (f.global && is_goal && distance(f.p, robot) < 2.0 * options_.visited_goal_radius_m) visited_.push_back(f.p);
+    return true;
   };
   frontiers_.erase(std::remove_if(frontiers_.begin(), frontiers_.end(), gone), frontiers_.end());
 }

@@ -442,11 +442,15 @@ TEST(Termination, ASliverNoPathReachesIsGivenUpAsOnePlace) {
 
 // A room whose north wall shows a 2 m hole with unknown beyond (`open`), or
 // is whole (`closed`). HPHS's termination search sends the robot to the
-// hole; the wall closes while it goes; then the hole opens again. A hole
-// seen open again is a frontier like any other: marking the place visited
-// once it settled hid real frontiers (generated rooms world 140 ended at
-// 80.2 %, the TurtleBot2's maze world 148 at 58.0 %).
-TEST(Termination, AFrontierThatClosesAndOpensAgainIsSoughtAgain) {
+// hole; the wall closes while it goes; then the hole opens again (a wall
+// that steep rays mark and grazing rays from afar clear). With the robot
+// near the hole when it closed, the place was seen to: the exploration ends
+// instead of sending the robot back (a TurtleBot3 Burger shuttled 950 m
+// between such places after 99 % on indoor 2). With the robot still far
+// off, the hole is sought again: marking it would hide what lies around it
+// (generated rooms world 140 ended at 80.2 %, the TurtleBot2's maze world
+// 148 at 58.0 %).
+TEST(Termination, AFrontierThatClosedWithTheRobotNearIsNotSoughtAgain) {
   auto room = [](bool open) {
     std::vector<std::string> rows(3, std::string(40, '?'));
     rows.push_back(std::string(10, '#') + std::string(20, open ? '.' : '#') + std::string(10, '#'));
@@ -456,30 +460,31 @@ TEST(Termination, AFrontierThatClosesAndOpensAgainIsSoughtAgain) {
   };
   const OccupancyGrid open = room(true), closed = room(false);
   const Costmap cm_open = test::costmap(open, 0.35, 0.8), cm_closed = test::costmap(closed, 0.35, 0.8);
-  HphsOptions o = termination_only();
-  HphsPlanner p{o};
-  const Pose2 pose{2.0, 1.0, kPi / 2};
-  const PlannerDecision first = test::decide(&p, open, cm_open, pose, o.done_confirm_cycles + 1);
-  ASSERT_EQ(first.kind, PlannerDecision::Kind::kGoal);
-  EXPECT_GT(first.goal.y, 2.9);  // at the hole (the wall's row is 2.9 to 3.0 m)
-  double t = 2.0;
-  auto run = [&](const OccupancyGrid& g, const Costmap& cm, int cycles) {
-    PlannerDecision d;
-    for (int k = 0; k < cycles; ++k) {
-      PlannerInput in = test::whole_map_input(g, cm, pose, t);
+  for (bool near : {false, true}) {
+    HphsOptions o = termination_only();
+    o.visited_goal_radius_m = 0.8;  // near: within 1.6 m of the hole
+    o.min_sample_distance_m = 1.0;  // a hole 1.5 m off is still a frontier
+    HphsPlanner p{o};
+    const Pose2 pose{2.0, near ? 1.6 : 1.0, kPi / 2};
+    const PlannerDecision first = test::decide(&p, open, cm_open, pose, o.done_confirm_cycles + 1);
+    ASSERT_EQ(first.kind, PlannerDecision::Kind::kGoal) << near;
+    EXPECT_GT(first.goal.y, 2.9) << near;  // at the hole (the wall's row is 2.9 to 3.0 m)
+    double t = 2.0;
+    for (int k = 0; k < 2; ++k) {  // the wall closes on the way: the goal settles
+      PlannerInput in = test::whole_map_input(closed, cm_closed, pose, t);
       in.navigating = true;
       t += 0.1;
-      d = p.plan(in);
-      if (d.kind != PlannerDecision::Kind::kKeep) break;
+      if (p.plan(in).kind != PlannerDecision::Kind::kKeep) break;
     }
-    return d;
-  };
-  run(closed, cm_closed, 2);  // the wall closes on the way: the goal settles
-  // The robot stops short (navigation gave up on the settled goal); the
-  // hole opens again: it is sought again, not declared explored.
-  const PlannerDecision again = test::decide(&p, open, cm_open, pose, o.done_confirm_cycles + 1);
-  ASSERT_EQ(again.kind, PlannerDecision::Kind::kGoal);
-  EXPECT_GT(again.goal.y, 2.9);
+    // Navigation gave up on the settled goal; the hole opens again.
+    const PlannerDecision again = test::decide(&p, open, cm_open, pose, o.done_confirm_cycles + 1);
+    if (near) {
+      EXPECT_EQ(again.kind, PlannerDecision::Kind::kDone) << again.goal.x << " " << again.goal.y;
+    } else {
+      ASSERT_EQ(again.kind, PlannerDecision::Kind::kGoal);
+      EXPECT_GT(again.goal.y, 2.9);
+    }
+  }
 }
 
 // A small scene: two rooms joined by a door, explored with every ablation.
