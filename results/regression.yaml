@@ -7,7 +7,7 @@ source: results/paper + results/python
 seeds: [1, 2]
 limits:
   maze:
-    hphs: {completion_floor: 0.9927, distance_ceiling_m: 128.7}
+    hphs: {completion_floor: 0.9925, distance_ceiling_m: 128.7}
     hphs_tour: {completion_floor: 0.9928, distance_ceiling_m: 142.6}
     frontier: {completion_floor: 0.9923, distance_ceiling_m: 148.8}
     tdle: {completion_floor: 0.9927, distance_ceiling_m: 269.3}

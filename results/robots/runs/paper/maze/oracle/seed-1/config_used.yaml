@@ -12,6 +12,7 @@ robot:
   radius_m: 0.3
   ground_clearance_m: 0.1
   bumper: false
+  stall_window_s: 1
   height_m: 0.75
   max_speed_mps: 2
   max_yaw_rate_dps: 90
@@ -160,8 +161,8 @@ hphs:
     s_unknown: 5
     switch_margin: 0.1
     min_commit_s: 1                         # derived = 0.2 E / robot.max_speed_mps
-    dense_check_min_cells: 10               # derived = max(7, round(E / 1 m))
-    dense_group_radius_cells: 3
+    dense_check_min_cells: 10               # derived = round(max(0.7 m, 0.1 E) / mapper.resolution_m)
+    dense_group_radius_cells: 3             # derived = max(1, round(0.3 m / mapper.resolution_m))
     dense_check_open_edges: true
     dense_passage_min_cells: 4              # derived = floor(lethal_radius_m / mapper.resolution_m) + 1
     done_confirm_cycles: 10
