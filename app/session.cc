@@ -339,11 +339,15 @@ void Session::act(const std::optional<DriveCommand>& command) {
 // is where the robot believes it is, relative to its body: the point half a
 // cell past the contact, along the bearing, is marked an obstacle at the
 // bottom of the body, below any LiDAR plane.
+void Session::mark_felt(Vec2 p) {
+  const auto z_lo = static_cast<float>(config_.robot.ground_clearance_m);
+  const auto z_hi = static_cast<float>(config_.robot.ground_clearance_m + 0.05);
+  mapper_.mark_obstacle(p, z_lo, z_hi);
+}
+
 void Session::feel_contacts(const Pose2& truth) {
   const Pose2 belief = localised_ ? odometry_.estimate() : truth;
   const double reach = 0.5 * config_.mapper.resolution_m;
-  const auto z_lo = static_cast<float>(config_.robot.ground_clearance_m);
-  const auto z_hi = static_cast<float>(config_.robot.ground_clearance_m + 0.05);
   for (const Vec2& contact : physics_.episodes_begun()) {
     const Vec2 rel{contact.x - truth.x, contact.y - truth.y};
     const double r = norm(rel);
@@ -351,7 +355,7 @@ void Session::feel_contacts(const Pose2& truth) {
     const double bearing = wrap_angle(std::atan2(rel.y, rel.x) - truth.yaw);
     if (std::fabs(bearing) > 0.5 * kPi) continue;
     const double a = belief.yaw + bearing, d = r + reach;
-    mapper_.mark_obstacle({belief.x + d * std::cos(a), belief.y + d * std::sin(a)}, z_lo, z_hi);
+    mark_felt({belief.x + d * std::cos(a), belief.y + d * std::sin(a)});
     if (trace_) std::fprintf(stderr, "bumper: contact at %.0f deg marked\n", rad_to_deg(bearing));
   }
 }
@@ -378,9 +382,7 @@ void Session::feel_stall(double v, const Pose2& belief) {
   stall_start_s_ = -1.0;
   if (moved >= 0.2 * stall_asked_m_) return;
   const double d = config_.robot.radius_m + 0.5 * config_.mapper.resolution_m;
-  const auto z_lo = static_cast<float>(config_.robot.ground_clearance_m);
-  const auto z_hi = static_cast<float>(config_.robot.ground_clearance_m + 0.05);
-  mapper_.mark_obstacle({belief.x + d * std::cos(belief.yaw), belief.y + d * std::sin(belief.yaw)}, z_lo, z_hi);
+  mark_felt({belief.x + d * std::cos(belief.yaw), belief.y + d * std::sin(belief.yaw)});
   ++stalls_;
   if (trace_) {
     std::fprintf(stderr, "t=%.2f stall: asked %.2f m, moved %.2f m; marked ahead\n", t, stall_asked_m_, moved);

@@ -129,6 +129,9 @@ class Session {
   int append_coverage(int64_t tick, RunResult* r) const;
   double record_coverage(int64_t tick);
   void plan_cycle(double t);
+  // An obstacle felt at p (a bumper's contact, a stall), marked in the map
+  // at the bottom of the body, below any LiDAR plane.
+  void mark_felt(Vec2 p);
   // The bumper (robot.bumper): marks this step's front contacts in the map.
   void feel_contacts(const Pose2& truth);
   // Stall detection (robot.stall_window_s): `v` the forward speed this
