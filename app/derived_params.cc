@@ -240,8 +240,9 @@ const std::vector<Rule>& rules() {
       // TARE's coverage follows the mapper.
       {{"tare.coverage_range_m", "= E"}, [](RunConfig& c) { c.options<TareOptions>("tare").coverage_range_m = effective_range_m(c); }},
       {{"tare.horizon_m", "= 2 E"}, [](RunConfig& c) { c.options<TareOptions>("tare").horizon_m = 2.0 * effective_range_m(c); }},
-      {{"tare.look_max_distance_m", "= 0.5 E"},
-       [](RunConfig& c) { c.options<TareOptions>("tare").look.max_distance_m = 0.5 * effective_range_m(c); }},
+      // Not derived: tare.look_max_distance_m (no limit), as HPHS's. Bounded
+      // at 0.5 E, TARE's looks skipped the room behind a hazards world's slit
+      // whenever the robot ended farther away.
   };
   return r;
 }

@@ -37,6 +37,7 @@ NavigationOptions navigation_options(const RunConfig& config) {
   o.max_speed_mps = config.robot.max_speed_mps;
   o.max_yaw_rate_dps = config.robot.max_yaw_rate_dps;
   o.max_accel_mps2 = config.robot.max_accel_mps2;
+  o.max_yaw_accel_dps2 = config.robot.max_yaw_accel_dps2;
   o.costmap.body_radius_m = config.robot.radius_m;
   return o;
 }

@@ -33,8 +33,9 @@ tare:
                                 #   looked at once from a view point (behind a slit) [ours, as HPHS]
   look_min_gain_cells: 50       # a look that maps fewer new cells than this is a strike ...
   look_max_strikes: 3           # ... and this many in a row end the looks [ours]
-  # look_max_distance_m: 5.0    # derived = 0.5 E; paper robot: 5.0
-                                #   targets farther than this from the robot are not worth the drive (m) [ours]
+  look_max_distance_m: 1.0e9   # targets farther than this from the robot are not looked at (m): no limit,
+                                #   as HPHS's. At 0.5 E (the last round) the looks skipped the room behind a
+                                #   hazards world's slit whenever the robot ended farther from it [ours]
   seed: 1                       # the randomised cover [ours]
 # Distances: the robot's legs by path distance over the known free space
 # (Dijkstra on the costmap), the other legs Euclidean; the facts' roadmap of

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <optional>
 
 namespace hphs {
@@ -356,6 +357,9 @@ DriveCommand Navigation::update(const Pose2& pose, double t, std::vector<NavEven
   last_t_ = t;
   const double dv = options_.max_accel_mps2 * dt;
   v_est_ = std::clamp(cmd.v_mps, v_est_ - dv, v_est_ + dv);
+  const double w_max = deg_to_rad(options_.max_yaw_rate_dps);
+  const double dw = deg_to_rad(options_.max_yaw_accel_dps2) * dt;
+  w_est_ = std::clamp(std::clamp(cmd.w_radps, -w_max, w_max), w_est_ - dw, w_est_ + dw);
   return cmd;
 }
 
@@ -498,28 +502,58 @@ double Navigation::clearance(Vec2 p, double cap) const {
   return std::sqrt(best2);
 }
 
-bool Navigation::arc_safe(const Pose2& pose, double v, double w, double start_clearance, double margin_m) const {
-  const double need = options_.costmap.body_radius_m + margin_m;
-  // A robot already inside the margin may hold its clearance or gain some.
-  const double floor_m = std::min(need, start_clearance - 0.005);
-  const double a = std::max(0.1, options_.max_accel_mps2);
-  const double speed = std::max(std::fabs(v), v_est_);
-  const double length = std::fabs(v) * options_.arc_check_s + speed * speed / (2.0 * a) + 0.1;
-  const double step = 0.5 * map_->resolution();
-  const double sign = v < 0 ? -1.0 : 1.0;
-  const double kappa = std::fabs(v) > 1e-6 ? w / std::fabs(v) : 0.0;
-  for (double s = step; s <= length + 1e-9; s += step) {
-    Vec2 q;
-    if (std::fabs(kappa) < 1e-6) {
-      q = {pose.x + sign * s * std::cos(pose.yaw), pose.y + sign * s * std::sin(pose.yaw)};
-    } else {
-      const double yaw = pose.yaw + kappa * s;
-      q = {pose.x + sign * (std::sin(yaw) - std::sin(pose.yaw)) / kappa,
-           pose.y - sign * (std::cos(yaw) - std::cos(pose.yaw)) / kappa};
-    }
-    if (clearance(q, need) < floor_m) return false;
+bool drive_arc(const Pose2& pose, double v0, double w0, DriveCommand cmd, const NavigationOptions& o,
+               double step_m, const std::function<bool(const Pose2&)>& visit) {
+  // The drive's law (sim/truth/physics.cc applies the same): the speed and
+  // the yaw rate approach the command at the acceleration limits. The
+  // command is held for arc_check_s, then the robot stops at full
+  // deceleration along the commanded curvature, as follow() brakes.
+  const double a = std::max(0.1, o.max_accel_mps2);
+  const double aw = std::max(1e-3, deg_to_rad(o.max_yaw_accel_dps2));
+  const double w_max = deg_to_rad(o.max_yaw_rate_dps);
+  const double kappa = std::fabs(cmd.v_mps) > 1e-6 ? cmd.w_radps / cmd.v_mps : 0.0;
+  double v = v0, w = w0, t = 0.0;
+  Pose2 q = pose;
+  for (int i = 0; i < 100000; ++i) {
+    const bool braking = t >= o.arc_check_s;
+    if (braking && std::fabs(v) < 1e-3) break;
+    const double vc = braking ? 0.0 : cmd.v_mps;
+    const double dt = std::clamp(step_m / std::max({std::fabs(v), std::fabs(vc), 0.05}), 1e-3, 0.05);
+    v = std::clamp(vc, v - a * dt, v + a * dt);
+    const double wc = std::clamp(braking ? kappa * v : cmd.w_radps, -w_max, w_max);
+    w = std::clamp(wc, w - aw * dt, w + aw * dt);
+    q.x += v * std::cos(q.yaw) * dt;
+    q.y += v * std::sin(q.yaw) * dt;
+    q.yaw += w * dt;
+    t += dt;
+    if (!visit(q)) return false;
+  }
+  // A last stretch beyond the stop: the command is held until the next
+  // control step, and the speed estimate lags a wall that pushes back.
+  const double sign = cmd.v_mps < 0 ? -1.0 : 1.0;
+  for (double s = step_m; s <= 0.1 + 1e-9; s += step_m) {
+    if (!visit({q.x + sign * s * std::cos(q.yaw), q.y + sign * s * std::sin(q.yaw), q.yaw})) return false;
   }
   return true;
+}
+
+bool Navigation::arc_safe(const Pose2& pose, double v, double w, double start_clearance, double margin_m) const {
+  const double body = options_.costmap.body_radius_m;
+  const double need = body + margin_m;
+  // A robot already inside the margin may lose a few millimetres per
+  // command while it keeps the tight margin; below that it may only hold
+  // its clearance or gain some. (An allowance per command alone ratchets:
+  // command after command took 5 mm more, into a wall whose face lay
+  // inside a cell mapped free.)
+  const double keep = std::min(start_clearance, body + options_.tight_margin_m);
+  const double floor_m = std::min(need, std::max(start_clearance - 0.005, keep));
+  // The arc the robot will really drive from the speed and yaw rate it
+  // has, not the circle it is commanded: a fast robot's yaw rate lags a
+  // sharp command, and it swings wide (a Jackal braking from 2 m/s drives
+  // 0.8 m while its yaw rate builds up for 0.6 s; the circle of a slow,
+  // tight command stays within 0.25 m of it).
+  return drive_arc(pose, v_est_, w_est_, {v, w}, options_, 0.5 * map_->resolution(),
+                   [&](const Pose2& q) { return clearance(q.position(), need) >= floor_m; });
 }
 
 // Regulated pure pursuit towards `target`: the command, or a turn on the

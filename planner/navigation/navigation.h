@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <unordered_set>
 #include <vector>
@@ -27,6 +28,7 @@ struct NavigationOptions {
   double max_speed_mps = 2.0;      // limits the follower respects (the robot's)
   double max_yaw_rate_dps = 90.0;
   double max_accel_mps2 = 2.5;
+  double max_yaw_accel_dps2 = 360.0;
   double lookahead_m = 1.5;        // waypoint distance along the path (published code: 15 poses at 0.1 m)
   double goal_tolerance_m = 0.5;
   double goal_snap_radius_m = 1.0; // a goal in an inflated cell moves to the nearest free one
@@ -109,6 +111,14 @@ struct DriveCommand {
   double w_radps = 0.0;
 };
 
+// The path a robot with o's limits (speed, yaw rate, their accelerations)
+// drives from speed v0 and yaw rate w0 when given cmd for o.arc_check_s,
+// then braked to a stop along cmd's curvature, and 0.1 m beyond: visit
+// sees a pose every step_m or less and returns false to stop (then so does
+// drive_arc). Navigation checks every command's arc along it.
+bool drive_arc(const Pose2& pose, double v0, double w0, DriveCommand cmd, const NavigationOptions& o,
+               double step_m, const std::function<bool(const Pose2&)>& visit);
+
 class Navigation {
  public:
   explicit Navigation(const NavigationOptions& options);
@@ -164,6 +174,7 @@ class Navigation {
 
   double last_t_ = -1.0;
   double v_est_ = 0.0;  // the robot's speed, from the commands and its acceleration limit
+  double w_est_ = 0.0;  // its yaw rate, the same way (the yaw acceleration limit)
   double last_kappa_ = 0.0;  // the curvature of the last arc driven (checked)
 
   bool plan(const Pose2& pose);

@@ -57,7 +57,7 @@ struct TareOptions {
   // Ours: before "done" while targets are left that no viewpoint covers,
   // each is looked at once from a view point (planner/common/look_backlog.h).
   bool look_at_unreachable = true;
-  LookBacklogOptions look = {.max_distance_m = 5.0};  // derived = 0.5 E
+  LookBacklogOptions look;  // no distance limit (configs/tare.yaml, look_max_distance_m)
 };
 
 enum class SubspaceState : uint8_t { kUnseen, kExploring, kCovered };

@@ -122,7 +122,6 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"oracle.rays", {180, [](const RunConfig& c) { return c.options<OracleOptions>("oracle").rays; }}},
       {"tare.coverage_range_m", {3.5, [](const RunConfig& c) { return c.options<TareOptions>("tare").coverage_range_m; }}},
       {"tare.horizon_m", {7.0, [](const RunConfig& c) { return c.options<TareOptions>("tare").horizon_m; }}},
-      {"tare.look_max_distance_m", {1.75, [](const RunConfig& c) { return c.options<TareOptions>("tare").look.max_distance_m; }}},
   };
   return e;
 }

@@ -272,6 +272,58 @@ double drive(Navigation* nav, const OccupancyGrid& g, Pose2* pose, std::vector<N
   return closest;
 }
 
+TEST(Navigation, TheArcCheckedIsTheOneTheRobotDrives) {
+  // A Jackal's limits: 2 m/s and 229 deg/s, but 2.5 m/s^2 and 360 deg/s^2.
+  // Rolling at 2 m/s it is given the slow, sharp turn (0.25 m/s, -2 rad/s)
+  // navigation chose on a soak world before it touched a mapped wall: that
+  // command's circle, 0.125 m in radius, stays within 0.25 m of the robot,
+  // but the robot, braking, drives 0.8 m while its yaw rate builds up.
+  NavigationOptions o;
+  o.max_speed_mps = 2.0;
+  o.max_yaw_rate_dps = 229.0;
+  o.max_accel_mps2 = 2.5;
+  o.max_yaw_accel_dps2 = 360.0;
+  const DriveCommand cmd{0.25, -2.0};
+  std::vector<Pose2> checked;
+  EXPECT_TRUE(drive_arc({0.0, 0.0, 0.0}, 2.0, 0.0, cmd, o, 0.05, [&](const Pose2& q) {
+    checked.push_back(q);
+    return true;
+  }));
+  ASSERT_FALSE(checked.empty());
+  double farthest = 0.0;
+  for (const Pose2& q : checked) farthest = std::max(farthest, std::hypot(q.x, q.y));
+  EXPECT_GT(farthest, 0.7) << "the arc checked is the commanded circle, not the one driven";
+  // The same law, integrated finely here: the robot stops where the check
+  // says (the last 0.1 m are the margin beyond the stop).
+  double v = 2.0, w = 0.0, t = 0.0, x = 0.0, y = 0.0, yaw = 0.0;
+  const double dt = 1e-4, kappa = cmd.w_radps / cmd.v_mps, w_max = deg_to_rad(o.max_yaw_rate_dps);
+  while (t < o.arc_check_s || v > 1e-3) {
+    const bool braking = t >= o.arc_check_s;
+    v = std::clamp(braking ? 0.0 : cmd.v_mps, v - o.max_accel_mps2 * dt, v + o.max_accel_mps2 * dt);
+    const double wc = std::clamp(braking ? kappa * v : cmd.w_radps, -w_max, w_max);
+    w = std::clamp(wc, w - deg_to_rad(o.max_yaw_accel_dps2) * dt, w + deg_to_rad(o.max_yaw_accel_dps2) * dt);
+    x += v * std::cos(yaw) * dt;
+    y += v * std::sin(yaw) * dt;
+    yaw += w * dt;
+    t += dt;
+  }
+  const Pose2& end = checked.back();
+  EXPECT_NEAR(std::hypot(end.x - x, end.y - y), 0.1, 0.03);
+  // The check stops at the first pose it is refused, and says so.
+  int seen = 0;
+  EXPECT_FALSE(drive_arc({0.0, 0.0, 0.0}, 2.0, 0.0, cmd, o, 0.05, [&](const Pose2& q) {
+    ++seen;
+    return q.x < 0.3;
+  }));
+  EXPECT_LT(seen, static_cast<int>(checked.size()));
+  // Backing off from rest: every pose lies behind the start.
+  EXPECT_TRUE(drive_arc({0.0, 0.0, 0.0}, 0.0, 0.0, {-0.3, 0.0}, o, 0.05, [&](const Pose2& q) {
+    EXPECT_LT(q.x, 1e-9);
+    EXPECT_NEAR(q.y, 0.0, 1e-9);
+    return true;
+  }));
+}
+
 TEST(Navigation, DoesNotTouchAMappedCorner) {
   // A 2 m x 3 m block rises from the bottom edge; the goal lies behind it,
   // so the path turns around its top corner at (4, 3).
