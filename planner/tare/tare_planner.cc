@@ -331,11 +331,19 @@ PlannerDecision TarePlanner::plan(const PlannerInput& in) {
 PlannerDecision TarePlanner::done_or_look(const OccupancyGrid& map, const Costmap* costmap, Vec2 robot, double t) {
   debug_.has_target = false;
   if (!options_.look_at_unreachable) return PlannerDecision::done();
-  // Every frontier cell left (given up, blacklisted or out of every
-  // viewpoint's sight) is a place to look at; the backlog merges them
-  // into places and forgets the ones it tried.
+  // Every frontier left (given up, blacklisted or out of every
+  // viewpoint's sight) is a place to look at; the backlog merges its cells
+  // into places and forgets the ones it tried. Only frontier cells in a
+  // group of min_group_cells count, as for the frontier baseline's goals
+  // and TDLE's sweep: every stray cell of before (the unmapped corner of a
+  // low box, a hole in a wall seen at a grazing angle) was a look, three
+  // of them mapped next to nothing, and the strikes ended the looks before
+  // the room behind a slit got its turn (hazards soak worlds).
+  const FrontierCellOptions fo;
+  group_frontier_cells(frontier_, map.width(), map.height(), fo.group_radius_cells, &group_of_, &group_sizes_);
   const int cells = map.width() * map.height();
   for (int i = 0; i < cells && !looks_.exhausted(); ++i) {
+    if (group_of_[i] < 0 || group_sizes_[group_of_[i]] < fo.min_group_cells) continue;
     if (live_frontier(i)) looks_.add(map.center_of(map.cell_at(i)));
   }
   Vec2 p;

@@ -22,7 +22,8 @@
 // horizon holds nothing to cover. Replans every replan_period_s and when a
 // goal is reached or unreachable. Done when no target is left to cover;
 // targets no viewpoint covers (behind a slit, seen at a grazing angle) are
-// first looked at once each from a view point, as every planner here does.
+// first looked at once each from a view point, as every planner here does
+// (the frontier cells in groups of FrontierCellOptions::min_group_cells).
 #pragma once
 
 #include <cstdint>
@@ -73,6 +74,7 @@ class TarePlanner : public Planner {
   std::mt19937_64 rng_;
   int generation_ = -1;
   std::vector<uint8_t> frontier_;           // per map cell: the dense frontier predicate
+  std::vector<int> group_of_, group_sizes_;  // done_or_look's grouping of frontier_
   PhantomFrontiers phantom_{options_.phantom};  // the shared rule: no frontier where repeated looks saw nothing
   bool live_frontier(int i) const { return frontier_[i] && !phantom_.phantom_at(i); }
   std::unordered_set<uint64_t> covered_;      // global cells of surface observed from close by
