@@ -413,5 +413,13 @@ TEST(Tare, TargetsOutsideTheHorizonStayInTheGlobalTour) { expect_finishes_soak_w
 // 95.6 %. Unknown cells do not occlude now, as in TARE.
 TEST(Tare, AViewpointSeesThroughASlitAcrossUnknownCells) { expect_finishes_soak_world("tare", 108); }
 
+// The hazards world of seed 36 (33 x 21 m): the room behind the slit is
+// left for the looks before done. When every stray frontier cell was a
+// look, the unmapped corner of a low box beside the robot came first; three
+// such looks mapped next to nothing, the strikes ended the looks, and TARE
+// declared done at 95.3 % with the room's fan edges open. The looks go to
+// frontier groups of five cells now.
+TEST(Tare, TheLooksBeforeDoneReachTheRoomBehindASlit) { expect_finishes_soak_world("tare", 36); }
+
 }  // namespace
 }  // namespace hphs
