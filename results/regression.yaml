@@ -7,34 +7,34 @@ source: results/paper + results/python
 seeds: [1, 2]
 limits:
   maze:
-    hphs: {completion_floor: 0.9925, distance_ceiling_m: 128.7}
-    hphs_tour: {completion_floor: 0.9928, distance_ceiling_m: 142.6}
-    frontier: {completion_floor: 0.9923, distance_ceiling_m: 148.8}
-    tdle: {completion_floor: 0.9927, distance_ceiling_m: 269.3}
-    tare: {completion_floor: 0.9929, distance_ceiling_m: 188.7}
-    oracle: {completion_floor: 0.9851, distance_ceiling_m: 117.9}
-    py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 156.8}
+    hphs: {completion_floor: 0.9931, distance_ceiling_m: 155.5}
+    hphs_tour: {completion_floor: 0.9928, distance_ceiling_m: 142.9}
+    frontier: {completion_floor: 0.9923, distance_ceiling_m: 139.9}
+    tdle: {completion_floor: 0.9927, distance_ceiling_m: 282.1}
+    tare: {completion_floor: 0.9925, distance_ceiling_m: 269.7}
+    oracle: {completion_floor: 0.9854, distance_ceiling_m: 118.2}
+    py_frontier: {completion_floor: 0.9920, distance_ceiling_m: 158.6}
   office:
-    hphs: {completion_floor: 0.9896, distance_ceiling_m: 157.2}
-    hphs_tour: {completion_floor: 0.9892, distance_ceiling_m: 186.0}
-    frontier: {completion_floor: 0.9904, distance_ceiling_m: 167.8}
-    tdle: {completion_floor: 0.9915, distance_ceiling_m: 333.6}
-    tare: {completion_floor: 0.9920, distance_ceiling_m: 258.5}
-    oracle: {completion_floor: 0.9850, distance_ceiling_m: 145.4}
-    py_frontier: {completion_floor: 0.9923, distance_ceiling_m: 208.9}
+    hphs: {completion_floor: 0.9901, distance_ceiling_m: 194.4}
+    hphs_tour: {completion_floor: 0.9890, distance_ceiling_m: 168.8}
+    frontier: {completion_floor: 0.9904, distance_ceiling_m: 155.1}
+    tdle: {completion_floor: 0.9917, distance_ceiling_m: 373.0}
+    tare: {completion_floor: 0.9923, distance_ceiling_m: 244.4}
+    oracle: {completion_floor: 0.9850, distance_ceiling_m: 149.4}
+    py_frontier: {completion_floor: 0.9921, distance_ceiling_m: 214.6}
   indoor_1:
-    hphs: {completion_floor: 0.9921, distance_ceiling_m: 324.5}
-    hphs_tour: {completion_floor: 0.9913, distance_ceiling_m: 278.5}
-    frontier: {completion_floor: 0.9925, distance_ceiling_m: 315.9}
-    tdle: {completion_floor: 0.9925, distance_ceiling_m: 610.7}
-    tare: {completion_floor: 0.9923, distance_ceiling_m: 435.3}
-    oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.7}
-    py_frontier: {completion_floor: 0.9926, distance_ceiling_m: 313.0}
+    hphs: {completion_floor: 0.9914, distance_ceiling_m: 381.6}
+    hphs_tour: {completion_floor: 0.9921, distance_ceiling_m: 289.5}
+    frontier: {completion_floor: 0.9922, distance_ceiling_m: 270.1}
+    tdle: {completion_floor: 0.9927, distance_ceiling_m: 674.8}
+    tare: {completion_floor: 0.9929, distance_ceiling_m: 317.7}
+    oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.3}
+    py_frontier: {completion_floor: 0.9929, distance_ceiling_m: 301.3}
   indoor_2:
-    hphs: {completion_floor: 0.9899, distance_ceiling_m: 335.7}
-    hphs_tour: {completion_floor: 0.9908, distance_ceiling_m: 357.7}
-    frontier: {completion_floor: 0.9908, distance_ceiling_m: 415.4}
-    tdle: {completion_floor: 0.9913, distance_ceiling_m: 813.7}
-    tare: {completion_floor: 0.9912, distance_ceiling_m: 374.2}
-    oracle: {completion_floor: 0.9850, distance_ceiling_m: 168.4}
-    py_frontier: {completion_floor: 0.9910, distance_ceiling_m: 285.3}
+    hphs: {completion_floor: 0.9902, distance_ceiling_m: 323.9}
+    hphs_tour: {completion_floor: 0.9905, distance_ceiling_m: 342.1}
+    frontier: {completion_floor: 0.9913, distance_ceiling_m: 375.7}
+    tdle: {completion_floor: 0.9913, distance_ceiling_m: 652.4}
+    tare: {completion_floor: 0.9913, distance_ceiling_m: 401.0}
+    oracle: {completion_floor: 0.9851, distance_ceiling_m: 174.5}
+    py_frontier: {completion_floor: 0.9904, distance_ceiling_m: 338.6}

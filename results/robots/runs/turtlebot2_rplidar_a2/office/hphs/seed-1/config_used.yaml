@@ -219,7 +219,7 @@ tare:
   give_up_after_s: 60
   look_min_gain_cells: 50
   look_max_strikes: 3
-  look_max_distance_m: 5                    # derived = 0.5 E
+  look_max_distance_m: 1e+09
   seed: 1
 oracle:
   viewpoint_spacing_m: 1
