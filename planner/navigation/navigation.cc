@@ -664,9 +664,14 @@ DriveCommand Navigation::follow(const Pose2& pose) {
   if (found && std::fabs(cmd.v_mps) > 1e-6) last_kappa_ = cmd.w_radps / cmd.v_mps;
   if (!found && v_est_ > 0.1) return {0.0, last_kappa_ * v_est_};  // brake along the last arc first
   if (!found) {
-    // No arc keeps clear: turn on the spot towards the path just ahead, and
-    // let the stuck watchdog act if that does not free it.
-    const Vec2 target = path_.empty() ? goal_ : path_[std::min(path_index_ + 1, path_.size() - 1)];
+    // No arc keeps clear: turn on the spot towards the look-ahead point (the
+    // path's direction), and let the stuck watchdog act if that does not
+    // free it. Turned towards the next path point instead, a robot off the
+    // axis of a corridor barely wider than itself faced the wall it was
+    // near, found no arc clear, and stood still once aligned (a Jackal at
+    // the mouth of a generated hazards corridor, 0.88 m wide, until the
+    // oracle's goal was dropped).
+    const Vec2 target = path_.empty() ? goal_ : path_[std::max(j, std::min(path_index_ + 1, path_.size() - 1))];
     const Vec2 d = target - p;
     const double alpha = wrap_angle(std::atan2(d.y, d.x) - pose.yaw);
     const double w_max = deg_to_rad(options_.max_yaw_rate_dps);

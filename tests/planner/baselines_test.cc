@@ -7,12 +7,14 @@
 #include <numeric>
 #include <random>
 
+#include "app/robot_profile.h"
 #include "app/runner.h"
 #include "planner/common/coverage.h"
 #include "planner/common/tour.h"
 #include "planner/navigation/costmap.h"
 #include "planner/oracle/oracle_planner.h"
 #include "planner/tdle/tdle_planner.h"
+#include "sim/truth/generate.h"
 #include "test_util.h"
 
 namespace hphs {
@@ -178,6 +180,27 @@ TEST(Oracle, ExploresASmallSceneAndTravelsLessThanFrontierOnTheMaze) {
   EXPECT_EQ(o.summary.status, RunStatus::kComplete);
   EXPECT_GE(o.summary.completion, 0.99);
   EXPECT_LT(o.summary.distance_m, f.summary.distance_m);
+}
+
+// The Jackal's hazards soak world 129 (as scripts/soak.sh makes it for the
+// jackal_vlp16 preset): the corridor 0.2 to 0.4 m wider than the robot
+// opens off the hall. Arriving at its mouth off its axis, the robot found
+// no arc clear, turned on the spot towards the next path point, which
+// faced it to the wall, and stood there; every viewpoint past the
+// corridor was reported unreachable and the oracle ended stuck at 40 %.
+TEST(Oracle, AJackalEntersTheHazardsCorridorOffItsAxis) {
+  GenerateOptions g;
+  g.kind = "hazards";
+  g.seed = 129;
+  g.width_m = 15 + (129 * 7) % 26;
+  g.height_m = 12 + (129 * 5) % 19;
+  ConfigSources sources;
+  g.robot_radius_m = load_run_config("jackal_vlp16", {}, &sources).robot.radius_m;
+  const World world = generate_world(g);
+  const RunConfig config = load_run_config("jackal_vlp16", {}, &sources, world.bounds().area());
+  RunResult r = run_exploration(world, config, "oracle", 129);
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
+  EXPECT_GE(r.summary.completion, 0.99);
 }
 
 // A 50 m hall: most viewpoints lie beyond the map's first window (the
