@@ -665,15 +665,21 @@ DriveCommand Navigation::follow(const Pose2& pose) {
   if (!found && v_est_ > 0.1) return {0.0, last_kappa_ * v_est_};  // brake along the last arc first
   if (!found) {
     // No arc keeps clear: turn on the spot towards the look-ahead point (the
-    // path's direction), and let the stuck watchdog act if that does not
-    // free it. Turned towards the next path point instead, a robot off the
-    // axis of a corridor barely wider than itself faced the wall it was
-    // near, found no arc clear, and stood still once aligned (a Jackal at
-    // the mouth of a generated hazards corridor, 0.88 m wide, until the
-    // oracle's goal was dropped).
-    const Vec2 target = path_.empty() ? goal_ : path_[std::max(j, std::min(path_index_ + 1, path_.size() - 1))];
-    const Vec2 d = target - p;
-    const double alpha = wrap_angle(std::atan2(d.y, d.x) - pose.yaw);
+    // path's direction) or, once facing it, towards the next path point,
+    // and let the stuck watchdog act if that does not free it. Either
+    // alone leaves a robot facing a heading from which no arc is clear,
+    // standing still: towards the next point, a Jackal off the axis of a
+    // generated hazards corridor 0.88 m wide faced the wall it was near
+    // (the oracle ended stuck at 40 %, world 129); towards the look-ahead
+    // point, a Jackal on indoor 2 seed 3 stood facing it for 160 s, and HPHS
+    // gave up at 34 %.
+    const size_t next = path_.empty() ? 0 : std::min(path_index_ + 1, path_.size() - 1);
+    auto heading_error = [&](Vec2 target) {
+      const Vec2 d = target - p;
+      return wrap_angle(std::atan2(d.y, d.x) - pose.yaw);
+    };
+    double alpha = heading_error(path_.empty() ? goal_ : path_[std::max(j, next)]);
+    if (!path_.empty() && std::fabs(alpha) <= 0.05) alpha = heading_error(path_[next]);
     const double w_max = deg_to_rad(options_.max_yaw_rate_dps);
     cmd = {0.0, std::fabs(alpha) > 0.05 ? std::clamp(3.0 * alpha, -w_max, w_max) : 0.0};
   }

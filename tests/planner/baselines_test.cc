@@ -203,6 +203,19 @@ TEST(Oracle, AJackalEntersTheHazardsCorridorOffItsAxis) {
   EXPECT_GE(r.summary.completion, 0.99);
 }
 
+// The same fallback, the other way round: on indoor 2, seed 3, a Jackal
+// turned towards the look-ahead point (and no further) when no arc was
+// clear stood facing it for the rest of the run; every goal was reported
+// unreachable and HPHS gave up at 34 %.
+TEST(Oracle, AJackalWithNoArcClearTurnsUntilOneIs) {
+  const World world = load_world("worlds/indoor_2.yaml");
+  ConfigSources sources;
+  const RunConfig config = load_run_config("jackal_vlp16", {"configs/hphs.yaml"}, &sources, world.bounds().area());
+  RunResult r = run_exploration(world, config, "hphs", 3);
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
+  EXPECT_GE(r.summary.completion, 0.99);
+}
+
 // A 50 m hall: most viewpoints lie beyond the map's first window (the
 // robot maps 10 m, the window pads 6.4 m), and at its far end a corridor
 // 0.9 m wide (0.3 m wider than the robot) leads to a room. The oracle must
