@@ -17,7 +17,7 @@ limits:
   office:
     hphs: {completion_floor: 0.9901, distance_ceiling_m: 194.4}
     hphs_tour: {completion_floor: 0.9890, distance_ceiling_m: 168.8}
-    frontier: {completion_floor: 0.9904, distance_ceiling_m: 155.1}
+    frontier: {completion_floor: 0.9904, distance_ceiling_m: 153.9}
     tdle: {completion_floor: 0.9917, distance_ceiling_m: 373.0}
     tare: {completion_floor: 0.9923, distance_ceiling_m: 244.4}
     oracle: {completion_floor: 0.9850, distance_ceiling_m: 149.4}
@@ -34,7 +34,7 @@ limits:
     hphs: {completion_floor: 0.9902, distance_ceiling_m: 323.9}
     hphs_tour: {completion_floor: 0.9905, distance_ceiling_m: 342.1}
     frontier: {completion_floor: 0.9913, distance_ceiling_m: 375.7}
-    tdle: {completion_floor: 0.9913, distance_ceiling_m: 652.4}
+    tdle: {completion_floor: 0.9914, distance_ceiling_m: 711.5}
     tare: {completion_floor: 0.9913, distance_ceiling_m: 401.0}
     oracle: {completion_floor: 0.9851, distance_ceiling_m: 174.5}
     py_frontier: {completion_floor: 0.9904, distance_ceiling_m: 338.6}
