@@ -272,7 +272,7 @@ void Session::plan_cycle(double t) {
     status_ = RunStatus::kFailed;
     return;
   }
-  if (decision.kind == PlannerDecision::Kind::kGoal) nav_.set_goal(decision.goal, decision.look, decision.goal_id);
+  if (decision.kind == PlannerDecision::Kind::kGoal) nav_.set_goal(decision.goal, decision.look, decision.goal_id, decision.tolerance_m);
   if (hooks_.on_cycle) {
     PlannerDebug dbg = planner_->debug();
     CycleView view;

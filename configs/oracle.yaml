@@ -34,5 +34,11 @@ oracle:
                                 #   1 m (the nearest of equal counts) from a view point navigation picks on
                                 #   the robot's map, each place (0.6 m) once, at most this many; 0: none
                                 #   (the run ends stuck)
+  viewpoint_tolerance_m: 0.15   # a viewpoint counts as reached this close, not within navigation.goal_tolerance_m
+                                #   (0.5 m for the paper's robot): the cover predicts each view from the
+                                #   viewpoint's own cell, and a view through a slit changes within centimetres.
+                                #   Paper robot, generated hazards world 39 (a room seen only through a 0.41 m
+                                #   slit): stuck at 98.6 % after 516 m with 0.5 m, complete after 69 m with
+                                #   0.15 m; paper scenes, 10 seeds: 5364 -> 5386 m in all (m) [ours]
 # The tour: nearest neighbour from the robot, then 2-opt and Or-opt until
 # neither shortens it (planner/common/tour.h).

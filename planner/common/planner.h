@@ -59,6 +59,10 @@ struct PlannerDecision {
   // (GoalTracker gives each goal a new one); 0 for planners that match
   // reports by position.
   uint64_t goal_id = 0;
+  // How close the robot must come for the goal to count as reached (m);
+  // 0: navigation's goal_tolerance_m. For a planner whose goal is a pose
+  // that must be taken, not a place to be near (the oracle's viewpoints).
+  double tolerance_m = 0.0;
   static PlannerDecision keep() { return {}; }
   static PlannerDecision go(Vec2 g) { return {Kind::kGoal, g}; }
   static PlannerDecision look_at(Vec2 g) { return {Kind::kGoal, g, true}; }

@@ -27,7 +27,7 @@
 // interface and its input (planner/common/planner.h), the registry's entry and
 // context (planner/common/registry.h), and the types and helpers they reach (map,
 // scan, costmap, options structs). Raised whenever one of them changes.
-#define HPHS_PLUGIN_API_VERSION 2  // 2: PlannerDecision::Kind::kFail
+#define HPHS_PLUGIN_API_VERSION 3  // 2: PlannerDecision::Kind::kFail; 3: PlannerDecision::tolerance_m
 
 namespace hphs {
 

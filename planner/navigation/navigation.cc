@@ -11,7 +11,7 @@ namespace hphs {
 Navigation::Navigation(const NavigationOptions& options)
     : options_(options), costmap_(options.costmap) {}
 
-void Navigation::set_goal(Vec2 goal, bool look, uint64_t goal_id) {
+void Navigation::set_goal(Vec2 goal, bool look, uint64_t goal_id, double tolerance_m) {
   // Being wedged is the robot's state, not the goal's. A goal that replaces
   // another while driving keeps the stuck window, the recovery count (until
   // the robot has moved away from where the last recovery began) and a
@@ -25,6 +25,7 @@ void Navigation::set_goal(Vec2 goal, bool look, uint64_t goal_id) {
   }
   goal_ = goal;
   goal_id_ = goal_id;
+  tolerance_m_ = tolerance_m > 0.0 ? tolerance_m : options_.goal_tolerance_m;
   active_ = true;
   need_plan_ = true;
   look_ = look;
@@ -382,8 +383,7 @@ DriveCommand Navigation::command(const Pose2& pose, double t, std::vector<NavEve
 
 bool Navigation::at_goal(Vec2 p) const {
   const Vec2 end = path_.empty() ? goal_ : path_.back();
-  return distance(p, goal_) < options_.goal_tolerance_m ||
-         (!path_.empty() && distance(p, end) < 0.5 * options_.goal_tolerance_m);
+  return distance(p, goal_) < tolerance_m_ || (!path_.empty() && distance(p, end) < 0.5 * tolerance_m_);
 }
 
 DriveCommand Navigation::begin_recovery(Vec2 p, double t) {

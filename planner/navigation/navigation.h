@@ -125,8 +125,9 @@ class Navigation {
 
   // look: if no path reaches the goal, drive to a view point of it (see
   // view_point_range_m) instead of reporting it unreachable. goal_id comes
-  // back in every NavEvent about this goal.
-  void set_goal(Vec2 goal, bool look = false, uint64_t goal_id = 0);
+  // back in every NavEvent about this goal. tolerance_m > 0: the goal is
+  // reached this close instead of within goal_tolerance_m.
+  void set_goal(Vec2 goal, bool look = false, uint64_t goal_id = 0, double tolerance_m = 0.0);
   void clear_goal();
   bool active() const { return active_; }
   Vec2 goal() const { return goal_; }
@@ -154,6 +155,7 @@ class Navigation {
   bool blocked_check_ = false;
   Vec2 goal_;
   uint64_t goal_id_ = 0;
+  double tolerance_m_ = 0.5;  // this goal's (set_goal)
   std::vector<Vec2> path_;
   size_t path_index_ = 0;
   double last_plan_s_ = -1e9;

@@ -373,7 +373,11 @@ PlannerDecision OraclePlanner::plan(const PlannerInput& in) {
   debug_.has_target = true;
   debug_.target = g;
   if (goal_.active() && in.navigating && distance(g, goal_.goal()) < 1.0) return PlannerDecision::keep();
-  return goal_.go(g, in.time_s);
+  PlannerDecision d = goal_.go(g, in.time_s);
+  // The viewpoint itself is taken as a pose; an intermediate goal on the
+  // way to it is a place to pass.
+  if (same_point(g, raster_center(cand_[order_.front()]))) d.tolerance_m = options_.viewpoint_tolerance_m;
+  return d;
 }
 
 PlannerDecision OraclePlanner::close_look(const PlannerInput& in) {

@@ -60,6 +60,10 @@ struct OracleOptions {
   // at the observable cells still unknown from view points navigation
   // picks on the robot's map, each place once, at most this many.
   int max_close_looks = 40;
+  // A viewpoint counts as reached this close (m), not within navigation's
+  // goal tolerance: its view was predicted from its own cell, and a view
+  // through a slit changes within a few centimetres of the pose.
+  double viewpoint_tolerance_m = 0.15;
   // Set by the runner: navigation's lethal inflation (m).
   double lethal_radius_m = 0.35;
 };

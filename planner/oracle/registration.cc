@@ -22,6 +22,7 @@ void read_oracle(MapReader& r, OracleOptions* o) {
   r.get("finish_completion", &o->finish_completion, Range::closed(0.0, 1.0));
   r.get("max_unreachable", &o->max_unreachable, Range::closed(1, 100));
   r.get("max_close_looks", &o->max_close_looks, Range::closed(0, 100000));
+  r.get("viewpoint_tolerance_m", &o->viewpoint_tolerance_m, Range{0.0, 10.0, true});
   r.finish();
 }
 

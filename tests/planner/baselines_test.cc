@@ -267,11 +267,14 @@ TEST(Oracle, NeverClaimsDoneBelowItsFinishCompletion) {
 // covers cells that the LiDAR's columns, cast from the poses the robot
 // really stops at, pass between; once no viewpoint adds a cell, the oracle
 // looks at what is left from view points of its own map. Without those
-// looks its tour ended at 98.1 % and the run stuck.
+// looks its tour ended at 98.1 % and the run stuck. (Since viewpoints are
+// taken within 0.15 m the tour alone finishes here; the looks are tested
+// with viewpoints counted reached within navigation's 0.5 m, as before.)
 TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
   const World w = test::soak_world(9);
   RunConfig config;
   config.sim.max_time_s = 1200;
+  config.options<OracleOptions>("oracle").viewpoint_tolerance_m = config.navigation.goal_tolerance_m;
   RunResult r = run_exploration(w, config, "oracle", 9);
   EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
   EXPECT_GE(r.summary.completion, 0.99);
@@ -281,6 +284,28 @@ TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
   RunResult without = run_exploration(w, config, "oracle", 9);
   EXPECT_NE(without.summary.status, RunStatus::kComplete);
   EXPECT_LT(without.summary.completion, 0.99);
+}
+
+// The hazards world of seed 39 as scripts/soak.sh makes it (28 x 17 m): a
+// room seen only through a 0.41 m slit. The cells at the edges of the
+// views through it are seen from the viewpoints' own cells; the robot,
+// counted there within navigation's 0.5 m goal tolerance, stopped where
+// they were not in view, and the oracle shuttled along the corridor for
+// 516 m and ended stuck at 98.6 %. Taken within viewpoint_tolerance_m
+// (0.15 m), the viewpoints see what the cover predicted.
+TEST(Oracle, TakesItsViewpointsAsPosesNotPlacesNearby) {
+  const World w = test::soak_world(39);
+  RunConfig config;
+  config.sim.max_time_s = 1200;
+  RunResult r = run_exploration(w, config, "oracle", 39);
+  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
+  EXPECT_GE(r.summary.completion, 0.99);
+
+  config.options<OracleOptions>("oracle").viewpoint_tolerance_m = config.navigation.goal_tolerance_m;
+  config.sim.max_time_s = 400;
+  RunResult loose = run_exploration(w, config, "oracle", 39);
+  EXPECT_NE(loose.summary.status, RunStatus::kComplete);
+  EXPECT_GT(loose.summary.distance_m, 2.0 * r.summary.distance_m);
 }
 
 // The maze of seed 55 as scripts/soak.sh makes it (36 x 21 m). TDLE's

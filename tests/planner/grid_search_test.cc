@@ -204,6 +204,38 @@ TEST(Navigation, DrivesAStraightPathAndReportsArrival) {
   EXPECT_FALSE(nav.active());
 }
 
+// A goal's own tolerance (PlannerDecision::tolerance_m, the oracle's
+// viewpoints) replaces goal_tolerance_m for that goal only: the robot
+// drives on until it is that close, off the straight line too.
+TEST(Navigation, AGoalWithItsOwnToleranceIsReachedThatClose) {
+  OccupancyGrid g = test::grid_from_ascii(std::vector<std::string>(40, std::string(60, '.')));
+  NavigationOptions o;
+  for (const double tolerance : {0.0, 0.1}) {
+    Navigation nav(o);
+    nav.map_updated(g, {0, 0}, {59, 39});
+    const Vec2 goal{4.0, 2.5};
+    nav.set_goal(goal, false, /*goal_id=*/1, tolerance);
+    Pose2 pose{0.5, 1.0, 0.0};
+    std::vector<NavEvent> events;
+    const double dt = 0.02;
+    for (int i = 0; i < 2000 && events.empty(); ++i) {
+      DriveCommand c = nav.update(pose, i * dt, &events);
+      pose.x += c.v_mps * std::cos(pose.yaw) * dt;
+      pose.y += c.v_mps * std::sin(pose.yaw) * dt;
+      pose.yaw += c.w_radps * dt;
+    }
+    ASSERT_EQ(events.size(), 1u) << "tolerance " << tolerance;
+    EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
+    const double left = distance(pose.position(), goal);
+    if (tolerance > 0.0) {
+      EXPECT_LT(left, tolerance);
+    } else {
+      EXPECT_LT(left, o.goal_tolerance_m);
+      EXPECT_GT(left, 0.3) << "the default tolerance ends the drive early";
+    }
+  }
+}
+
 TEST(Navigation, ReportsAGoalBehindAWallAsUnreachable) {
   std::vector<std::string> rows(20, std::string(60, '.'));
   for (auto& r : rows) r[30] = '#';
