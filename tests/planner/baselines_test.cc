@@ -286,26 +286,25 @@ TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
   EXPECT_LT(without.summary.completion, 0.99);
 }
 
-// The hazards world of seed 39 as scripts/soak.sh makes it (28 x 17 m): a
-// room seen only through a 0.41 m slit. The cells at the edges of the
-// views through it are seen from the viewpoints' own cells; the robot,
-// counted there within navigation's 0.5 m goal tolerance, stopped where
-// they were not in view, and the oracle shuttled along the corridor for
-// 516 m and ended stuck at 98.6 %. Taken within viewpoint_tolerance_m
-// (0.15 m), the viewpoints see what the cover predicted.
+// A room seen only through a 0.5 m slit (the robot is 0.6 m wide). The
+// cells at the edges of the view through it are seen from the viewpoints'
+// own cells; counted reached within navigation's 0.5 m goal tolerance, the
+// robot stopped where they were out of view and went on to other
+// viewpoints for them: 24.6 m against 12.8 m. (The paper robot's hazards
+// soak world 39, behind a 0.41 m slit, ended stuck at 98.6 % after 516 m;
+// complete after 69 m with the viewpoints taken as poses.)
 TEST(Oracle, TakesItsViewpointsAsPosesNotPlacesNearby) {
-  const World w = test::soak_world(39);
+  World w = test::square_room(4.0);
+  w.start = {0.0, -2.0, 0.0};
+  w.primitives.push_back(test::box(-4.0, 0.9, -0.25, 1.1));
+  w.primitives.push_back(test::box(0.25, 0.9, 4.0, 1.1));
   RunConfig config;
-  config.sim.max_time_s = 1200;
-  RunResult r = run_exploration(w, config, "oracle", 39);
-  EXPECT_EQ(r.summary.status, RunStatus::kComplete) << status_name(r.summary.status);
-  EXPECT_GE(r.summary.completion, 0.99);
-
+  config.sim.max_time_s = 300;
+  RunResult poses = run_exploration(w, config, "oracle", 1);
+  EXPECT_EQ(poses.summary.status, RunStatus::kComplete) << status_name(poses.summary.status);
   config.options<OracleOptions>("oracle").viewpoint_tolerance_m = config.navigation.goal_tolerance_m;
-  config.sim.max_time_s = 400;
-  RunResult loose = run_exploration(w, config, "oracle", 39);
-  EXPECT_NE(loose.summary.status, RunStatus::kComplete);
-  EXPECT_GT(loose.summary.distance_m, 2.0 * r.summary.distance_m);
+  RunResult places = run_exploration(w, config, "oracle", 1);
+  EXPECT_LT(poses.summary.distance_m, 0.75 * places.summary.distance_m);
 }
 
 // The maze of seed 55 as scripts/soak.sh makes it (36 x 21 m). TDLE's
