@@ -476,47 +476,29 @@ std::optional<DriveCommand> Navigation::stuck_check(Vec2 p, double t, std::vecto
   return std::nullopt;
 }
 
-double Navigation::clearance(Vec2 p, double cap, double* unknown_edge) const {
+double Navigation::clearance(Vec2 p, double cap) const {
   const OccupancyGrid& map = *map_;
   const double res = map.resolution();
   const CellIndex c = map.cell_of(p);
   // The costmap's centre-to-centre distance bounds the answer from below
   // (p lies anywhere in its cell, the obstacle anywhere in its own): most
-  // points are decided without looking at the map. An unknown cell beside
-  // an occupied one lies a cell nearer at most.
+  // points are decided without looking at the map.
   if (map.contains(c)) {
     const double centre = std::sqrt(static_cast<double>(costmap_.dist2_at(map.index(c)))) * res;
-    const double slack = (unknown_edge != nullptr ? 2.0 : 1.0) * std::sqrt(2.0) * res;
-    if (centre - slack >= cap) {
-      if (unknown_edge != nullptr) *unknown_edge = cap;
-      return cap;
-    }
+    if (centre - std::sqrt(2.0) * res >= cap) return cap;
   }
   const int r = static_cast<int>(std::ceil(cap / res)) + 1;
-  double best2 = cap * cap, edge2 = cap * cap;
+  double best2 = cap * cap;
   for (int dy = -r; dy <= r; ++dy) {
     for (int dx = -r; dx <= r; ++dx) {
       const CellIndex q{c.x + dx, c.y + dy};
-      const CellState s = map.state(q);
-      if (s == CellState::kFree) continue;
+      if (map.state(q) != CellState::kOccupied) continue;
       const double x0 = q.x * res, y0 = q.y * res;
       const double ex = std::max({x0 - p.x, 0.0, p.x - (x0 + res)});
       const double ey = std::max({y0 - p.y, 0.0, p.y - (y0 + res)});
-      const double d2 = ex * ex + ey * ey;
-      if (s == CellState::kOccupied) {
-        best2 = std::min(best2, d2);
-      } else if (unknown_edge != nullptr && d2 < edge2) {
-        for (int k = 0; k < 8; ++k) {
-          static constexpr int kX[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kY[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-          if (map.state({q.x + kX[k], q.y + kY[k]}) == CellState::kOccupied) {
-            edge2 = d2;
-            break;
-          }
-        }
-      }
+      best2 = std::min(best2, ex * ex + ey * ey);
     }
   }
-  if (unknown_edge != nullptr) *unknown_edge = std::sqrt(edge2);
   return std::sqrt(best2);
 }
 
@@ -565,26 +547,13 @@ bool Navigation::arc_safe(const Pose2& pose, double v, double w, double start_cl
   // inside a cell mapped free.)
   const double keep = std::min(start_clearance, body + options_.tight_margin_m);
   const double floor_m = std::min(need, std::max(start_clearance - 0.005, keep));
-  // Gaps in an obstacle's outline (unknown cells beside occupied ones) are
-  // kept at the tight margin: the surface a cell mapped short of may lie
-  // in them (a low box's corner touched at 1.1 m/s, generated hazards
-  // worlds 18, 93, 120, 150, 72; a wall's end 1.8 cm into the next cell,
-  // rooms world 71). A robot already nearer may not get nearer. Only here:
-  // the slow-down and the costmap see occupied cells alone, so a path
-  // past such a gap is followed a little off its line.
-  double edge0 = 0.0;
-  clearance(pose.position(), body + options_.tight_margin_m, &edge0);
-  const double edge_floor = std::min(body + options_.tight_margin_m, edge0);
   // The arc the robot will really drive from the speed and yaw rate it
   // has, not the circle it is commanded: a fast robot's yaw rate lags a
   // sharp command, and it swings wide (a Jackal braking from 2 m/s drives
   // 0.8 m while its yaw rate builds up for 0.6 s; the circle of a slow,
   // tight command stays within 0.25 m of it).
   return drive_arc(pose, v_est_, w_est_, {v, w}, options_, 0.5 * map_->resolution(),
-                   [&](const Pose2& q) {
-                     double edge = 0.0;
-                     return clearance(q.position(), need, &edge) >= floor_m && edge >= edge_floor;
-                   });
+                   [&](const Pose2& q) { return clearance(q.position(), need) >= floor_m; });
 }
 
 // Regulated pure pursuit towards `target`: the command, or a turn on the

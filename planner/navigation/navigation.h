@@ -207,11 +207,8 @@ class Navigation {
   bool viewing_ = false;   // the current path ends at a view point of the goal
   CellIndex view_cell_;
   // Distance (m) from p to the nearest occupied cell's square, or `cap` if
-  // none lies closer. With `unknown_edge`, also the distance to the nearest
-  // square of an unknown cell beside an occupied one (8-neighbours), capped
-  // the same way: where an obstacle's outline has a gap (a low box's
-  // corner that no beam hit, the last few centimetres of a wall's end).
-  double clearance(Vec2 p, double cap, double* unknown_edge = nullptr) const;
+  // none lies closer.
+  double clearance(Vec2 p, double cap) const;
   // The arc driven with (v, w) from pose keeps the required clearance.
   bool arc_safe(const Pose2& pose, double v, double w, double start_clearance, double margin_m) const;
   DriveCommand command(const Pose2& pose, double t, std::vector<NavEvent>* events);

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
 #include <random>
 #include <string>
@@ -280,8 +279,7 @@ TEST(Navigation, AWedgedRobotIsReportedEvenWhenTheGoalKeepsChanging) {
 // Drives nav with the robot's limits (speed, yaw rate, accelerations, as
 // sim/truth/physics.cc applies them) until it reports; returns the smallest
 // distance from the robot's centre to an occupied cell's square.
-double drive(Navigation* nav, const OccupancyGrid& g, Pose2* pose, std::vector<NavEvent>* events, int steps,
-             const std::function<void(const Pose2&)>& each = nullptr) {
+double drive(Navigation* nav, const OccupancyGrid& g, Pose2* pose, std::vector<NavEvent>* events, int steps) {
   const double dt = 0.02, a = 2.5, wa = deg_to_rad(360.0), w_max = deg_to_rad(90.0);
   double v = 0.0, w = 0.0, closest = 1e9;
   for (int i = 0; i < steps && events->empty(); ++i) {
@@ -291,7 +289,6 @@ double drive(Navigation* nav, const OccupancyGrid& g, Pose2* pose, std::vector<N
     pose->x += v * std::cos(pose->yaw) * dt;
     pose->y += v * std::sin(pose->yaw) * dt;
     pose->yaw = wrap_angle(pose->yaw + w * dt);
-    if (each) each(*pose);
     const CellIndex c0 = g.cell_of(pose->position());
     for (int dy = -8; dy <= 8; ++dy) {
       for (int dx = -8; dx <= 8; ++dx) {
@@ -378,40 +375,6 @@ TEST(Navigation, DoesNotTouchAMappedCorner) {
     EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
     EXPECT_GT(closest, 0.3) << "the body (0.3 m) touched the block, start y " << start_y;
   }
-}
-
-// A corridor 0.8 m wide (the robot's 0.6 m plus 0.2 m) whose walls each
-// show one unknown cell on the corridor's side, 0.6 m apart: gaps in the
-// outline, where a surface the map has not placed may lie (a low box's
-// corner no beam hit). The costmap sees occupied cells only and plans down
-// the middle, 0.25 m from each gap's square; the drive keeps the body off
-// them by the tight margin, weaving past (it touched one before).
-TEST(Navigation, KeepsOffTheGapsInAnObstaclesOutline) {
-  std::vector<std::string> rows(30, std::string(60, '.'));
-  for (int y = 0; y < 30; ++y) {
-    if (y >= 11 && y < 19) continue;
-    for (int x = 10; x < 50; ++x) rows[29 - y][x] = '#';
-  }
-  rows[29 - 11][30] = ' ';
-  rows[29 - 18][36] = ' ';
-  OccupancyGrid g = test::grid_from_ascii(rows);
-  Navigation nav(NavigationOptions{});
-  nav.map_updated(g, {0, 0}, {59, 29});
-  nav.set_goal({5.5, 1.5});
-  Pose2 pose{0.5, 1.5, 0.3};
-  std::vector<NavEvent> events;
-  double to_bump = 1e9;
-  double closest = drive(&nav, g, &pose, &events, 5000, [&](const Pose2& q) {
-    for (auto [x0, y0] : {std::pair{3.0, 1.1}, std::pair{3.6, 1.8}}) {
-      const double ex = std::max({x0 - q.x, 0.0, q.x - x0 - 0.1});
-      const double ey = std::max({y0 - q.y, 0.0, q.y - y0 - 0.1});
-      to_bump = std::min(to_bump, std::hypot(ex, ey));
-    }
-  });
-  ASSERT_EQ(events.size(), 1u);
-  EXPECT_EQ(events[0].kind, NavEvent::Kind::kReached);
-  EXPECT_GT(closest, 0.3);
-  EXPECT_GT(to_bump, 0.3) << "the body (0.3 m) reached into an unknown cell of the outline";
 }
 
 TEST(Navigation, PassesACorridorAsWideAsTheRobotPlusTwentyCentimetres) {
