@@ -94,12 +94,19 @@ PlannerDecision decision_of(const py::handle& r, const std::string& name) {
     throw py::type_error("planner '" + name + "': plan() returned the string '" + s + "'; the only string is 'done'");
   }
   bool look = false;
+  double tolerance = 0.0;
   py::object goal = py::reinterpret_borrow<py::object>(r);
   if (py::isinstance<py::dict>(r)) {
     py::dict d = py::reinterpret_borrow<py::dict>(r);
     if (!d.contains("goal")) throw py::type_error("planner '" + name + "': plan() returned a dict without 'goal'");
     goal = d["goal"];
     if (d.contains("look")) look = py::cast<bool>(d["look"]);
+    if (d.contains("tolerance")) {
+      tolerance = py::cast<double>(d["tolerance"]);
+      if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+        throw py::value_error("planner '" + name + "': plan()'s 'tolerance' must be a positive number of metres");
+      }
+    }
   }
   if (!py::isinstance<py::sequence>(goal) || py::len(goal) != 2) {
     throw py::type_error("planner '" + name + "': plan() must return (x, y), {'goal': (x, y)}, None or 'done', not " +
@@ -110,7 +117,9 @@ PlannerDecision decision_of(const py::handle& r, const std::string& name) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
     throw py::value_error("planner '" + name + "': plan() returned a goal that is not finite");
   }
-  return look ? PlannerDecision::look_at(p) : PlannerDecision::go(p);
+  PlannerDecision decision = look ? PlannerDecision::look_at(p) : PlannerDecision::go(p);
+  decision.tolerance_m = tolerance;
+  return decision;
 }
 
 }  // namespace
@@ -149,6 +158,11 @@ PlannerDecision PyPlanner::plan(const PlannerInput& in) {
     d = decision_of(instance_.attr("plan")(handle), name_);
   } catch (py::error_already_set& e) {
     error_.emplace(std::move(e));
+  } catch (const py::builtin_exception& e) {
+    // decision_of's own TypeError or ValueError, its message already
+    // naming the planner.
+    e.set_error();
+    error_.emplace();
   } catch (const std::exception& e) {
     // A cast of the answer failed: a TypeError of its own.
     PyErr_SetString(PyExc_TypeError, ("planner '" + name_ + "': " + e.what()).c_str());

@@ -41,7 +41,9 @@ def register_planner(name, cls, summary=""):
       ``resolution_m``, ``lethal_radius_m``);
     - ``plan(self, obs)``: called once per LiDAR period with an
       ``Observation``; returns a goal ``(x, y)`` (or ``{"goal": (x, y),
-      "look": True}``), ``None`` to keep going, or ``"done"``;
+      "look": True}``, and ``"tolerance": m`` to count it reached only
+      that close instead of within navigation's goal tolerance), ``None``
+      to keep going, or ``"done"``;
     - ``debug(self)`` (optional): ``{"frontiers": [(x, y), ...], "target":
       (x, y)}`` for map.png and videos.
 

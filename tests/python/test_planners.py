@@ -117,3 +117,38 @@ def test_batch_with_a_python_planner(cli_env, tmp_path):
     assert "| py_frontier |" in table and "| frontier |" in table
     s = json.loads((tmp_path / "out" / "runs" / "two_rooms" / "py_frontier" / "seed-1" / "summary.json").read_text())
     assert s["planner"] == "py_frontier"
+
+
+def test_a_goal_may_carry_its_own_tolerance(two_rooms, tmp_path):
+    # The same goal 1.5 m ahead, counted reached within navigation's goal
+    # tolerance (0.5 m for the paper's robot) and within 0.1 m: the robot
+    # drives on until it is that close.
+    hphs_sim.register_planner("test_one_pose", pft.OnePose)
+    left = []
+    for tolerance in (0.0, 0.1):
+        cfg = tmp_path / ("one_pose_%g.yaml" % tolerance)
+        cfg.write_text("test_one_pose:\n  tolerance: %g\n" % tolerance)
+        pft.OnePose.reached.clear()
+        sim = hphs_sim.Simulation(two_rooms, planner="test_one_pose", config=[str(cfg)], seed=1, max_time_s=60)
+        sim.run()
+        assert sim.status == "complete"
+        (gx, gy), (x, y) = pft.OnePose.reached[0]
+        left.append(((x - gx) ** 2 + (y - gy) ** 2) ** 0.5)
+    assert left[0] > 0.3
+    assert left[1] < 0.15
+
+
+def test_a_bad_tolerance_is_a_value_error(two_rooms):
+    class BadTolerance:
+        name = "test_bad_tolerance"
+
+        def __init__(self, options, context):
+            pass
+
+        def plan(self, obs):
+            return {"goal": (0.0, 0.0), "tolerance": -1}
+
+    hphs_sim.register_planner("test_bad_tolerance", BadTolerance)
+    sim = hphs_sim.Simulation(two_rooms, planner="test_bad_tolerance", seed=1, max_time_s=30)
+    with pytest.raises(ValueError, match="tolerance"):
+        sim.run()
