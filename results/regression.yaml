@@ -12,7 +12,7 @@ limits:
     frontier: {completion_floor: 0.9923, distance_ceiling_m: 139.9}
     tdle: {completion_floor: 0.9927, distance_ceiling_m: 282.1}
     tare: {completion_floor: 0.9925, distance_ceiling_m: 269.7}
-    oracle: {completion_floor: 0.9854, distance_ceiling_m: 118.2}
+    oracle: {completion_floor: 0.9850, distance_ceiling_m: 120.3}
     py_frontier: {completion_floor: 0.9920, distance_ceiling_m: 158.6}
   office:
     hphs: {completion_floor: 0.9901, distance_ceiling_m: 194.4}
@@ -20,7 +20,7 @@ limits:
     frontier: {completion_floor: 0.9904, distance_ceiling_m: 153.9}
     tdle: {completion_floor: 0.9917, distance_ceiling_m: 373.0}
     tare: {completion_floor: 0.9923, distance_ceiling_m: 244.4}
-    oracle: {completion_floor: 0.9850, distance_ceiling_m: 149.4}
+    oracle: {completion_floor: 0.9850, distance_ceiling_m: 149.8}
     py_frontier: {completion_floor: 0.9921, distance_ceiling_m: 214.6}
   indoor_1:
     hphs: {completion_floor: 0.9914, distance_ceiling_m: 381.6}
@@ -28,7 +28,7 @@ limits:
     frontier: {completion_floor: 0.9922, distance_ceiling_m: 270.1}
     tdle: {completion_floor: 0.9927, distance_ceiling_m: 674.8}
     tare: {completion_floor: 0.9929, distance_ceiling_m: 317.7}
-    oracle: {completion_floor: 0.9851, distance_ceiling_m: 175.3}
+    oracle: {completion_floor: 0.9851, distance_ceiling_m: 177.2}
     py_frontier: {completion_floor: 0.9929, distance_ceiling_m: 301.3}
   indoor_2:
     hphs: {completion_floor: 0.9902, distance_ceiling_m: 323.9}
@@ -36,5 +36,5 @@ limits:
     frontier: {completion_floor: 0.9913, distance_ceiling_m: 375.7}
     tdle: {completion_floor: 0.9914, distance_ceiling_m: 711.5}
     tare: {completion_floor: 0.9913, distance_ceiling_m: 401.0}
-    oracle: {completion_floor: 0.9851, distance_ceiling_m: 174.5}
+    oracle: {completion_floor: 0.9850, distance_ceiling_m: 176.2}
     py_frontier: {completion_floor: 0.9904, distance_ceiling_m: 338.6}

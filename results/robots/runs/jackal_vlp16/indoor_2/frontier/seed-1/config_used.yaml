@@ -234,3 +234,4 @@ oracle:
   finish_completion: 0.99
   max_unreachable: 2
   max_close_looks: 40
+  viewpoint_tolerance_m: 0.15

@@ -235,3 +235,4 @@ oracle:
   finish_completion: 0.99
   max_unreachable: 2
   max_close_looks: 40
+  viewpoint_tolerance_m: 0.15
