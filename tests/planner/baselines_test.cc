@@ -241,16 +241,23 @@ TEST(Oracle, ReachesViewpointsOutsideTheMapWindowAndThroughANarrowCorridor) {
   EXPECT_EQ(r.map.state(r.map.cell_of({45.0, 10.0})), CellState::kFree);
 }
 
+// A 4 m room whose far part lies behind a wall with a 0.5 m slit (the
+// robot is 0.6 m wide): seen only through the slit.
+World room_behind_a_slit() {
+  World w = test::square_room(4.0);
+  w.start = {0.0, -2.0, 0.0};
+  w.primitives.push_back(test::box(-4.0, 0.9, -0.25, 1.1));
+  w.primitives.push_back(test::box(0.25, 0.9, 4.0, 1.1));
+  return w;
+}
+
 TEST(Oracle, NeverClaimsDoneBelowItsFinishCompletion) {
   // A room beyond a gap narrower than the robot: unreachable, seen only
   // through the gap. The observable region excludes what no pose sees; the
   // edges of the view cone are seen only from poses closer to the gap than
   // navigation's goal tolerance brings the robot, so the oracle may fall
   // short: then it must not say "complete".
-  World w = test::square_room(4.0);
-  w.start = {0.0, -2.0, 0.0};
-  w.primitives.push_back(test::box(-4.0, 0.9, -0.25, 1.1));
-  w.primitives.push_back(test::box(0.25, 0.9, 4.0, 1.1));
+  const World w = room_behind_a_slit();
   RunConfig config;
   config.sim.max_time_s = 300;
   config.sim.stuck_timeout_s = 20;
@@ -294,10 +301,7 @@ TEST(Oracle, LooksAtWhatItsViewpointsMissedUntilItFinishes) {
 // soak world 39, behind a 0.41 m slit, ended stuck at 98.6 % after 516 m;
 // complete after 69 m with the viewpoints taken as poses.)
 TEST(Oracle, TakesItsViewpointsAsPosesNotPlacesNearby) {
-  World w = test::square_room(4.0);
-  w.start = {0.0, -2.0, 0.0};
-  w.primitives.push_back(test::box(-4.0, 0.9, -0.25, 1.1));
-  w.primitives.push_back(test::box(0.25, 0.9, 4.0, 1.1));
+  const World w = room_behind_a_slit();
   RunConfig config;
   config.sim.max_time_s = 300;
   RunResult poses = run_exploration(w, config, "oracle", 1);
