@@ -65,6 +65,9 @@ GroundTruthOptions ground_truth_options(const RunConfig& config) {
 // at the contact point or next to it (one cell: the point lies on the
 // obstacle's surface, which the mapper puts in the cell the return fell in
 // or its neighbour) when the episode began.
+// Half the front arc a stall marks (Session::feel_stall): 30 deg.
+constexpr double kStallArcHalfRad = kPi / 6.0;
+
 bool contact_mapped(const OccupancyGrid& map, Vec2 point) {
   const CellIndex c = map.cell_of(point);
   for (int dy = -1; dy <= 1; ++dy) {
@@ -362,8 +365,9 @@ void Session::feel_contacts(const Pose2& truth) {
 }
 
 // Stall detection: a window of steps that all asked the robot forward, over
-// which the estimate moved less than a fifth of what was asked, ends in a
-// mark at the point half a cell past the body's front, along the heading.
+// which the estimate moved less than a fifth of what was asked, ends in
+// marks half a cell past the body's front, on the arc +-30 deg about the
+// heading.
 // A step that does not ask forward (a turn on the spot, a back-off) closes
 // the window without a verdict.
 void Session::feel_stall(double v, const Pose2& belief) {
@@ -382,11 +386,22 @@ void Session::feel_stall(double v, const Pose2& belief) {
   const double moved = distance(belief.position(), stall_from_);
   stall_start_s_ = -1.0;
   if (moved >= 0.2 * stall_asked_m_) return;
+  // A stall says the front pushes against something, not where across the
+  // front: the arc of kStallArcHalfRad either side of the heading is marked,
+  // at most half a cell between marks. (One point on the heading, as
+  // before: the robot touched the same box beside its mark seconds later,
+  // the contact then counted mapped. TurtleBot3 Burger, generated hazards
+  // worlds 24 and 93 with HPHS, 135 with TARE: 1 mapped contact each, 0
+  // with the arc; stalls 1, 4, 5 -> 1, 1, 1.)
   const double d = config_.robot.radius_m + 0.5 * config_.mapper.resolution_m;
-  mark_felt({belief.x + d * std::cos(belief.yaw), belief.y + d * std::sin(belief.yaw)});
+  const int n = static_cast<int>(std::ceil(2.0 * kStallArcHalfRad * d / (0.5 * config_.mapper.resolution_m)));
+  for (int k = 0; k <= n; ++k) {
+    const double a = belief.yaw - kStallArcHalfRad + 2.0 * kStallArcHalfRad * k / n;
+    mark_felt({belief.x + d * std::cos(a), belief.y + d * std::sin(a)});
+  }
   ++stalls_;
   if (trace_) {
-    std::fprintf(stderr, "t=%.2f stall: asked %.2f m, moved %.2f m; marked ahead\n", t, stall_asked_m_, moved);
+    std::fprintf(stderr, "t=%.2f stall: asked %.2f m, moved %.2f m; marked the front arc\n", t, stall_asked_m_, moved);
   }
 }
 

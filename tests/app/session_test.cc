@@ -95,7 +95,7 @@ TEST(Session, ABumperMarksWhatTheLidarPassesOver) {
 }
 
 // The same robot without a bumper: driven into the box, its wheels stall,
-// and the point ahead of its body is marked in its map (the beams over it
+// and the arc ahead of its body is marked in its map (the beams over it
 // do not clear it). Driven across the open room, or turned on the spot
 // against the box, nothing is marked.
 TEST(Session, AStallMarksWhatTheLidarPassesOver) {
@@ -112,11 +112,22 @@ TEST(Session, AStallMarksWhatTheLidarPassesOver) {
     config.lidar.mount_height_m = 0.3;
     Session s(w, config, "", 1);
     while (!s.finished()) s.run_scan_cycle(cmd);
+    struct Outcome {
+      CellState first;  // the box's cell on the heading
+      int second;       // stalls
+      OccupancyGrid map;
+    };
     const CellState at_box = s.map().state(s.map().cell_of({1.05, w.start.y}));
-    return std::make_pair(at_box, s.finish().summary.stalls);
+    OccupancyGrid map = s.map();
+    return Outcome{at_box, s.finish().summary.stalls, std::move(map)};
   };
   const auto pushed = run(world, DriveCommand{0.3, 0.0}, 1.0);
   EXPECT_EQ(pushed.first, CellState::kOccupied);
+  // Not one point: where across the front the box pushes back is unknown,
+  // and the robot touched a box again beside a single mark. The arc is
+  // marked: 0.1 m either side of the heading too, not 0.3 m.
+  for (double y : {-0.1, 0.1}) EXPECT_EQ(pushed.map.state(pushed.map.cell_of({1.05, y})), CellState::kOccupied) << y;
+  for (double y : {-0.3, 0.3}) EXPECT_NE(pushed.map.state(pushed.map.cell_of({1.05, y})), CellState::kOccupied) << y;
   EXPECT_GE(pushed.second, 1);
   const auto off = run(world, DriveCommand{0.3, 0.0}, 0.0);
   EXPECT_EQ(off.first, CellState::kFree);
