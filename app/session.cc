@@ -65,8 +65,8 @@ GroundTruthOptions ground_truth_options(const RunConfig& config) {
 // at the contact point or next to it (one cell: the point lies on the
 // obstacle's surface, which the mapper puts in the cell the return fell in
 // or its neighbour) when the episode began.
-// Half the front arc a stall marks (Session::feel_stall): 30 deg.
-constexpr double kStallArcHalfRad = kPi / 6.0;
+// Half the front arc a stall marks (Session::feel_stall): 60 deg.
+constexpr double kStallArcHalfRad = kPi / 3.0;
 
 bool contact_mapped(const OccupancyGrid& map, Vec2 point) {
   const CellIndex c = map.cell_of(point);
@@ -366,7 +366,7 @@ void Session::feel_contacts(const Pose2& truth) {
 
 // Stall detection: a window of steps that all asked the robot forward, over
 // which the estimate moved less than a fifth of what was asked, ends in
-// marks half a cell past the body's front, on the arc +-30 deg about the
+// marks half a cell past the body's front, on the arc +-60 deg about the
 // heading.
 // A step that does not ask forward (a turn on the spot, a back-off) closes
 // the window without a verdict.
@@ -388,11 +388,15 @@ void Session::feel_stall(double v, const Pose2& belief) {
   if (moved >= 0.2 * stall_asked_m_) return;
   // A stall says the front pushes against something, not where across the
   // front: the arc of kStallArcHalfRad either side of the heading is marked,
-  // at most half a cell between marks. (One point on the heading, as
-  // before: the robot touched the same box beside its mark seconds later,
-  // the contact then counted mapped. TurtleBot3 Burger, generated hazards
-  // worlds 24 and 93 with HPHS, 135 with TARE: 1 mapped contact each, 0
-  // with the arc; stalls 1, 4, 5 -> 1, 1, 1.)
+  // at most half a cell between marks, and navigation leaves it backwards
+  // rather than along the obstacle. One point on the heading, as before:
+  // the robot touched the same box beside its mark seconds later, the
+  // contact then counted mapped (TurtleBot3 Burger, generated hazards
+  // worlds 24 and 93 with HPHS, 135 with TARE: 1 mapped contact each; 0
+  // with an arc of +-30 or +-60 deg, stalls 1, 4, 5 -> 1, 1, 1 or 2). At
+  // +-30 deg the Burger's frontier run on indoor 2 (seed 3) slid along a
+  // pendulum's 0.8 m base disc, 2 cm high, and touched it 5 cm beside the
+  // arc (counted mapped); at +-60 deg it backs away.
   const double d = config_.robot.radius_m + 0.5 * config_.mapper.resolution_m;
   const int n = static_cast<int>(std::ceil(2.0 * kStallArcHalfRad * d / (0.5 * config_.mapper.resolution_m)));
   for (int k = 0; k <= n; ++k) {

@@ -20,7 +20,7 @@ struct RobotOptions {
   // Stall detection, for a robot without a bumper: when every command for
   // this long asked the robot forward and its odometry moved less than a
   // fifth of what was asked, the wheels pushed against something. The arc
-  // just ahead of the body (+-30 deg about the heading) is marked occupied
+  // just ahead of the body (+-60 deg about the heading) is marked occupied
   // in the robot's own map, at the bottom of the body, as the bumper marks a
   // contact (the drive sees the
   // stall: encoders that stop while the motors are driven). Without it a
