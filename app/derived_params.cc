@@ -120,15 +120,20 @@ const std::vector<Rule>& rules() {
          c.options<FrontierOptions>("frontier").min_group_cells =
              std::clamp(static_cast<int>(std::floor(cells + 1e-9)) + 1, 1, 5);
        }},
-      // Frontier cells this close join one group: 0.2 m, 2 cells at 0.1 m.
-      // Counted in cells, a 0.05 m map grouped only 0.1 m apart, and the
+      // Frontier cells this close join one group: 2 cells (the dense
+      // predicate's one-cell gaps along a shallow diagonal) and 0.15 m.
+      // Counted in cells only, a 0.05 m map grouped 0.1 m apart, and the
       // mouth of a corridor a TurtleBot3 Burger's LDS-01 saw at a slant
       // broke into crumbs below min_group_cells: generated hazards world 18
-      // ended complete at 74.3 %. At 3 cells 99.9 %, at 4 99.6 %.
-      {{"frontier.group_radius_cells", "= max(1, round(0.2 m / mapper.resolution_m))"},
+      // ended complete at 74.3 %; at 3 cells 99.9 %. [0.2 m, 4 cells at
+      // 0.05 m: world 18 99.6 %, but the speckle along walls joined into
+      // groups, and the TurtleBot2's runs on the paper scenes drove up to
+      // 32 % farther after 99 % (maze 164.2 -> 217.3 m, indoor 2 371.4 ->
+      // 478.6 m, means of seeds 1-3).]
+      {{"frontier.group_radius_cells", "= max(2, round(0.15 m / mapper.resolution_m))"},
        [](RunConfig& c) {
          c.options<FrontierOptions>("frontier").group_radius_cells =
-             std::max(1, static_cast<int>(std::lround(0.2 / c.mapper.resolution_m)));
+             std::max(2, static_cast<int>(std::lround(0.15 / c.mapper.resolution_m)));
        }},
       {{"frontier.progress_timeout_s", "= 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)"},
        [](RunConfig& c) { c.options<FrontierOptions>("frontier").progress_timeout_s = 60.0 / c.robot.max_speed_mps; }},

@@ -177,7 +177,7 @@ frontier:                   # --planner frontier (Orsulic et al. detection, Yama
   # min_group_cells: 5      # derived = min(5, floor(2 lethal_radius_m / mapper.resolution_m) + 1); paper robot: 5
                             #   groups smaller than this are ignored (cells): a passage navigation
                             #   passes with a cell to spare shows a frontier this wide
-  # group_radius_cells: 2   # derived = max(1, round(0.2 m / mapper.resolution_m)); paper robot: 2
+  # group_radius_cells: 2   # derived = max(2, round(0.15 m / mapper.resolution_m)); paper robot: 2
                             #   cells this close (Chebyshev, cells) join one group; 1 = 8-connected
   blacklist_radius_m: 1.0   # frontier cells this close to a dropped goal are ignored (m)
   # progress_timeout_s: 30.0 # derived = 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving); paper robot: 30.0

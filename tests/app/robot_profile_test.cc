@@ -86,7 +86,7 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"navigation.progress_timeout_s", {7.5 / 0.11, [](const RunConfig& c) { return c.navigation.progress_timeout_s; }}},
       // 2 x 0.155 / 0.1 = 3.1 cells, and one to spare.
       {"frontier.min_group_cells", {4, [](const RunConfig& c) { return c.options<FrontierOptions>("frontier").min_group_cells; }}},
-      // 0.2 m / 0.1 m (DerivedCellCounts below: at 0.05 m).
+      // round(0.15 m / 0.1 m) = 1, below the floor of 2 (DerivedCellCounts below: at 0.05 m).
       {"frontier.group_radius_cells", {2, [](const RunConfig& c) { return c.options<FrontierOptions>("frontier").group_radius_cells; }}},
       {"frontier.progress_timeout_s", {60.0 / 0.22, [](const RunConfig& c) { return c.options<FrontierOptions>("frontier").progress_timeout_s; }}},
       {"sim.max_time_s", {3600.0 / 0.22, [](const RunConfig& c) { return c.sim.max_time_s; }}},
@@ -138,7 +138,7 @@ TEST(DerivedCellCounts, FollowTheMapsResolution) {
     const HphsOptions& s = small.options<HphsOptions>("hphs");
     EXPECT_EQ(s.dense_check_min_cells, res == 0.1 ? 7 : 14);  // 0.7 m
     EXPECT_EQ(s.dense_group_radius_cells, res == 0.1 ? 3 : 6);  // 0.3 m
-    EXPECT_EQ(small.options<FrontierOptions>("frontier").group_radius_cells, res == 0.1 ? 2 : 4);  // 0.2 m
+    EXPECT_EQ(small.options<FrontierOptions>("frontier").group_radius_cells, res == 0.1 ? 2 : 3);  // 0.15 m, 2 at least
     RunConfig paper;
     paper.mapper.resolution_m = res;
     derive_parameters(&paper, {});
