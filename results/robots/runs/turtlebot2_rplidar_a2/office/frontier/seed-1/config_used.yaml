@@ -1,6 +1,6 @@
 # The values this run used (hphs-sim run): every option, those derived from the robot
 # and the sensor marked with their rule (app/derived_params.h). Loads as a --config file.
-# robot: turtlebot2_rplidar_a2 (/work/main/configs/robots/turtlebot2_rplidar_a2.yaml)
+# robot: turtlebot2_rplidar_a2 (/tmp/s27/src/configs/robots/turtlebot2_rplidar_a2.yaml)
 sim:
   step_hz: 50
   max_time_s: 5142.857142857143             # derived = max(3600 m, scene box area / 1 m) / robot.max_speed_mps
@@ -174,7 +174,7 @@ frontier:
   min_unknown_neighbours: 3
   min_free_neighbours: 3
   min_group_cells: 5                        # derived = min(5, floor(2 lethal_radius_m / mapper.resolution_m) + 1)
-  group_radius_cells: 2
+  group_radius_cells: 3                     # derived = max(2, round(0.15 m / mapper.resolution_m))
   blacklist_radius_m: 1
   progress_timeout_s: 85.71428571428572     # derived = 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)
   goal_check_radius_m: 0.5
