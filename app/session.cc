@@ -61,13 +61,13 @@ GroundTruthOptions ground_truth_options(const RunConfig& config) {
   return o;
 }
 
+// Half the front arc a stall marks (Session::feel_stall): 60 deg.
+constexpr double kStallArcHalfRad = kPi / 3.0;
+
 // A contact episode is "mapped" when the robot's map held an occupied cell
 // at the contact point or next to it (one cell: the point lies on the
 // obstacle's surface, which the mapper puts in the cell the return fell in
 // or its neighbour) when the episode began.
-// Half the front arc a stall marks (Session::feel_stall): 60 deg.
-constexpr double kStallArcHalfRad = kPi / 3.0;
-
 bool contact_mapped(const OccupancyGrid& map, Vec2 point) {
   const CellIndex c = map.cell_of(point);
   for (int dy = -1; dy <= 1; ++dy) {

@@ -37,8 +37,9 @@ robot:
                             #   the LiDAR maps
   stall_window_s: 1.0       # stall detection: when every command for this long drove the robot forward and
                             #   its odometry moved under a fifth of that, the arc just ahead of the body
-                            #   (+-60 deg) is marked occupied as the bumper marks a contact (a box under a 2-D LiDAR's plane
-                            #   no longer stops every path through it); summary.json counts them as `stalls`.
+                            #   (+-60 deg) is marked occupied as the bumper marks a contact (a box under a
+                            #   2-D LiDAR's plane no longer stops every path through it); summary.json counts
+                            #   them as `stalls`.
                             #   Paper scenes: no run stalls, no figure moves; 0 = off (s) [ours]
 
 lidar:

@@ -22,10 +22,10 @@ struct RobotOptions {
   // fifth of what was asked, the wheels pushed against something. The arc
   // just ahead of the body (+-60 deg about the heading) is marked occupied
   // in the robot's own map, at the bottom of the body, as the bumper marks a
-  // contact (the drive sees the
-  // stall: encoders that stop while the motors are driven). Without it a
-  // low box under a 2-D LiDAR's plane stops the robot on every path through
-  // it, and a planner gives up on what lies behind. 0 = off (s) [ours].
+  // contact (the drive sees the stall: encoders that stop while the motors
+  // are driven). Without it a low box under a 2-D LiDAR's plane stops the
+  // robot on every path through it, and a planner gives up on what lies
+  // behind. 0 = off (s) [ours].
   double stall_window_s = 1.0;
 };
 

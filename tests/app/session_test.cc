@@ -113,29 +113,29 @@ TEST(Session, AStallMarksWhatTheLidarPassesOver) {
     Session s(w, config, "", 1);
     while (!s.finished()) s.run_scan_cycle(cmd);
     struct Outcome {
-      CellState first;  // the box's cell on the heading
-      int second;       // stalls
       OccupancyGrid map;
+      int stalls;
+      // The box's face at lateral offset y from the heading.
+      CellState at_box(double y) const { return map.state(map.cell_of({1.05, y})); }
     };
-    const CellState at_box = s.map().state(s.map().cell_of({1.05, w.start.y}));
     OccupancyGrid map = s.map();
-    return Outcome{at_box, s.finish().summary.stalls, std::move(map)};
+    return Outcome{std::move(map), s.finish().summary.stalls};
   };
   const auto pushed = run(world, DriveCommand{0.3, 0.0}, 1.0);
-  EXPECT_EQ(pushed.first, CellState::kOccupied);
+  EXPECT_EQ(pushed.at_box(world.start.y), CellState::kOccupied);
   // Not one point: where across the front the box pushes back is unknown,
   // and the robot touched a box again beside a single mark. The arc is
   // marked: 0.1 m either side of the heading too, not 0.3 m.
-  for (double y : {-0.1, 0.1}) EXPECT_EQ(pushed.map.state(pushed.map.cell_of({1.05, y})), CellState::kOccupied) << y;
-  for (double y : {-0.3, 0.3}) EXPECT_NE(pushed.map.state(pushed.map.cell_of({1.05, y})), CellState::kOccupied) << y;
-  EXPECT_GE(pushed.second, 1);
+  for (double y : {-0.1, 0.1}) EXPECT_EQ(pushed.at_box(y), CellState::kOccupied) << y;
+  for (double y : {-0.3, 0.3}) EXPECT_NE(pushed.at_box(y), CellState::kOccupied) << y;
+  EXPECT_GE(pushed.stalls, 1);
   const auto off = run(world, DriveCommand{0.3, 0.0}, 0.0);
-  EXPECT_EQ(off.first, CellState::kFree);
-  EXPECT_EQ(off.second, 0);
+  EXPECT_EQ(off.at_box(world.start.y), CellState::kFree);
+  EXPECT_EQ(off.stalls, 0);
   World open_room = test::square_room(4.0);
   open_room.start = {-3.0, 0.0, 0.0};  // 6 m of free floor ahead: 8 s at 0.3 m/s stops short of the wall
-  EXPECT_EQ(run(open_room, DriveCommand{0.3, 0.0}, 1.0).second, 0);
-  EXPECT_EQ(run(world, DriveCommand{0.0, 0.8}, 1.0).second, 0);
+  EXPECT_EQ(run(open_room, DriveCommand{0.3, 0.0}, 1.0).stalls, 0);
+  EXPECT_EQ(run(world, DriveCommand{0.0, 0.8}, 1.0).stalls, 0);
 }
 
 // A goal handed to navigation is driven to and reported reached.
