@@ -51,6 +51,16 @@ double watchdog_distance_m(double floor_m, double scene_area_m2, double strip_m)
   return std::max(floor_m, std::ceil(scene_area_m2 / strip_m));
 }
 
+// The frontier baseline's grouping of frontier cells, which TDLE's sweep
+// shares (the rules' comments below).
+int frontier_min_group_cells(const RunConfig& c) {
+  const double cells = 2.0 * c.navigation.costmap.lethal_radius_m / c.mapper.resolution_m;
+  return std::clamp(static_cast<int>(std::floor(cells + 1e-9)) + 1, 1, 5);
+}
+int frontier_group_radius_cells(const RunConfig& c) {
+  return std::max(2, static_cast<int>(std::lround(0.15 / c.mapper.resolution_m)));
+}
+
 const std::vector<Rule>& rules() {
   static const std::vector<Rule> r = {
       {{"mapper.mapping_range_m", "= min(10 m, lidar.max_range_m) (the published 10 m ray cap, within the sensor)"},
@@ -115,11 +125,7 @@ const std::vector<Rule>& rules() {
       // Burger and 4 for the TurtleBot2: the TurtleBot2's frontier runs on
       // indoor 1 drove 427 -> 620 m, chasing small groups.]
       {{"frontier.min_group_cells", "= min(5, floor(2 lethal_radius_m / mapper.resolution_m) + 1)"},
-       [](RunConfig& c) {
-         const double cells = 2.0 * c.navigation.costmap.lethal_radius_m / c.mapper.resolution_m;
-         c.options<FrontierOptions>("frontier").min_group_cells =
-             std::clamp(static_cast<int>(std::floor(cells + 1e-9)) + 1, 1, 5);
-       }},
+       [](RunConfig& c) { c.options<FrontierOptions>("frontier").min_group_cells = frontier_min_group_cells(c); }},
       // Frontier cells this close join one group: 2 cells (the dense
       // predicate's one-cell gaps along a shallow diagonal) and 0.15 m.
       // Counted in cells only, a 0.05 m map grouped 0.1 m apart, and the
@@ -131,9 +137,16 @@ const std::vector<Rule>& rules() {
       // 32 % farther after 99 % (maze 164.2 -> 217.3 m, indoor 2 371.4 ->
       // 478.6 m, means of seeds 1-3).]
       {{"frontier.group_radius_cells", "= max(2, round(0.15 m / mapper.resolution_m))"},
+       [](RunConfig& c) { c.options<FrontierOptions>("frontier").group_radius_cells = frontier_group_radius_cells(c); }},
+      // TDLE's sweep looks for the frontier baseline's groups: with the
+      // defaults (2 cells, 5 cells) a TurtleBot3 Waffle Pi's 0.05 m maze
+      // corridors showed none at their mouths, and TDLE declared generated
+      // maze world 7 done at 11.8 %.
+      {{"tdle.sweep_min_group_cells", "= frontier.min_group_cells's rule"},
+       [](RunConfig& c) { c.options<TdleOptions>("tdle").sweep_cells.min_group_cells = frontier_min_group_cells(c); }},
+      {{"tdle.sweep_group_radius_cells", "= frontier.group_radius_cells's rule"},
        [](RunConfig& c) {
-         c.options<FrontierOptions>("frontier").group_radius_cells =
-             std::max(2, static_cast<int>(std::lround(0.15 / c.mapper.resolution_m)));
+         c.options<TdleOptions>("tdle").sweep_cells.group_radius_cells = frontier_group_radius_cells(c);
        }},
       {{"frontier.progress_timeout_s", "= 60 m / robot.max_speed_mps (a goal held as long as 60 m of driving)"},
        [](RunConfig& c) { c.options<FrontierOptions>("frontier").progress_timeout_s = 60.0 / c.robot.max_speed_mps; }},

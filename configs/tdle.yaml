@@ -23,6 +23,12 @@ tdle:
   ig_radius_m: 1.0              # IG counts the points within +-this of a candidate (m) [pub]
   resend_period_s: 0.7          # the goal is re-sent this often (s) [pub]; it is kept while still a
                                 #   frontier point and re-chosen once reached, unreachable or dropped [ours]
+  regrow_wait_s: 5.0            # a goal the filter dropped (seen) in a region that still holds frontier
+                                #   cells (the sweep's groups, no phantom) waits up to this long (s) for
+                                #   the trees to give that region region_min_points points again before a
+                                #   target is chosen: the trees lag the map, and a target chosen at once
+                                #   lies elsewhere and is kept until seen (a TurtleBot3 in a maze: 16 m
+                                #   legs between two corridors, each seen 3 m further per visit) [ours]
   blacklist_radius_m: 0.5       # points this close to a goal found unreachable, or reached twice while
                                 #   still a frontier, are dropped (m) [ours]
   idle_done_s: 20.0             # done once no point of the trees has been left for this long (s) and a
@@ -39,6 +45,9 @@ tdle:
                                 #   [ours: random trees can miss a corridor for 20 s]
   give_up_after_s: 60.0         # done once every goal for this long (100 at least) was unreachable, none reached
                                 #   between (planner/common/goal_tracker.h); 0: never [ours, every planner]
+  # sweep_min_group_cells: 5     # derived = frontier.min_group_cells's rule; paper robot: 5
+  # sweep_group_radius_cells: 2  # derived = frontier.group_radius_cells's rule; paper robot: 2
+                                #   (the sweep's frontier cells group as the frontier baseline's) [ours]
   sweep_min_gain_cells: 50      # a swept goal reached that maps fewer new cells than this and leaves
                                 #   its cell open is a strike (one no view point reached is none) ... [ours]
   max_sweep_strikes: 3          # ... and after this many strikes in a row the sweeps stop [ours]

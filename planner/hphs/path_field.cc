@@ -27,7 +27,9 @@ void PathField::rebuild(const Costmap& cm, int cx0, int cy0, int cx1, int cy1) {
           pass = map.state_at(i) == CellState::kFree && cm.traversable_at(i);
         }
       }
-      passable_[static_cast<size_t>(cy) * w_ + cx] = pass;
+      uint8_t& cell = passable_[static_cast<size_t>(cy) * w_ + cx];
+      if (cell != pass) changed_ = true;
+      cell = pass;
     }
   }
 }
@@ -45,6 +47,7 @@ void PathField::update(const Costmap& cm, int factor, const std::vector<CellChan
     h_ = floor_div(map.origin_y() + map.height() - 1, factor) - oy_ + 1;
     passable_.assign(static_cast<size_t>(w_) * h_, 0);
     rebuild(cm, 0, 0, w_ - 1, h_ - 1);
+    changed_ = true;
   } else {
     // A changed cell moves the inflation around it up to the lethal radius.
     // The coarse cells that covers are marked first, so that each is
@@ -74,10 +77,17 @@ void PathField::update(const Costmap& cm, int factor, const std::vector<CellChan
 }
 
 void PathField::expand(Vec2 from) {
-  const size_t n = passable_.size();
-  dist_.assign(n, -1.0f);
   int sx, sy;
   const int s = coarse_index(from, &sx, &sy);
+  // The distances are a function of the source cell and the passable
+  // cells alone: with neither changed they are those of the last
+  // expansion. (In HPHS's end game the termination's dense check expands
+  // every cycle, while the robot stays in one coarse cell for several.)
+  if (!changed_ && s == source_) return;
+  changed_ = false;
+  source_ = s;
+  const size_t n = passable_.size();
+  dist_.assign(n, -1.0f);
   if (s < 0) return;
   // Dijkstra with a bucket queue (Dial's): buckets half a cell wide, so a
   // step (at least a cell) always lands in a later bucket, and every label

@@ -44,6 +44,10 @@ class PathField {
   std::vector<uint8_t> dirty_;    // update(): coarse cells to rebuild (all 0 between calls)
   std::vector<int> dirty_list_;  // the search's queue: cells by distance, half a coarse cell a bucket
   int generation_ = -1;
+  // expand()'s source cell, and whether a cell's passability changed (or
+  // the grid was laid out anew) since: without either, dist_ stands.
+  int source_ = -1;
+  bool changed_ = true;
   const OccupancyGrid* map_ = nullptr;
   int coarse_index(Vec2 p, int* cx, int* cy) const;
   void rebuild(const Costmap& cm, int cx0, int cy0, int cx1, int cy1);

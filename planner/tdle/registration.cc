@@ -21,9 +21,12 @@ void read_tdle(MapReader& r, TdleOptions* o) {
   r.get("exact_below", &o->exact_below, Range::closed(1, 9));
   r.get("ig_radius_m", &o->ig_radius_m, Range{0.0, 100.0, true});
   r.get("resend_period_s", &o->resend_period_s, Range::closed(0.0, 3600.0));
+  r.get("regrow_wait_s", &o->regrow_wait_s, Range::closed(0.0, 3600.0));
   r.get("blacklist_radius_m", &o->blacklist_radius_m, Range::closed(0.0, 100.0));
   r.get("idle_done_s", &o->idle_done_s, kDurationRange);
   r.get("give_up_after_s", &o->give_up_after_s, Range::closed(0.0, 86400.0));
+  r.get("sweep_min_group_cells", &o->sweep_cells.min_group_cells, Range::closed(1, 1000));
+  r.get("sweep_group_radius_cells", &o->sweep_cells.group_radius_cells, Range::closed(1, 10));
   r.get("sweep_min_gain_cells", &o->sweep_min_gain_cells, Range::closed(0, 1e9));
   r.get("max_sweep_strikes", &o->max_sweep_strikes, Range::closed(0, 1e6));
   int seed = static_cast<int>(o->seed);

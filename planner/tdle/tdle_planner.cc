@@ -184,7 +184,7 @@ bool TdlePlanner::keep_point(const OccupancyGrid& map, const Costmap& costmap, V
 }
 
 bool TdlePlanner::sweepable(const OccupancyGrid& map, int i) const {
-  if (!frontier_cells_[i] || sweep_sizes_[sweep_group_of_[i]] < FrontierCellOptions{}.min_group_cells) return false;
+  if (!frontier_cells_[i] || sweep_sizes_[sweep_group_of_[i]] < options_.sweep_cells.min_group_cells) return false;
   const Vec2 p = map.center_of(map.cell_at(i));
   // Not keep_point's inflation and information filters: what the trees
   // missed lies in pockets and behind slits, where navigation snaps the
@@ -198,9 +198,8 @@ bool TdlePlanner::sweepable(const OccupancyGrid& map, int i) const {
 
 bool TdlePlanner::sweep_frontier_cells(const PlannerInput& in, Vec2* out) {
   const OccupancyGrid& map = *in.map;
-  const FrontierCellOptions fo;
-  group_frontier_cells(frontier_cells_, map.width(), map.height(), fo.group_radius_cells, &sweep_group_of_,
-                       &sweep_sizes_);
+  group_frontier_cells(frontier_cells_, map.width(), map.height(), options_.sweep_cells.group_radius_cells,
+                       &sweep_group_of_, &sweep_sizes_);
   // The nearest by path (Yamauchi, as the frontier baseline): the nearest
   // in a straight line is as often behind the wall beside the robot.
   const Costmap& cm = *in.costmap;
@@ -383,6 +382,21 @@ void TdlePlanner::sweep_if_idle(const PlannerInput& in) {
   }
 }
 
+bool TdlePlanner::region_has_frontier(const OccupancyGrid& map, const Box2& region) {
+  const FrontierCellOptions& fo = options_.sweep_cells;
+  group_frontier_cells(frontier_cells_, map.width(), map.height(), fo.group_radius_cells, &sweep_group_of_,
+                       &sweep_sizes_);
+  const CellIndex lo = map.cell_of({region.min_x, region.min_y}), hi = map.cell_of({region.max_x, region.max_y});
+  for (int y = std::max(lo.y, map.origin_y()); y <= std::min(hi.y, map.origin_y() + map.height() - 1); ++y) {
+    for (int x = std::max(lo.x, map.origin_x()); x <= std::min(hi.x, map.origin_x() + map.width() - 1); ++x) {
+      const int i = map.index({x, y});
+      if (!frontier_cells_[i] || sweep_sizes_[sweep_group_of_[i]] < fo.min_group_cells) continue;
+      if (!phantom_.phantom_point(map, map.center_of({x, y}), 0.3)) return true;
+    }
+  }
+  return false;
+}
+
 TdlePlanner::RegionGrid TdlePlanner::region_grid(const Box2& box) const {
   const int g = options_.region_cells;
   return {box, g, (box.max_x - box.min_x) / g, (box.max_y - box.min_y) / g};
@@ -390,9 +404,7 @@ TdlePlanner::RegionGrid TdlePlanner::region_grid(const Box2& box) const {
 
 void TdlePlanner::order_regions(const OccupancyGrid& map, const RegionGrid& grid, Vec2 robot, int* region,
                                 Vec2* toward) {
-  const Box2& box = grid.box;
   const int g = grid.g;
-  const double cw = grid.cw, ch = grid.ch;
   std::vector<int> count(g * g, 0);
   for (const Vec2& p : points_) ++count[grid.region_of(p)];
   TdleRegionOrderInput ord;
@@ -403,7 +415,7 @@ void TdlePlanner::order_regions(const OccupancyGrid& map, const RegionGrid& grid
   debug_.region_states.assign(g * g, RegionState::kFiltered);
   for (int r = 0; r < g * g; ++r) {
     int cx = r % g, cy = r / g;
-    Box2 rb{box.min_x + cx * cw, box.min_y + cy * ch, box.min_x + (cx + 1) * cw, box.min_y + (cy + 1) * ch};
+    const Box2 rb = grid.box_of(r);
     debug_.regions.push_back(rb);
     bool take = count[r] >= options_.region_min_points;
     if (!take) {
@@ -504,7 +516,7 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
   // the cells that changed then out of the next sweep (maze w55: the sweep
   // found nothing beyond a corridor mapped while it waited, and TDLE
   // declared done at 63.8 %).
-  update_frontier_cells(in, FrontierCellOptions{}, &frontier_generation_, &frontier_cells_);
+  update_frontier_cells(in, options_.sweep_cells, &frontier_generation_, &frontier_cells_);
   if (!known_.update(in)) return PlannerDecision::keep();
   const double res = map.resolution();
   const CellIndex lo = known_.lo(), hi = known_.hi();
@@ -531,13 +543,26 @@ PlannerDecision TdlePlanner::plan(const PlannerInput& in) {
   // The pursued goal is re-sent, not re-chosen, while it is still a
   // frontier point; a new target is chosen when it is reached, found
   // unreachable or dropped by the filter (checked every resend period).
+  const RegionGrid grid = region_grid(box);
   if (goal_.active() && in.navigating) {
     bool alive = std::any_of(points_.begin(), points_.end(), [&](Vec2 p) { return goal_.holds(p); });
+    if (!alive && dropped_region_ < 0) {
+      dropped_region_ = grid.region_of(goal_.goal());
+      wait_until_s_ = region_has_frontier(map, grid.box_of(dropped_region_)) ? in.time_s + options_.regrow_wait_s : -1.0;
+    }
     if (alive || in.time_s - last_goal_s_ < options_.resend_period_s) return PlannerDecision::keep();
   }
+  // The dropped goal's region waits for its points, before the regions are
+  // ordered (the order is scored against the previous one, which a wait
+  // must not change).
+  if (dropped_region_ >= 0 && in.time_s < wait_until_s_ &&
+      std::count_if(points_.begin(), points_.end(), [&](Vec2 p) { return grid.region_of(p) == dropped_region_; }) <
+          options_.region_min_points) {
+    return PlannerDecision::keep();
+  }
+  dropped_region_ = -1;
 
   // Segmentation: regions over the known box, ordered; then the target.
-  const RegionGrid grid = region_grid(box);
   int region = 0;
   Vec2 toward;
   order_regions(map, grid, robot, &region, &toward);

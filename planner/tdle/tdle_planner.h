@@ -49,6 +49,7 @@
 #include <vector>
 
 #include "planner/common/frontier_rules.h"
+#include "planner/common/frontier_cells.h"
 #include "planner/common/goal_tracker.h"
 #include "planner/common/known_bounds.h"
 #include "planner/common/look_backlog.h"
@@ -72,6 +73,14 @@ struct TdleOptions {
   int exact_below = 7;            // permutations scored below this many regions
   double ig_radius_m = 1.0;
   double resend_period_s = 0.7;
+  // A goal the filter dropped (its neighbourhood seen) in a region that
+  // still holds frontier cells (groups of the frontier baseline's size, no
+  // phantom) waits up to this long for the trees to offer that region the
+  // points that make it take part in the order again: the trees lag the
+  // map, and a target chosen meanwhile lies in another region and is kept
+  // until it too is seen (a TurtleBot3's 3.5 m LiDAR in a maze: legs of
+  // 10 to 16 m between two corridors, each seen 3 m further per visit).
+  double regrow_wait_s = 5.0;
   double blacklist_radius_m = 0.5;  // points this close to an unreachable goal are dropped
   double idle_done_s = 20.0;
   // Done once every goal for this long was unreachable, none reached
@@ -79,6 +88,9 @@ struct TdleOptions {
   double give_up_after_s = 60.0;
   uint64_t seed = 1;              // the trees' sampling
   PhantomOptions phantom;         // the shared rule (set from frontier_rules)
+  // The sweep's frontier cells and their groups: the frontier baseline's
+  // (app/derived_params.cc derives both for the robot and the map).
+  FrontierCellOptions sweep_cells;
   int sweep_min_gain_cells = 50;  // a swept goal reached that maps fewer new cells than this (its cell left open) is a strike ...
   int max_sweep_strikes = 3;      // ... and after this many in a row the sweeps stop
   // The unreached points' looks (set by the registration: where navigation looks from).
@@ -132,6 +144,11 @@ class TdlePlanner : public Planner {
   std::vector<Vec2> previous_order_;
   bool started_ = false;
   double last_time_ = 0.0, last_found_s_ = 0.0, last_goal_s_ = -1e9;
+  // The pursued goal was dropped by the filter: its region, and until when
+  // the choice waits for points there (regrow_wait_s; -1: no wait).
+  int dropped_region_ = -1;
+  double wait_until_s_ = -1.0;
+  bool region_has_frontier(const OccupancyGrid& map, const Box2& region);
   double iteration_credit_ = 0.0;
   GoalTracker goal_;
   UnreachableStreak streak_;
@@ -163,6 +180,10 @@ class TdlePlanner : public Planner {
       int cx = std::clamp(static_cast<int>((p.x - box.min_x) / cw), 0, g - 1);
       int cy = std::clamp(static_cast<int>((p.y - box.min_y) / ch), 0, g - 1);
       return cy * g + cx;
+    }
+    Box2 box_of(int r) const {
+      const int cx = r % g, cy = r / g;
+      return {box.min_x + cx * cw, box.min_y + cy * ch, box.min_x + (cx + 1) * cw, box.min_y + (cy + 1) * ch};
     }
   };
   RegionGrid region_grid(const Box2& box) const;

@@ -88,6 +88,9 @@ const std::map<std::string, Expected>& expected_for_small_robot() {
       {"frontier.min_group_cells", {4, [](const RunConfig& c) { return c.options<FrontierOptions>("frontier").min_group_cells; }}},
       // round(0.15 m / 0.1 m) = 1, below the floor of 2 (DerivedCellCounts below: at 0.05 m).
       {"frontier.group_radius_cells", {2, [](const RunConfig& c) { return c.options<FrontierOptions>("frontier").group_radius_cells; }}},
+      // TDLE's sweep: the frontier baseline's two rules.
+      {"tdle.sweep_min_group_cells", {4, [](const RunConfig& c) { return c.options<TdleOptions>("tdle").sweep_cells.min_group_cells; }}},
+      {"tdle.sweep_group_radius_cells", {2, [](const RunConfig& c) { return c.options<TdleOptions>("tdle").sweep_cells.group_radius_cells; }}},
       {"frontier.progress_timeout_s", {60.0 / 0.22, [](const RunConfig& c) { return c.options<FrontierOptions>("frontier").progress_timeout_s; }}},
       {"sim.max_time_s", {3600.0 / 0.22, [](const RunConfig& c) { return c.sim.max_time_s; }}},
       {"sim.stuck_timeout_s", {480.0 / 0.22, [](const RunConfig& c) { return c.sim.stuck_timeout_s; }}},
@@ -139,6 +142,7 @@ TEST(DerivedCellCounts, FollowTheMapsResolution) {
     EXPECT_EQ(s.dense_check_min_cells, res == 0.1 ? 7 : 14);  // 0.7 m
     EXPECT_EQ(s.dense_group_radius_cells, res == 0.1 ? 3 : 6);  // 0.3 m
     EXPECT_EQ(small.options<FrontierOptions>("frontier").group_radius_cells, res == 0.1 ? 2 : 3);  // 0.15 m, 2 at least
+    EXPECT_EQ(small.options<TdleOptions>("tdle").sweep_cells.group_radius_cells, res == 0.1 ? 2 : 3);  // the same
     RunConfig paper;
     paper.mapper.resolution_m = res;
     derive_parameters(&paper, {});

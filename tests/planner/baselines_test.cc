@@ -359,6 +359,62 @@ TEST(Tdle, RegionOrderStartsNearTheRobotAndKeepsThePreviousOrder) {
   EXPECT_EQ(tdle_order(in, 7), (std::vector<int>{0, 2, 3, 1, 4, 5, 6}));
 }
 
+// A corridor 1 m wide in mapped rock, both ends unknown: 4 m of it known
+// to the left of the robot, 12 m to the right. The goal at the left end is
+// dropped by the filter once the robot sees 4 m further; the trees lag the
+// map, and a target chosen at once lies at the right end, where a goal is
+// kept until it too is seen (a TurtleBot3 in a maze shuttled between two
+// corridors, each seen 3 m further per 16 m leg). The dropped goal's
+// region, which still holds frontier cells, waits for its points.
+TEST(Tdle, ADroppedGoalsRegionWaitsForTheTreesWhileItHoldsFrontierCells) {
+  const auto next_goal_after_drop = [](double regrow_wait_s, Vec2* first, Vec2* next) {
+    const int w = 240, left = 60, right = 239 - 20;  // the corridor's known cells: x in [left, right]
+    std::vector<std::string> rows(80, std::string(w, '#'));
+    for (int y = 35; y <= 44; ++y) {
+      rows[y] = std::string(w, '#');
+      for (int x = 0; x < w; ++x) rows[y][x] = x >= left && x <= right ? '.' : '?';
+    }
+    OccupancyGrid g = test::grid_from_ascii(rows);
+    Costmap cm = test::bare_costmap(g);
+    TdleOptions o;
+    o.regrow_wait_s = regrow_wait_s;
+    TdlePlanner p(o);
+    const Pose2 robot{(left + 40) * 0.1, 4.0, kPi};
+    double t = 0.0;
+    PlannerDecision d;
+    for (; t < 30.0 && d.kind != PlannerDecision::Kind::kGoal; t += 0.2) d = p.plan(test::whole_map_input(g, cm, robot, t));
+    if (d.kind != PlannerDecision::Kind::kGoal) return false;
+    *first = d.goal;
+    // Two seconds on the way to it (the goal re-sent, not re-chosen) ...
+    for (const double until = t + 2.0; t < until; t += 0.2) {
+      PlannerInput in = test::whole_map_input(g, cm, robot, t);
+      in.navigating = true;
+      if (p.plan(in).kind != PlannerDecision::Kind::kKeep) return false;
+    }
+    // ... then the robot sees 4 m further left.
+    for (int x = left - 40; x < left; ++x) {
+      for (int y = 35; y <= 44; ++y) g.data()[g.index({x, y})] = -3.0f;
+    }
+    cm = test::bare_costmap(g);
+    for (d = {}; t < 60.0 && d.kind != PlannerDecision::Kind::kGoal; t += 0.2) {
+      PlannerInput in = test::whole_map_input(g, cm, robot, t);
+      in.navigating = true;
+      d = p.plan(in);
+    }
+    if (d.kind != PlannerDecision::Kind::kGoal) return false;
+    *next = d.goal;
+    return true;
+  };
+  Vec2 first, next;
+  ASSERT_TRUE(next_goal_after_drop(TdleOptions{}.regrow_wait_s, &first, &next));
+  ASSERT_LT(first.x, 6.5) << "the first goal is not the left end: the test compares nothing";
+  EXPECT_LT(next.x, 4.0) << "the next goal left the region: (" << next.x << ", " << next.y << ")";
+  // Without the wait the next goal is the right end.
+  ASSERT_TRUE(next_goal_after_drop(0.0, &first, &next));
+  ASSERT_LT(first.x, 6.5);
+  EXPECT_GT(next.x, 17.0);
+}
+
 TEST(Tdle, ExploresASmallScene) { expect_explores("tdle"); }
 
 // A closed 4.8 m x 2 m room, free, with four 3 x 3 unknown pockets 1 m

@@ -255,16 +255,23 @@ TEST(Incremental, PathFieldEqualsAFullRecompute) {
     Costmap cm{CostmapOptions{}};
     PathField incremental;
     int reached = 0;
+    Vec2 first;
     for (int k = 0; k < kScans; ++k) {
       SCOPED_TRACE(std::string(w.kind) + " seed " + std::to_string(w.seed) + " scan " + std::to_string(k));
       s.step();
+      if (k == 0) first = s.position();
+      // The first half expands from one place, as a robot does that stands
+      // in one coarse cell while the map changes (the field is only
+      // searched again when a cell's passability changed); the second half
+      // from each scan's pose.
+      const Vec2 from = k < kScans / 2 ? first : s.position();
       const PlannerInput in = s.input(true);
       cm.update(s.map(), s.window_lo(), s.window_hi());  // exact (its own test above)
       incremental.update(cm, 3, in.changes);
-      incremental.expand(s.position());
+      incremental.expand(from);
       PathField full;
       full.update(cm, 3, nullptr);
-      full.expand(s.position());
+      full.expand(from);
       for (int i = 0; i < s.map().width() * s.map().height(); ++i) {
         const Vec2 p = s.map().center_of(s.map().cell_at(i));
         const double a = incremental.distance_to(p), b = full.distance_to(p);
