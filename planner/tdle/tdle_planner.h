@@ -26,7 +26,11 @@
 // kept while it is still a frontier point, and a new target is chosen when
 // it is reached, found unreachable or dropped by the filter (our reading;
 // re-choosing it every 0.7 s makes the robot cycle between regions as the
-// L1 term of the order score follows it).
+// L1 term of the order score follows it). When the filter drops the goal
+// and its region still holds frontier cells, the new target waits up to
+// regrow_wait_s for the trees to give that region its points again (ours:
+// the trees lag the map, and a target chosen at once lies elsewhere and is
+// kept until seen; with a 3.5 m LiDAR the robot shuttled between corridors).
 // A point no path over the costmap reaches (the trees pass openings
 // narrower than the robot: their edge test is the map's, not the
 // inflation's) is dropped as navigation's "unreachable" would drop it,
@@ -34,8 +38,8 @@
 // such point every few seconds, each sent, failed at once and restarted
 // the idle clock, so nothing looked through the slit for minutes).
 // Done when no point of the trees has been left for idle_done_s and a
-// sweep of the map's frontier cells finds none (ours: random trees can
-// miss a corridor). Once the trees have been idle that long, the sweeps
+// sweep of the map's frontier cells (the frontier baseline's groups,
+// sweep_cells) finds none (ours: random trees can miss a corridor). Once the trees have been idle that long, the sweeps
 // follow one another without a new wait; each swept cell is tried once,
 // as a look (navigation may see it through an opening narrower than the
 // robot), the one nearest by path first, else the one nearest in a line,
