@@ -183,23 +183,42 @@ bool TdlePlanner::keep_point(const OccupancyGrid& map, const Costmap& costmap, V
   return unknown >= options_.min_unknown_samples;
 }
 
-bool TdlePlanner::sweepable(const OccupancyGrid& map, int i) const {
+void TdlePlanner::group_sweep_cells(const OccupancyGrid& map) {
+  group_frontier_cells(frontier_cells_, map.width(), map.height(), options_.sweep_cells.group_radius_cells,
+                       &sweep_group_of_, &sweep_sizes_);
+}
+
+bool TdlePlanner::in_sweep_group(const OccupancyGrid& map, int i) const {
   if (!frontier_cells_[i] || sweep_sizes_[sweep_group_of_[i]] < options_.sweep_cells.min_group_cells) return false;
-  const Vec2 p = map.center_of(map.cell_at(i));
   // Not keep_point's inflation and information filters: what the trees
   // missed lies in pockets and behind slits, where navigation snaps the
-  // goal to a free cell or looks at it from a view point. Not the
-  // blacklist of the trees' points either: a point no path reached was
+  // goal to a free cell or looks at it from a view point.
+  return !phantom_.phantom_point(map, map.center_of(map.cell_at(i)), 0.3);
+}
+
+bool TdlePlanner::sweepable(const OccupancyGrid& map, int i) const {
+  if (!in_sweep_group(map, i)) return false;
+  // Not the blacklist of the trees' points: a point no path reached was
   // never looked at, and behind a slit that is the whole room.
-  if (phantom_.phantom_point(map, p, 0.3)) return false;
+  const Vec2 p = map.center_of(map.cell_at(i));
   return !std::any_of(swept_.begin(), swept_.end(),
                       [&](Vec2 q) { return distance(p, q) < options_.blacklist_radius_m; });
 }
 
+bool TdlePlanner::region_has_frontier(const OccupancyGrid& map, const Box2& region) {
+  group_sweep_cells(map);
+  const CellIndex lo = map.cell_of({region.min_x, region.min_y}), hi = map.cell_of({region.max_x, region.max_y});
+  for (int y = std::max(lo.y, map.origin_y()); y <= std::min(hi.y, map.origin_y() + map.height() - 1); ++y) {
+    for (int x = std::max(lo.x, map.origin_x()); x <= std::min(hi.x, map.origin_x() + map.width() - 1); ++x) {
+      if (in_sweep_group(map, map.index({x, y}))) return true;
+    }
+  }
+  return false;
+}
+
 bool TdlePlanner::sweep_frontier_cells(const PlannerInput& in, Vec2* out) {
   const OccupancyGrid& map = *in.map;
-  group_frontier_cells(frontier_cells_, map.width(), map.height(), options_.sweep_cells.group_radius_cells,
-                       &sweep_group_of_, &sweep_sizes_);
+  group_sweep_cells(map);
   // The nearest by path (Yamauchi, as the frontier baseline): the nearest
   // in a straight line is as often behind the wall beside the robot.
   const Costmap& cm = *in.costmap;
@@ -380,21 +399,6 @@ void TdlePlanner::sweep_if_idle(const PlannerInput& in) {
       swept_.push_back(p);
     }
   }
-}
-
-bool TdlePlanner::region_has_frontier(const OccupancyGrid& map, const Box2& region) {
-  const FrontierCellOptions& fo = options_.sweep_cells;
-  group_frontier_cells(frontier_cells_, map.width(), map.height(), fo.group_radius_cells, &sweep_group_of_,
-                       &sweep_sizes_);
-  const CellIndex lo = map.cell_of({region.min_x, region.min_y}), hi = map.cell_of({region.max_x, region.max_y});
-  for (int y = std::max(lo.y, map.origin_y()); y <= std::min(hi.y, map.origin_y() + map.height() - 1); ++y) {
-    for (int x = std::max(lo.x, map.origin_x()); x <= std::min(hi.x, map.origin_x() + map.width() - 1); ++x) {
-      const int i = map.index({x, y});
-      if (!frontier_cells_[i] || sweep_sizes_[sweep_group_of_[i]] < fo.min_group_cells) continue;
-      if (!phantom_.phantom_point(map, map.center_of({x, y}), 0.3)) return true;
-    }
-  }
-  return false;
 }
 
 TdlePlanner::RegionGrid TdlePlanner::region_grid(const Box2& box) const {

@@ -39,8 +39,9 @@
 // the idle clock, so nothing looked through the slit for minutes).
 // Done when no point of the trees has been left for idle_done_s and a
 // sweep of the map's frontier cells (the frontier baseline's groups,
-// sweep_cells) finds none (ours: random trees can miss a corridor). Once the trees have been idle that long, the sweeps
-// follow one another without a new wait; each swept cell is tried once,
+// sweep_cells) finds none (ours: random trees can miss a corridor). Once
+// the trees have been idle that long, the sweeps follow one another
+// without a new wait; each swept cell is tried once,
 // as a look (navigation may see it through an opening narrower than the
 // robot), the one nearest by path first, else the one nearest in a line,
 // as the frontier baseline chooses.
@@ -152,7 +153,6 @@ class TdlePlanner : public Planner {
   // the choice waits for points there (regrow_wait_s; -1: no wait).
   int dropped_region_ = -1;
   double wait_until_s_ = -1.0;
-  bool region_has_frontier(const OccupancyGrid& map, const Box2& region);
   double iteration_credit_ = 0.0;
   GoalTracker goal_;
   UnreachableStreak streak_;
@@ -202,7 +202,15 @@ class TdlePlanner : public Planner {
   // of a cell swept before: the nearest by path, else the nearest in a
   // straight line (behind an opening no path passes); false if none.
   bool sweep_frontier_cells(const PlannerInput& in, Vec2* out);
+  // Groups frontier_cells_ (sweep_cells' radius) into sweep_group_of_ and
+  // sweep_sizes_, which the two tests below read.
+  void group_sweep_cells(const OccupancyGrid& map);
+  // A frontier cell in a group of at least sweep_cells' minimum, not a
+  // phantom; sweepable, besides, not near a cell swept before.
+  bool in_sweep_group(const OccupancyGrid& map, int cell) const;
   bool sweepable(const OccupancyGrid& map, int cell) const;
+  // Some cell of the region is in a sweep group (regrow_wait_s).
+  bool region_has_frontier(const OccupancyGrid& map, const Box2& region);
   std::vector<uint8_t> frontier_cells_;
   std::vector<int> sweep_group_of_, sweep_sizes_;
   GridSearch search_;
